@@ -1,0 +1,22 @@
+//! # quadrotor-fmu
+//!
+//! A high-fidelity quadrotor plant and its autopilot (Bibik, Narkiewicz, Zasuwa,
+//! Żugaj: *Quadrotor Dynamics and Control for Precise Handling*, Warsaw University
+//! of Technology, 2016), shipped as FMI 2.0 Co-Simulation units.
+//!
+//! The crate is laid out by architecture:
+//!
+//! * [`export`] — the generic FMI 2.0 Co-Simulation export layer: C types, the
+//!   state machine, logging, resource URIs, the variable table, generation of
+//!   `modelDescription.xml`, FMU-state serialization and the `fmi2*` entry
+//!   points (instantiated for one model by each thin `cdylib` under `fmus/`).
+//! * [`plant`] — the 6-DOF quadrotor (paper eqs. 1–4): parameters, per-rotor
+//!   inflow, rotor models, airframe loads, rigid-body derivative, motors and the
+//!   RK4 integrator, and the FMU model that binds them to the variable table.
+//!
+//! Conventions (SPEC §1): SI units; earth frame NED, body frame FRD; Euler
+//! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
+#![warn(missing_docs)]
+
+pub mod export;
+pub mod plant;

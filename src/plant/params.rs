@@ -1,0 +1,162 @@
+//! Vehicle parameters of the plant, with units and the reasoning behind the
+//! defaults.
+//!
+//! The paper flies a quadrotor with 15×4″ propellers whose design hover point
+//! is Ω_H ≈ 600 rad/s (section 2). Its mass and inertia are not published, so
+//! the defaults describe a vehicle of that class, built up from parts:
+//!
+//! * **Mass 5.7 kg**: four 15×4″ rotors give about 14 N each at 600 rad/s
+//!   (the 14×4.8″ bench data in `data/` gives C_T ≈ 0.07, i.e. 12.5 N for a
+//!   14″ and ~16 N for a 15″ disk at that speed; a 15×4″ has less pitch),
+//!   and 4 × 14 N / g ≈ 5.7 kg.
+//! * **Inertia** (principal, body axes): central body 4.38 kg as a
+//!   0.22 × 0.22 × 0.12 m box (Ixx = 0.023, Izz = 0.035 kg·m²), four
+//!   0.25 kg motor-and-propeller sets at the rotor positions (0.045 / 0.090),
+//!   four 0.08 kg arms from 0.05 to 0.30 m (0.006 / 0.012): Ixx = Iyy =
+//!   0.074 kg·m², Izz = 0.137 kg·m².
+//! * **Arm length 0.30 m** (centre to rotor axis): adjacent rotors are then
+//!   0.42 m apart, clear of two 0.381 m disks.
+//! * **Rotor inertia 3.5·10⁻⁴ kg·m²**: a 25 g, 0.381 m carbon blade pair
+//!   (m L²/12 ≈ 3.0·10⁻⁴) plus the motor bell.
+//! * **Motor time constant 0.03 s**: typical of 4–5 kg-class brushless
+//!   drives with 15″ propellers.
+//! * **Quadratic rotor coefficients** (rotor_model = 1, paper eq. 11):
+//!   k_T = m g / (4 · 600²) = 3.882·10⁻⁵ N·s², so hover is exactly at
+//!   600 rad/s; k_Q = 7.0·10⁻⁷ N·m·s² (0.25 N·m at hover: 151 W of shaft
+//!   power per rotor, a figure of merit of 0.66 against the ideal 99 W).
+//! * **omega_max 1000 rad/s**: the 60° inclination manoeuvre needs twice the
+//!   hover thrust, Ω ≈ 850 rad/s, plus control margin.
+//! * **Drag areas** C_D·A: 0.05 m² along x and y (frontal area ≈ 0.05 m²,
+//!   C_D ≈ 1), 0.10 m² along z (the disks' blockage seen from above).
+
+/// Standard gravity [m/s²].
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// ISA sea-level air density [kg/m³].
+pub const SEA_LEVEL_DENSITY: f64 = 1.225;
+/// The paper's design hover speed [rad/s].
+pub const DESIGN_HOVER_OMEGA: f64 = 600.0;
+/// Default mass [kg].
+pub const DEFAULT_MASS: f64 = 5.7;
+
+/// The physical parameters of the vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleParams {
+    /// Total mass [kg].
+    pub mass: f64,
+    /// Principal moments of inertia about body x, y, z [kg·m²].
+    pub inertia: [f64; 3],
+    /// Distance from the centre of mass to each rotor axis [m].
+    pub arm_length: f64,
+    /// Spin inertia of one rotor with its motor bell [kg·m²].
+    pub rotor_inertia: f64,
+    /// Motor lag time constant [s] (0 = ideal motor).
+    pub motor_time_constant: f64,
+    /// Upper limit of rotor speed [rad/s].
+    pub omega_max: f64,
+    /// Air density [kg/m³].
+    pub rho: f64,
+    /// Gravitational acceleration [m/s²] (along +z of NED).
+    pub g: f64,
+    /// Fuselage drag areas C_D·A along body x, y, z [m²].
+    pub drag_area: [f64; 3],
+    /// Quadratic thrust coefficient: T = k_T Ω² [N/(rad/s)²].
+    pub k_thrust: f64,
+    /// Quadratic torque coefficient: Q = k_Q Ω² [N·m/(rad/s)²].
+    pub k_torque: f64,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        VehicleParams {
+            mass: DEFAULT_MASS,
+            inertia: [0.074, 0.074, 0.137],
+            arm_length: 0.30,
+            rotor_inertia: 3.5e-4,
+            motor_time_constant: 0.03,
+            omega_max: 1000.0,
+            rho: SEA_LEVEL_DENSITY,
+            g: STANDARD_GRAVITY,
+            drag_area: [0.05, 0.05, 0.10],
+            k_thrust: DEFAULT_MASS * STANDARD_GRAVITY / (4.0 * DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
+            k_torque: 7.0e-7,
+        }
+    }
+}
+
+impl VehicleParams {
+    /// Check the parameters as a whole; the message names the parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = [
+            ("mass", self.mass),
+            ("Ixx", self.inertia[0]),
+            ("Iyy", self.inertia[1]),
+            ("Izz", self.inertia[2]),
+            ("arm_length", self.arm_length),
+            ("omega_max", self.omega_max),
+            ("rho", self.rho),
+            ("k_thrust", self.k_thrust),
+        ];
+        for (name, v) in positive {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("parameter {name} = {v} must be positive and finite"));
+            }
+        }
+        let non_negative = [
+            ("rotor_inertia", self.rotor_inertia),
+            ("motor_time_constant", self.motor_time_constant),
+            ("g", self.g),
+            ("drag_area_x", self.drag_area[0]),
+            ("drag_area_y", self.drag_area[1]),
+            ("drag_area_z", self.drag_area[2]),
+            ("k_torque", self.k_torque),
+        ];
+        for (name, v) in non_negative {
+            if !(v >= 0.0 && v.is_finite()) {
+                return Err(format!("parameter {name} = {v} must be non-negative and finite"));
+            }
+        }
+        let [a, b, c] = self.inertia;
+        let names = ["Ixx", "Iyy", "Izz"];
+        for (i, (x, y, z)) in [(a, b, c), (b, c, a), (c, a, b)].into_iter().enumerate() {
+            // A rigid body's principal moments obey the triangle inequality.
+            if x + y < z * (1.0 - 1e-12) {
+                return Err(format!(
+                    "inertia Ixx = {a}, Iyy = {b}, Izz = {c} kg·m² is not physical: {} + {} < {}",
+                    names[i],
+                    names[(i + 1) % 3],
+                    names[(i + 2) % 3]
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Rotor speed at which the quadratic model hovers [rad/s].
+    pub fn quadratic_hover_omega(&self) -> f64 {
+        (self.mass * self.g / (4.0 * self.k_thrust)).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_hover_at_the_papers_design_point() {
+        let p = VehicleParams::default();
+        p.validate().unwrap();
+        // One rounding of k_thrust: the hover speed is 600 rad/s to 1 ulp-ish.
+        assert!((p.quadratic_hover_omega() - DESIGN_HOVER_OMEGA).abs() < 1e-9);
+        let thrust = p.k_thrust * DESIGN_HOVER_OMEGA.powi(2);
+        assert!((13.0..15.0).contains(&thrust), "~14 N per rotor, got {thrust}");
+    }
+
+    #[test]
+    fn unphysical_inertia_is_refused() {
+        let p = VehicleParams { inertia: [0.01, 0.01, 0.5], ..Default::default() };
+        let e = p.validate().unwrap_err();
+        assert!(e.contains("not physical"), "{e}");
+        let p = VehicleParams { mass: -1.0, ..Default::default() };
+        assert!(p.validate().unwrap_err().contains("mass"));
+    }
+}

@@ -1,0 +1,79 @@
+//! Project automation (the xtask convention: `cargo xtask <command>`).
+//!
+//! * `package` — release build of every FMU and `target/fmu/<Model>.fmu`.
+//! * `codegen [--check]` — write (or check) the committed generated files:
+//!   `modelDescription/<Model>.xml` and `include/quadrotor_fmu_fmi2.h`.
+//! * `test` — every test: formatting, clippy, Rust tests, packaging, and the
+//!   importer tests of `fmu-tests/` in a virtual environment it creates.
+//! * `bench` — the benchmarks (criterion), with their ratios to the targets.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+mod package;
+mod pytests;
+
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the repository").to_path_buf()
+}
+
+fn cargo() -> Command {
+    let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+    c.current_dir(repo_root());
+    c
+}
+
+/// Run a command, failing with its description.
+fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+    eprintln!("xtask: {what}");
+    let status = cmd.status().map_err(|e| format!("{what}: could not start: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what}: failed with {status}"))
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("package") => package::package().map(|_| ()),
+        Some("codegen") => package::codegen(args.iter().any(|a| a == "--check")),
+        Some("test") => test(),
+        Some("bench") => bench(),
+        _ => {
+            eprintln!(
+                "usage: cargo xtask <package | codegen [--check] | test | bench>\n\
+                 (the paper's evaluation, `cargo xtask demo`, arrives with the autopilot and the co-simulation master)"
+            );
+            return ExitCode::from(2);
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn test() -> Result<(), String> {
+    let mut fmt = cargo();
+    fmt.args(["fmt", "--all", "--", "--check"]);
+    run(fmt, "cargo fmt --check")?;
+    let mut clippy = cargo();
+    clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
+    run(clippy, "cargo clippy -D warnings")?;
+    let mut t = cargo();
+    t.args(["test", "--workspace"]);
+    run(t, "cargo test (unit, physics, export layer, generated files)")?;
+    let fmus = package::package()?;
+    pytests::run_pytests(&fmus)
+}
+
+fn bench() -> Result<(), String> {
+    let mut b = cargo();
+    b.args(["bench", "--bench", "do_step"]);
+    run(b, "cargo bench")
+}

@@ -1,0 +1,66 @@
+//! The importer tests of `fmu-tests/`: a virtual environment under
+//! `target/venv` with the pinned requirements, Debian's libtbb12 for ecospy,
+//! then pytest on the packaged FMUs.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use crate::{repo_root, run};
+
+fn have_libtbb() -> bool {
+    Command::new("sh")
+        .args(["-c", "ldconfig -p | grep -q 'libtbb.so.12'"])
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false)
+}
+
+fn ensure_libtbb() -> Result<(), String> {
+    if have_libtbb() {
+        return Ok(());
+    }
+    let mut update = Command::new("apt-get");
+    update.args(["update", "-qq"]);
+    run(update, "apt-get update (for libtbb12, needed by ecospy)")?;
+    let mut install = Command::new("apt-get");
+    install.args(["install", "-y", "-qq", "libtbb12"]);
+    install.env("DEBIAN_FRONTEND", "noninteractive");
+    run(install, "apt-get install libtbb12")
+}
+
+fn ensure_venv() -> Result<PathBuf, String> {
+    let root = repo_root();
+    let venv = root.join("target/venv");
+    let python = venv.join("bin/python");
+    let requirements = root.join("fmu-tests/requirements.txt");
+    let wanted = std::fs::read_to_string(&requirements).map_err(|e| format!("{}: {e}", requirements.display()))?;
+    let stamp = venv.join("requirements.installed");
+    if python.exists() && std::fs::read_to_string(&stamp).ok().as_deref() == Some(wanted.as_str()) {
+        return Ok(python);
+    }
+    let mut create = Command::new("python3");
+    create.args(["-m", "venv"]).arg(&venv);
+    run(create, "python3 -m venv target/venv")?;
+    let mut pip = Command::new(&python);
+    pip.args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&requirements);
+    run(pip, "pip install -r fmu-tests/requirements.txt")?;
+    std::fs::write(&stamp, wanted).map_err(|e| e.to_string())?;
+    Ok(python)
+}
+
+/// Run pytest on `fmus`.
+pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
+    ensure_libtbb()?;
+    let python = ensure_venv()?;
+    let root = repo_root();
+    let mut pytest = Command::new(&python);
+    pytest.current_dir(&root).args(["-m", "pytest", "-q", "fmu-tests"]);
+    for f in fmus {
+        if f.file_name().is_some_and(|n| n == "Quadrotor.fmu") {
+            pytest.env("QUADROTOR_FMU", f);
+        }
+    }
+    run(pytest, "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host)")
+}
+
+
