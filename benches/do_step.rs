@@ -1,1 +1,76 @@
-fn main() {}
+//! Cost of one 1 ms fmi2DoStep of Quadrotor.fmu through the C ABI: the
+//! release `libQuadrotor.so` is loaded with dlopen and called through its
+//! exported symbols, as an importer does. Run with `cargo xtask bench`
+//! (which builds the library first); the target of issue #2 is ≤ 1 µs per
+//! step with the quadratic rotor model.
+
+use std::ffi::CString;
+use std::os::raw::{c_char, c_int, c_void};
+use std::path::PathBuf;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use quadrotor_fmu::export::types::{fmi2CallbackFunctions, fmi2Component, fmi2Status};
+use quadrotor_fmu::export::FmuModel;
+use quadrotor_fmu::plant::Quadrotor;
+
+type Instantiate = unsafe extern "C" fn(
+    *const c_char,
+    c_int,
+    *const c_char,
+    *const c_char,
+    *const fmi2CallbackFunctions,
+    c_int,
+    c_int,
+) -> fmi2Component;
+type Simple = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
+type Setup = unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) -> fmi2Status;
+type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
+type Free = unsafe extern "C" fn(fmi2Component);
+
+fn library() -> PathBuf {
+    std::env::var_os("QUADROTOR_SO").map(PathBuf::from).unwrap_or_else(|| {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libQuadrotor.so")
+    })
+}
+
+fn bench(c: &mut Criterion) {
+    let path = library();
+    // SAFETY: loading our own library, whose initialisers are Rust's.
+    let lib = unsafe { libloading::Library::new(&path) }
+        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask bench`, which builds it)", path.display()));
+    unsafe {
+        let instantiate: libloading::Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
+        let setup: libloading::Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
+        let enter: libloading::Symbol<Simple> = lib.get(b"fmi2EnterInitializationMode").unwrap();
+        let exit: libloading::Symbol<Simple> = lib.get(b"fmi2ExitInitializationMode").unwrap();
+        let do_step: libloading::Symbol<DoStep> = lib.get(b"fmi2DoStep").unwrap();
+        let free: libloading::Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
+        let cb = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut::<c_void>(),
+        };
+        let name = CString::new("bench").unwrap();
+        let guid = CString::new(Quadrotor::interface().guid.as_str()).unwrap();
+        let inst = instantiate(name.as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(!inst.is_null(), "fmi2Instantiate failed (GUID of a stale build?)");
+        assert_eq!(setup(inst, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
+        assert_eq!(enter(inst), fmi2Status::fmi2OK);
+        assert_eq!(exit(inst), fmi2Status::fmi2OK);
+        let mut t = 0.0;
+        let h = 1e-3;
+        c.bench_function("Quadrotor fmi2DoStep 1 ms (quadratic rotors, C ABI)", |b| {
+            b.iter(|| {
+                let s = do_step(inst, t, h, 1);
+                t += h;
+                criterion::black_box(s)
+            })
+        });
+        free(inst);
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

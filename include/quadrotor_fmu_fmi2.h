@@ -68,14 +68,6 @@ typedef enum {
   fmi2Pending = 5,
 } fmi2Status;
 
-typedef struct Option_fmi2CallbackAllocateMemory Option_fmi2CallbackAllocateMemory;
-
-typedef struct Option_fmi2CallbackFreeMemory Option_fmi2CallbackFreeMemory;
-
-typedef struct Option_fmi2CallbackLogger Option_fmi2CallbackLogger;
-
-typedef struct Option_fmi2StepFinished Option_fmi2StepFinished;
-
 /**
  * Opaque pointer to one FMU instance.
  */
@@ -106,21 +98,26 @@ typedef void *fmi2ComponentEnvironment;
  */
 typedef struct {
   /**
-   * Logger; may be NULL (we then stay silent).
+   * Logger (an [`fmi2CallbackLogger`]); may be NULL (we then stay silent).
    */
-  Option_fmi2CallbackLogger logger;
+  void (*logger)(fmi2ComponentEnvironment componentEnvironment,
+                 fmi2String instanceName,
+                 fmi2Status status,
+                 fmi2String category,
+                 fmi2String message,
+                 ...);
   /**
-   * Allocator.
+   * Allocator (unused: Rust owns our memory).
    */
-  Option_fmi2CallbackAllocateMemory allocateMemory;
+  void *(*allocateMemory)(size_t nobj, size_t size);
   /**
-   * Deallocator.
+   * Deallocator (unused).
    */
-  Option_fmi2CallbackFreeMemory freeMemory;
+  void (*freeMemory)(void *obj);
   /**
-   * Step-finished notification.
+   * Step-finished notification (unused: no asynchronous steps).
    */
-  Option_fmi2StepFinished stepFinished;
+  void (*stepFinished)(fmi2ComponentEnvironment componentEnvironment, fmi2Status status);
   /**
    * Passed back to the logger as its first argument.
    */

@@ -39,7 +39,11 @@ code{{background:#f4f4f4}}</style>\n</head>\n<body>"
             "<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>variability</th><th>start</th><th>description</th></tr>"
         );
         for v in iface.table.all().iter().filter(|v| v.causality == causality) {
-            let start = if v.has_start() { start_text(&v.access, defaults) } else { String::new() };
+            let start = if v.has_start() {
+                start_text(&v.access, defaults)
+            } else {
+                String::new()
+            };
             let _ = writeln!(
                 h,
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td></tr>",

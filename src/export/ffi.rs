@@ -127,7 +127,9 @@ unsafe fn c_str<'a>(ptr: *const c_char, what: &str) -> Result<&'a str, String> {
     if ptr.is_null() {
         return Err(format!("{what} is NULL"));
     }
-    CStr::from_ptr(ptr).to_str().map_err(|_| format!("{what} is not valid UTF-8"))
+    CStr::from_ptr(ptr)
+        .to_str()
+        .map_err(|_| format!("{what} is not valid UTF-8"))
 }
 
 // ----- instantiation -------------------------------------------------------
@@ -252,7 +254,10 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
         } else {
             inst.logger.log(
                 Category::Warning,
-                &format!("fmi2SetDebugLogging: unknown log categories ignored: {}", unknown.join(", ")),
+                &format!(
+                    "fmi2SetDebugLogging: unknown log categories ignored: {}",
+                    unknown.join(", ")
+                ),
             );
             Ok(fmi2Status::fmi2Warning)
         }
@@ -281,9 +286,12 @@ pub unsafe fn setup_experiment<M: FmuModel>(
 /// # Safety
 /// As [`guarded`].
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2EnterInitializationMode", Function::EnterInitializationMode, |inst| {
-        inst.enter_initialization()
-    })
+    guarded::<M>(
+        c,
+        "fmi2EnterInitializationMode",
+        Function::EnterInitializationMode,
+        |inst| inst.enter_initialization(),
+    )
 }
 
 /// fmi2ExitInitializationMode.
@@ -291,9 +299,12 @@ pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2St
 /// # Safety
 /// As [`guarded`].
 pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2ExitInitializationMode", Function::ExitInitializationMode, |inst| {
-        inst.exit_initialization()
-    })
+    guarded::<M>(
+        c,
+        "fmi2ExitInitializationMode",
+        Function::ExitInitializationMode,
+        |inst| inst.exit_initialization(),
+    )
 }
 
 /// fmi2Terminate.
@@ -490,12 +501,17 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guarded::<M>(c, "fmi2SerializedFMUstateSize", Function::SerializedFMUstateSize, |inst| {
-        let snap = snapshot_ref::<M>(state)?;
-        let size = size.as_mut().ok_or("size (size_t*) is NULL")?;
-        *size = inst.serialize(snap).len();
-        Ok(fmi2OK)
-    })
+    guarded::<M>(
+        c,
+        "fmi2SerializedFMUstateSize",
+        Function::SerializedFMUstateSize,
+        |inst| {
+            let snap = snapshot_ref::<M>(state)?;
+            let size = size.as_mut().ok_or("size (size_t*) is NULL")?;
+            *size = inst.serialize(snap).len();
+            Ok(fmi2OK)
+        },
+    )
 }
 
 /// fmi2SerializeFMUstate.
@@ -551,9 +567,12 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
 /// # Safety
 /// As [`guarded`].
 pub unsafe fn get_directional_derivative<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetDirectionalDerivative", Function::GetDirectionalDerivative, |_| {
-        Err("not supported: providesDirectionalDerivative = false".into())
-    })
+    guarded::<M>(
+        c,
+        "fmi2GetDirectionalDerivative",
+        Function::GetDirectionalDerivative,
+        |_| Err("not supported: providesDirectionalDerivative = false".into()),
+    )
 }
 
 /// fmi2SetRealInputDerivatives (canInterpolateInputs = false).
@@ -561,9 +580,12 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(c: fmi2Component) -> fmi2S
 /// # Safety
 /// As [`guarded`].
 pub unsafe fn set_real_input_derivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2SetRealInputDerivatives", Function::SetRealInputDerivatives, |_| {
-        Err("not supported: canInterpolateInputs = false".into())
-    })
+    guarded::<M>(
+        c,
+        "fmi2SetRealInputDerivatives",
+        Function::SetRealInputDerivatives,
+        |_| Err("not supported: canInterpolateInputs = false".into()),
+    )
 }
 
 /// fmi2GetRealOutputDerivatives (maxOutputDerivativeOrder = 0).
@@ -571,9 +593,12 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(c: fmi2Component) -> fmi2S
 /// # Safety
 /// As [`guarded`].
 pub unsafe fn get_real_output_derivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    guarded::<M>(c, "fmi2GetRealOutputDerivatives", Function::GetRealOutputDerivatives, |_| {
-        Err("not supported: maxOutputDerivativeOrder = 0".into())
-    })
+    guarded::<M>(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        Function::GetRealOutputDerivatives,
+        |_| Err("not supported: maxOutputDerivativeOrder = 0".into()),
+    )
 }
 
 /// fmi2CancelStep (canRunAsynchronuously = false: no step is ever pending).

@@ -77,9 +77,17 @@ impl<'a> StateReader<'a> {
     }
     /// Raw bytes.
     pub fn raw(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len()).ok_or_else(|| {
-            format!("truncated FMU state: needed {n} bytes at offset {} of {}", self.pos, self.bytes.len())
-        })?;
+        let end = self
+            .pos
+            .checked_add(n)
+            .filter(|&e| e <= self.bytes.len())
+            .ok_or_else(|| {
+                format!(
+                    "truncated FMU state: needed {n} bytes at offset {} of {}",
+                    self.pos,
+                    self.bytes.len()
+                )
+            })?;
         let out = &self.bytes[self.pos..end];
         self.pos = end;
         Ok(out)
@@ -98,7 +106,9 @@ impl<'a> StateReader<'a> {
     }
     /// An f64.
     pub fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_bits(u64::from_le_bytes(self.raw(8)?.try_into().expect("8 bytes"))))
+        Ok(f64::from_bits(u64::from_le_bytes(
+            self.raw(8)?.try_into().expect("8 bytes"),
+        )))
     }
     /// A length-prefixed slice of f64 of exactly `expected` elements.
     pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
@@ -116,7 +126,10 @@ impl<'a> StateReader<'a> {
         match self.u8()? {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(format!("corrupt FMU state: boolean byte {b} at offset {}", self.pos - 1)),
+            b => Err(format!(
+                "corrupt FMU state: boolean byte {b} at offset {}",
+                self.pos - 1
+            )),
         }
     }
     /// A string.

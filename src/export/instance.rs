@@ -113,10 +113,12 @@ impl<M: FmuModel> Instance<M> {
     /// (outputs read during initialization reflect them).
     fn refresh_initial_state(&mut self) -> Result<(), String> {
         if self.initial_state_stale
-            && matches!(self.state, MachineState::Instantiated | MachineState::InitializationMode)
+            && matches!(
+                self.state,
+                MachineState::Instantiated | MachineState::InitializationMode
+            )
         {
-            let mut log = self.logger.clone();
-            self.model.exit_initialization(&mut log)?;
+            self.model.exit_initialization(&mut self.logger)?;
             self.initial_state_stale = false;
         }
         Ok(())
@@ -131,7 +133,9 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(stop) = stop_time {
             if !stop.is_finite() || stop < start_time {
-                return Err(format!("stopTime = {stop} is not a finite time at or after startTime = {start_time}"));
+                return Err(format!(
+                    "stopTime = {stop} is not a finite time at or after startTime = {start_time}"
+                ));
             }
         }
         self.time = start_time;
@@ -150,8 +154,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization(&mut self) -> CallResult {
-        let mut log = self.logger.clone();
-        self.model.exit_initialization(&mut log)?;
+        self.model.exit_initialization(&mut self.logger)?;
         self.initial_state_stale = false;
         self.log_event(&format!("initialized at t = {} s", self.time));
         Ok(fmi2Status::fmi2OK)
@@ -383,8 +386,7 @@ impl<M: FmuModel> Instance<M> {
                 ));
             }
         }
-        let mut log = self.logger.clone();
-        self.model.do_step(current, h, &mut log)?;
+        self.model.do_step(current, h, &mut self.logger)?;
         self.time = current + h;
         self.last_successful_time = self.time;
         Ok(fmi2Status::fmi2OK)
@@ -446,7 +448,9 @@ impl<M: FmuModel> Instance<M> {
         }
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            return Err(format!("FMU state format version {version}; this FMU reads version {FORMAT_VERSION}"));
+            return Err(format!(
+                "FMU state format version {version}; this FMU reads version {FORMAT_VERSION}"
+            ));
         }
         let guid = r.string()?;
         if guid != M::interface().guid {

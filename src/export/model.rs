@@ -66,9 +66,14 @@ impl<M: FmuModel> Interface<M> {
         default_experiment: DefaultExperiment,
         defaults: &M,
     ) -> Self {
-        let (guid, model_description) =
-            model_description::generate::<M>(&table, &units, &default_experiment, defaults);
-        Interface { table, units, default_experiment, guid, model_description }
+        let (guid, model_description) = model_description::generate::<M>(&table, &units, &default_experiment, defaults);
+        Interface {
+            table,
+            units,
+            default_experiment,
+            guid,
+            model_description,
+        }
     }
 
     /// Convenience for models: build once into `cell`.

@@ -143,14 +143,24 @@ fn document<M: FmuModel>(
         }
         let _ = writeln!(x, "      <BaseUnit{base}/>");
         for (name, factor) in u.display_units {
-            let _ = writeln!(x, r#"      <DisplayUnit name="{}" factor="{}"/>"#, escape(name), real(*factor));
+            let _ = writeln!(
+                x,
+                r#"      <DisplayUnit name="{}" factor="{}"/>"#,
+                escape(name),
+                real(*factor)
+            );
         }
         let _ = writeln!(x, "    </Unit>");
     }
     let _ = writeln!(x, "  </UnitDefinitions>");
     let _ = writeln!(x, "  <LogCategories>");
     for c in Category::ALL {
-        let _ = writeln!(x, r#"    <Category name="{}" description="{}"/>"#, c.name(), escape(c.description()));
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{}" description="{}"/>"#,
+            c.name(),
+            escape(c.description())
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
     let _ = writeln!(
@@ -174,7 +184,11 @@ fn document<M: FmuModel>(
         if let (Some(init), true) = (v.effective_initial(), v.causality != Causality::Input) {
             let _ = write!(attrs, r#" initial="{}""#, initial(init));
         }
-        let _ = writeln!(x, r#"    <ScalarVariable {attrs} description="{}">"#, escape(v.description));
+        let _ = writeln!(
+            x,
+            r#"    <ScalarVariable {attrs} description="{}">"#,
+            escape(v.description)
+        );
         let mut t = String::new();
         if v.base_type() == BaseType::Real {
             if let Some(u) = v.unit {

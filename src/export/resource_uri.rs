@@ -125,10 +125,16 @@ mod tests {
     fn malformed_locations_are_refused() {
         assert!(matches!(resource_path("/tmp/x"), Err(UriError::NotFileScheme(_))));
         assert!(matches!(resource_path("http://x/y"), Err(UriError::NotFileScheme(_))));
-        assert!(matches!(resource_path("file://server/share"), Err(UriError::RemoteHost(_))));
+        assert!(matches!(
+            resource_path("file://server/share"),
+            Err(UriError::RemoteHost(_))
+        ));
         assert!(matches!(resource_path("file:///a%2"), Err(UriError::BadEscape(_))));
         assert!(matches!(resource_path("file:///a%zz"), Err(UriError::BadEscape(_))));
         assert!(matches!(resource_path("file:///a%ff"), Err(UriError::NotUtf8(_))));
-        assert!(matches!(resource_path("file:relative/path"), Err(UriError::NotAbsolute(_))));
+        assert!(matches!(
+            resource_path("file:relative/path"),
+            Err(UriError::NotAbsolute(_))
+        ));
     }
 }

@@ -140,9 +140,7 @@ impl Function {
             Function::Terminate => S::StepComplete.bit() | S::StepFailed.bit(),
             Function::Reset => free,
             Function::GetValues => get,
-            Function::SetValues => {
-                S::Instantiated.bit() | S::InitializationMode.bit() | S::StepComplete.bit()
-            }
+            Function::SetValues => S::Instantiated.bit() | S::InitializationMode.bit() | S::StepComplete.bit(),
             Function::GetFMUstate
             | Function::SetFMUstate
             | Function::FreeFMUstate
@@ -163,10 +161,7 @@ impl Function {
             Function::DoStep => S::StepComplete.bit(),
             Function::CancelStep => S::StepInProgress.bit(),
             Function::GetStatus => {
-                S::StepComplete.bit()
-                    | S::StepInProgress.bit()
-                    | S::StepFailed.bit()
-                    | S::Terminated.bit()
+                S::StepComplete.bit() | S::StepInProgress.bit() | S::StepFailed.bit() | S::Terminated.bit()
             }
             // Model Exchange functions are never legal on a Co-Simulation slave.
             Function::ModelExchangeOnly => 0,
@@ -249,11 +244,7 @@ mod tests {
         assert_eq!(rows.len(), Function::ALL.len());
         for (function, row) in rows {
             for (state, allowed) in MachineState::ALL.iter().zip(row) {
-                assert_eq!(
-                    function.allowed_in(*state),
-                    allowed == 1,
-                    "{function:?} in {state:?}"
-                );
+                assert_eq!(function.allowed_in(*state), allowed == 1, "{function:?} in {state:?}");
             }
         }
     }

@@ -81,21 +81,29 @@ pub type fmi2CallbackAllocateMemory = unsafe extern "C" fn(nobj: usize, size: us
 /// The importer's deallocator (unused).
 pub type fmi2CallbackFreeMemory = unsafe extern "C" fn(obj: *mut c_void);
 /// Asynchronous step completion (unused: canRunAsynchronuously = false).
-pub type fmi2StepFinished =
-    unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status);
+pub type fmi2StepFinished = unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status);
 
 /// `fmi2CallbackFunctions`: copied at instantiation (the caller may free its struct).
 #[repr(C)]
 #[derive(Clone, Copy)]
 pub struct fmi2CallbackFunctions {
-    /// Logger; may be NULL (we then stay silent).
-    pub logger: Option<fmi2CallbackLogger>,
-    /// Allocator.
-    pub allocateMemory: Option<fmi2CallbackAllocateMemory>,
-    /// Deallocator.
-    pub freeMemory: Option<fmi2CallbackFreeMemory>,
-    /// Step-finished notification.
-    pub stepFinished: Option<fmi2StepFinished>,
+    /// Logger (an [`fmi2CallbackLogger`]); may be NULL (we then stay silent).
+    pub logger: Option<
+        unsafe extern "C" fn(
+            componentEnvironment: fmi2ComponentEnvironment,
+            instanceName: fmi2String,
+            status: fmi2Status,
+            category: fmi2String,
+            message: fmi2String,
+            ...
+        ),
+    >,
+    /// Allocator (unused: Rust owns our memory).
+    pub allocateMemory: Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>,
+    /// Deallocator (unused).
+    pub freeMemory: Option<unsafe extern "C" fn(obj: *mut c_void)>,
+    /// Step-finished notification (unused: no asynchronous steps).
+    pub stepFinished: Option<unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status)>,
     /// Passed back to the logger as its first argument.
     pub componentEnvironment: fmi2ComponentEnvironment,
 }

@@ -35,6 +35,11 @@ pub enum Initial {
     Calculated,
 }
 
+/// A setter: writes a value into the model or says why it is refused.
+pub type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
+/// A setter of a String variable.
+pub type StrSetter<M> = for<'a> fn(&mut M, &'a str) -> Result<(), String>;
+
 /// The base type of a variable, with its getter and setter. Setters validate
 /// the value (range, finiteness) and return a message naming the fault.
 pub enum Access<M> {
@@ -43,28 +48,28 @@ pub enum Access<M> {
         /// Read the value.
         get: fn(&M) -> f64,
         /// Write the value, or explain why not.
-        set: Option<fn(&mut M, f64) -> Result<(), String>>,
+        set: Option<Setter<M, f64>>,
     },
     /// fmi2Integer.
     Integer {
         /// Read the value.
         get: fn(&M) -> i32,
         /// Write the value, or explain why not.
-        set: Option<fn(&mut M, i32) -> Result<(), String>>,
+        set: Option<Setter<M, i32>>,
     },
     /// fmi2Boolean.
     Boolean {
         /// Read the value.
         get: fn(&M) -> bool,
         /// Write the value, or explain why not.
-        set: Option<fn(&mut M, bool) -> Result<(), String>>,
+        set: Option<Setter<M, bool>>,
     },
     /// fmi2String.
     String {
         /// Read the value.
         get: fn(&M) -> &str,
         /// Write the value, or explain why not.
-        set: Option<fn(&mut M, &str) -> Result<(), String>>,
+        set: Option<StrSetter<M>>,
     },
 }
 
@@ -144,8 +149,7 @@ impl<M> Variable<M> {
     /// Does the XML carry a start value (FMI 2.0.4 §2.2.7: required for
     /// inputs and for initial exact/approx, forbidden for calculated)?
     pub fn has_start(&self) -> bool {
-        self.causality == Causality::Input
-            || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
+        self.causality == Causality::Input || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
     }
 
     /// Why setting this variable in `phase` is forbidden, if it is.
@@ -238,7 +242,7 @@ pub mod row {
         unit: &'static str,
         description: &'static str,
         get: fn(&M) -> f64,
-        set: Option<fn(&mut M, f64) -> Result<(), String>>,
+        set: Option<Setter<M, f64>>,
     ) -> Variable<M> {
         let display_unit = match unit {
             "rad" => Some("deg"),

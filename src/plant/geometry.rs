@@ -32,7 +32,12 @@ impl Spin {
 }
 
 /// Spin of rotors 1–4.
-pub const SPIN: [Spin; 4] = [Spin::Clockwise, Spin::CounterClockwise, Spin::Clockwise, Spin::CounterClockwise];
+pub const SPIN: [Spin; 4] = [
+    Spin::Clockwise,
+    Spin::CounterClockwise,
+    Spin::Clockwise,
+    Spin::CounterClockwise,
+];
 
 /// Unit direction of rotors 1–4 from the centre in the body x–y plane.
 const DIRECTION: [[f64; 2]; 4] = [[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]];

@@ -32,11 +32,24 @@ impl RotorInflow {
 /// Inflow of a rotor at body position `r` [m] for body velocity `v_b` [m/s],
 /// body rates `omega_b` [rad/s] and the wind already rotated into the body
 /// frame `wind_b` [m/s] (eq. 4).
-pub fn rotor_inflow(v_b: &Vector3<f64>, omega_b: &Vector3<f64>, r: &Vector3<f64>, wind_b: &Vector3<f64>) -> RotorInflow {
+pub fn rotor_inflow(
+    v_b: &Vector3<f64>,
+    omega_b: &Vector3<f64>,
+    r: &Vector3<f64>,
+    wind_b: &Vector3<f64>,
+) -> RotorInflow {
     let v = v_b + omega_b.cross(r) - wind_b;
     let in_plane = v.x.hypot(v.y);
-    let direction = if in_plane > 0.0 { [v.x / in_plane, v.y / in_plane] } else { [1.0, 0.0] };
-    RotorInflow { axial: -v.z, in_plane, direction }
+    let direction = if in_plane > 0.0 {
+        [v.x / in_plane, v.y / in_plane]
+    } else {
+        [1.0, 0.0]
+    };
+    RotorInflow {
+        axial: -v.z,
+        in_plane,
+        direction,
+    }
 }
 
 #[cfg(test)]
@@ -46,7 +59,12 @@ mod tests {
     #[test]
     fn climbing_is_positive_axial_inflow() {
         // Climbing: the body moves up, i.e. along −z_body when level.
-        let i = rotor_inflow(&Vector3::new(0.0, 0.0, -2.0), &Vector3::zeros(), &Vector3::new(0.2, 0.2, 0.0), &Vector3::zeros());
+        let i = rotor_inflow(
+            &Vector3::new(0.0, 0.0, -2.0),
+            &Vector3::zeros(),
+            &Vector3::new(0.2, 0.2, 0.0),
+            &Vector3::zeros(),
+        );
         assert_eq!(i.axial, 2.0);
         assert_eq!(i.in_plane, 0.0);
     }
@@ -57,7 +75,10 @@ mod tests {
         // 2 see descent (V_ax < 0), rotors 3 and 4 climb.
         let p = Vector3::new(1.0, 0.0, 0.0);
         let r = super::super::geometry::rotor_positions(0.3);
-        let ax: Vec<f64> = r.iter().map(|ri| rotor_inflow(&Vector3::zeros(), &p, ri, &Vector3::zeros()).axial).collect();
+        let ax: Vec<f64> = r
+            .iter()
+            .map(|ri| rotor_inflow(&Vector3::zeros(), &p, ri, &Vector3::zeros()).axial)
+            .collect();
         let a = 0.3 * std::f64::consts::FRAC_1_SQRT_2;
         for (i, expected) in [-a, -a, a, a].iter().enumerate() {
             assert!((ax[i] - expected).abs() < 1e-15, "rotor {}", i + 1);
@@ -76,7 +97,12 @@ mod tests {
     fn head_wind_is_in_plane_inflow_forward() {
         // Hovering in a 5 m/s wind from the north (air moving south, NED
         // wind = (−5, 0, 0)) is like flying north at 5 m/s.
-        let i = rotor_inflow(&Vector3::zeros(), &Vector3::zeros(), &Vector3::zeros(), &Vector3::new(-5.0, 0.0, 0.0));
+        let i = rotor_inflow(
+            &Vector3::zeros(),
+            &Vector3::zeros(),
+            &Vector3::zeros(),
+            &Vector3::new(-5.0, 0.0, 0.0),
+        );
         assert_eq!(i.in_plane, 5.0);
         assert_eq!(i.direction, [1.0, 0.0]);
         assert_eq!(i.beta(), 0.0);

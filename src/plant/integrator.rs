@@ -38,7 +38,7 @@ mod tests {
     fn substep_count() {
         assert_eq!(substeps(0.001, 0.001), 1);
         assert_eq!(substeps(0.01, 0.001), 10);
-        assert_eq!(substeps(0.0099999999999999985, 0.001), 10);
+        assert_eq!(substeps(0.01f64.next_down(), 0.001), 10);
         assert_eq!(substeps(0.0105, 0.001), 11);
         assert_eq!(substeps(1e-6, 0.001), 1);
     }

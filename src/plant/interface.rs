@@ -14,8 +14,24 @@ use crate::export::Interface;
 type Q = Quadrotor;
 type Setter = fn(&mut Q, f64) -> Result<(), String>;
 
-fn input(name: &'static str, vr: u32, unit: &'static str, description: &'static str, get: fn(&Q) -> f64, set: Setter) -> Variable<Q> {
-    row::real(name, vr, Causality::Input, Variability::Continuous, unit, description, get, Some(set))
+fn input(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&Q) -> f64,
+    set: Setter,
+) -> Variable<Q> {
+    row::real(
+        name,
+        vr,
+        Causality::Input,
+        Variability::Continuous,
+        unit,
+        description,
+        get,
+        Some(set),
+    )
 }
 
 fn output(
@@ -28,7 +44,16 @@ fn output(
 ) -> Variable<Q> {
     Variable {
         initial_dependencies: deps,
-        ..row::real(name, vr, Causality::Output, Variability::Continuous, unit, description, get, None)
+        ..row::real(
+            name,
+            vr,
+            Causality::Output,
+            Variability::Continuous,
+            unit,
+            description,
+            get,
+            None,
+        )
     }
 }
 
@@ -44,7 +69,16 @@ fn param(
     Variable {
         initial: Some(Initial::Exact),
         min,
-        ..row::real(name, vr, Causality::Parameter, Variability::Fixed, unit, description, get, Some(set))
+        ..row::real(
+            name,
+            vr,
+            Causality::Parameter,
+            Variability::Fixed,
+            unit,
+            description,
+            get,
+            Some(set),
+        )
     }
 }
 
@@ -54,9 +88,27 @@ fn rpm(mut v: Variable<Q>) -> Variable<Q> {
 }
 
 const DEPS_ACC: &[&str] = &[
-    "omega_cmd_1", "omega_cmd_2", "omega_cmd_3", "omega_cmd_4", "wind_n", "wind_e", "wind_d", "mass", "omega_max",
-    "rho", "drag_area_x", "drag_area_y", "drag_area_z", "rotor_model", "k_thrust", "u0", "v0", "w0", "phi0",
-    "theta0", "psi0",
+    "omega_cmd_1",
+    "omega_cmd_2",
+    "omega_cmd_3",
+    "omega_cmd_4",
+    "wind_n",
+    "wind_e",
+    "wind_d",
+    "mass",
+    "omega_max",
+    "rho",
+    "drag_area_x",
+    "drag_area_y",
+    "drag_area_z",
+    "rotor_model",
+    "k_thrust",
+    "u0",
+    "v0",
+    "w0",
+    "phi0",
+    "theta0",
+    "psi0",
 ];
 const DEPS_EULER: &[&str] = &["phi0", "theta0", "psi0"];
 const DEPS_VNED: &[&str] = &["u0", "v0", "w0", "phi0", "theta0", "psi0"];
@@ -108,93 +160,358 @@ fn variables() -> Vec<Variable<Q>> {
     rotor_rows!(v, 2, "omega_cmd_2", "omega_2", "thrust_2", "torque_2", 2, 117, 121, 125);
     rotor_rows!(v, 3, "omega_cmd_3", "omega_3", "thrust_3", "torque_3", 3, 118, 122, 126);
     rotor_rows!(v, 4, "omega_cmd_4", "omega_4", "thrust_4", "torque_4", 4, 119, 123, 127);
-    v.push(input("wind_n", 5, "m/s", "Wind velocity, north component (NED: where the air moves to)", |m| m.wind_ned[0], |m, x| {
-        m.wind_ned[0] = x;
-        Ok(())
-    }));
-    v.push(input("wind_e", 6, "m/s", "Wind velocity, east component (NED)", |m| m.wind_ned[1], |m, x| {
-        m.wind_ned[1] = x;
-        Ok(())
-    }));
-    v.push(input("wind_d", 7, "m/s", "Wind velocity, down component (NED)", |m| m.wind_ned[2], |m, x| {
-        m.wind_ned[2] = x;
-        Ok(())
-    }));
+    v.push(input(
+        "wind_n",
+        5,
+        "m/s",
+        "Wind velocity, north component (NED: where the air moves to)",
+        |m| m.wind_ned[0],
+        |m, x| {
+            m.wind_ned[0] = x;
+            Ok(())
+        },
+    ));
+    v.push(input(
+        "wind_e",
+        6,
+        "m/s",
+        "Wind velocity, east component (NED)",
+        |m| m.wind_ned[1],
+        |m, x| {
+            m.wind_ned[1] = x;
+            Ok(())
+        },
+    ));
+    v.push(input(
+        "wind_d",
+        7,
+        "m/s",
+        "Wind velocity, down component (NED)",
+        |m| m.wind_ned[2],
+        |m, x| {
+            m.wind_ned[2] = x;
+            Ok(())
+        },
+    ));
 
-    v.push(output("x", 100, "m", "Position north (NED)", |m| m.body.position.x, &["x0"]));
-    v.push(output("y", 101, "m", "Position east (NED)", |m| m.body.position.y, &["y0"]));
-    v.push(output("z", 102, "m", "Position down (NED)", |m| m.body.position.z, &["z0"]));
-    v.push(output("altitude", 103, "m", "Altitude h = -z", |m| -m.body.position.z, &["z0"]));
-    v.push(output("u", 104, "m/s", "Velocity along body x (FRD, relative to NED)", |m| m.body.velocity.x, &["u0"]));
-    v.push(output("v", 105, "m/s", "Velocity along body y (FRD)", |m| m.body.velocity.y, &["v0"]));
-    v.push(output("w", 106, "m/s", "Velocity along body z (FRD)", |m| m.body.velocity.z, &["w0"]));
-    v.push(output("p", 107, "rad/s", "Roll rate (body x)", |m| m.body.rates.x, &["p0"]));
-    v.push(output("q", 108, "rad/s", "Pitch rate (body y)", |m| m.body.rates.y, &["q0"]));
-    v.push(output("r", 109, "rad/s", "Yaw rate (body z)", |m| m.body.rates.z, &["r0"]));
-    v.push(output("phi", 110, "rad", "Roll angle (ZYX Euler)", |m| m.out.euler[0], DEPS_EULER));
-    v.push(output("theta", 111, "rad", "Pitch angle (ZYX Euler)", |m| m.out.euler[1], DEPS_EULER));
-    v.push(output("psi", 112, "rad", "Yaw angle, azimuth (ZYX Euler), in (-pi, pi]", |m| m.out.euler[2], DEPS_EULER));
-    v.push(output("v_n", 113, "m/s", "Velocity north (NED)", |m| m.out.velocity_ned[0], DEPS_VNED));
-    v.push(output("v_e", 114, "m/s", "Velocity east (NED)", |m| m.out.velocity_ned[1], DEPS_VNED));
-    v.push(output("v_d", 115, "m/s", "Velocity down (NED)", |m| m.out.velocity_ned[2], DEPS_VNED));
-    v.push(output("acc_x", 128, "m/s2", "Specific force along body x (accelerometer)", |m| m.out.specific_force[0], DEPS_ACC));
-    v.push(output("acc_y", 129, "m/s2", "Specific force along body y (accelerometer)", |m| m.out.specific_force[1], DEPS_ACC));
-    v.push(output("acc_z", 130, "m/s2", "Specific force along body z (accelerometer; -g in hover)", |m| m.out.specific_force[2], DEPS_ACC));
-    v.push(output("inclination", 131, "rad", "Inclination gamma of body z from the vertical: cos(gamma) = cos(phi) cos(theta)", |m| m.out.inclination, &["phi0", "theta0", "psi0"]));
+    v.push(output(
+        "x",
+        100,
+        "m",
+        "Position north (NED)",
+        |m| m.body.position.x,
+        &["x0"],
+    ));
+    v.push(output(
+        "y",
+        101,
+        "m",
+        "Position east (NED)",
+        |m| m.body.position.y,
+        &["y0"],
+    ));
+    v.push(output(
+        "z",
+        102,
+        "m",
+        "Position down (NED)",
+        |m| m.body.position.z,
+        &["z0"],
+    ));
+    v.push(output(
+        "altitude",
+        103,
+        "m",
+        "Altitude h = -z",
+        |m| -m.body.position.z,
+        &["z0"],
+    ));
+    v.push(output(
+        "u",
+        104,
+        "m/s",
+        "Velocity along body x (FRD, relative to NED)",
+        |m| m.body.velocity.x,
+        &["u0"],
+    ));
+    v.push(output(
+        "v",
+        105,
+        "m/s",
+        "Velocity along body y (FRD)",
+        |m| m.body.velocity.y,
+        &["v0"],
+    ));
+    v.push(output(
+        "w",
+        106,
+        "m/s",
+        "Velocity along body z (FRD)",
+        |m| m.body.velocity.z,
+        &["w0"],
+    ));
+    v.push(output(
+        "p",
+        107,
+        "rad/s",
+        "Roll rate (body x)",
+        |m| m.body.rates.x,
+        &["p0"],
+    ));
+    v.push(output(
+        "q",
+        108,
+        "rad/s",
+        "Pitch rate (body y)",
+        |m| m.body.rates.y,
+        &["q0"],
+    ));
+    v.push(output(
+        "r",
+        109,
+        "rad/s",
+        "Yaw rate (body z)",
+        |m| m.body.rates.z,
+        &["r0"],
+    ));
+    v.push(output(
+        "phi",
+        110,
+        "rad",
+        "Roll angle (ZYX Euler)",
+        |m| m.out.euler[0],
+        DEPS_EULER,
+    ));
+    v.push(output(
+        "theta",
+        111,
+        "rad",
+        "Pitch angle (ZYX Euler)",
+        |m| m.out.euler[1],
+        DEPS_EULER,
+    ));
+    v.push(output(
+        "psi",
+        112,
+        "rad",
+        "Yaw angle, azimuth (ZYX Euler), in (-pi, pi]",
+        |m| m.out.euler[2],
+        DEPS_EULER,
+    ));
+    v.push(output(
+        "v_n",
+        113,
+        "m/s",
+        "Velocity north (NED)",
+        |m| m.out.velocity_ned[0],
+        DEPS_VNED,
+    ));
+    v.push(output(
+        "v_e",
+        114,
+        "m/s",
+        "Velocity east (NED)",
+        |m| m.out.velocity_ned[1],
+        DEPS_VNED,
+    ));
+    v.push(output(
+        "v_d",
+        115,
+        "m/s",
+        "Velocity down (NED)",
+        |m| m.out.velocity_ned[2],
+        DEPS_VNED,
+    ));
+    v.push(output(
+        "acc_x",
+        128,
+        "m/s2",
+        "Specific force along body x (accelerometer)",
+        |m| m.out.specific_force[0],
+        DEPS_ACC,
+    ));
+    v.push(output(
+        "acc_y",
+        129,
+        "m/s2",
+        "Specific force along body y (accelerometer)",
+        |m| m.out.specific_force[1],
+        DEPS_ACC,
+    ));
+    v.push(output(
+        "acc_z",
+        130,
+        "m/s2",
+        "Specific force along body z (accelerometer; -g in hover)",
+        |m| m.out.specific_force[2],
+        DEPS_ACC,
+    ));
+    v.push(output(
+        "inclination",
+        131,
+        "rad",
+        "Inclination gamma of body z from the vertical: cos(gamma) = cos(phi) cos(theta)",
+        |m| m.out.inclination,
+        &["phi0", "theta0", "psi0"],
+    ));
 
     let pos = Some(0.0);
-    v.push(param("mass", 200, "kg", pos, "Vehicle mass", |m| m.params.mass, |m, x| {
-        m.params.mass = x;
-        Ok(())
-    }));
-    v.push(param("Ixx", 201, "kg.m2", pos, "Principal moment of inertia about body x", |m| m.params.inertia[0], |m, x| {
-        m.params.inertia[0] = x;
-        Ok(())
-    }));
-    v.push(param("Iyy", 202, "kg.m2", pos, "Principal moment of inertia about body y", |m| m.params.inertia[1], |m, x| {
-        m.params.inertia[1] = x;
-        Ok(())
-    }));
-    v.push(param("Izz", 203, "kg.m2", pos, "Principal moment of inertia about body z", |m| m.params.inertia[2], |m, x| {
-        m.params.inertia[2] = x;
-        Ok(())
-    }));
-    v.push(param("arm_length", 204, "m", pos, "Distance from the centre of mass to each rotor axis", |m| m.params.arm_length, |m, x| {
-        m.params.arm_length = x;
-        Ok(())
-    }));
-    v.push(param("rotor_inertia", 205, "kg.m2", pos, "Spin inertia of one rotor with its motor bell", |m| m.params.rotor_inertia, |m, x| {
-        m.params.rotor_inertia = x;
-        Ok(())
-    }));
-    v.push(param("motor_time_constant", 206, "s", pos, "First-order motor lag time constant (0 = ideal motor)", |m| m.params.motor_time_constant, |m, x| {
-        m.params.motor_time_constant = x;
-        Ok(())
-    }));
-    v.push(rpm(param("omega_max", 207, "rad/s", pos, "Upper limit of rotor speed", |m| m.params.omega_max, |m, x| {
-        m.params.omega_max = x;
-        Ok(())
-    })));
-    v.push(param("rho", 208, "kg/m3", pos, "Air density", |m| m.params.rho, |m, x| {
-        m.params.rho = x;
-        Ok(())
-    }));
-    v.push(param("g", 209, "m/s2", pos, "Gravitational acceleration (along +z NED)", |m| m.params.g, |m, x| {
-        m.params.g = x;
-        Ok(())
-    }));
-    v.push(param("drag_area_x", 210, "m2", pos, "Fuselage drag area CD*A along body x", |m| m.params.drag_area[0], |m, x| {
-        m.params.drag_area[0] = x;
-        Ok(())
-    }));
-    v.push(param("drag_area_y", 211, "m2", pos, "Fuselage drag area CD*A along body y", |m| m.params.drag_area[1], |m, x| {
-        m.params.drag_area[1] = x;
-        Ok(())
-    }));
-    v.push(param("drag_area_z", 212, "m2", pos, "Fuselage drag area CD*A along body z", |m| m.params.drag_area[2], |m, x| {
-        m.params.drag_area[2] = x;
-        Ok(())
-    }));
+    v.push(param(
+        "mass",
+        200,
+        "kg",
+        pos,
+        "Vehicle mass",
+        |m| m.params.mass,
+        |m, x| {
+            m.params.mass = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "Ixx",
+        201,
+        "kg.m2",
+        pos,
+        "Principal moment of inertia about body x",
+        |m| m.params.inertia[0],
+        |m, x| {
+            m.params.inertia[0] = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "Iyy",
+        202,
+        "kg.m2",
+        pos,
+        "Principal moment of inertia about body y",
+        |m| m.params.inertia[1],
+        |m, x| {
+            m.params.inertia[1] = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "Izz",
+        203,
+        "kg.m2",
+        pos,
+        "Principal moment of inertia about body z",
+        |m| m.params.inertia[2],
+        |m, x| {
+            m.params.inertia[2] = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "arm_length",
+        204,
+        "m",
+        pos,
+        "Distance from the centre of mass to each rotor axis",
+        |m| m.params.arm_length,
+        |m, x| {
+            m.params.arm_length = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "rotor_inertia",
+        205,
+        "kg.m2",
+        pos,
+        "Spin inertia of one rotor with its motor bell",
+        |m| m.params.rotor_inertia,
+        |m, x| {
+            m.params.rotor_inertia = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "motor_time_constant",
+        206,
+        "s",
+        pos,
+        "First-order motor lag time constant (0 = ideal motor)",
+        |m| m.params.motor_time_constant,
+        |m, x| {
+            m.params.motor_time_constant = x;
+            Ok(())
+        },
+    ));
+    v.push(rpm(param(
+        "omega_max",
+        207,
+        "rad/s",
+        pos,
+        "Upper limit of rotor speed",
+        |m| m.params.omega_max,
+        |m, x| {
+            m.params.omega_max = x;
+            Ok(())
+        },
+    )));
+    v.push(param(
+        "rho",
+        208,
+        "kg/m3",
+        pos,
+        "Air density",
+        |m| m.params.rho,
+        |m, x| {
+            m.params.rho = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "g",
+        209,
+        "m/s2",
+        pos,
+        "Gravitational acceleration (along +z NED)",
+        |m| m.params.g,
+        |m, x| {
+            m.params.g = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "drag_area_x",
+        210,
+        "m2",
+        pos,
+        "Fuselage drag area CD*A along body x",
+        |m| m.params.drag_area[0],
+        |m, x| {
+            m.params.drag_area[0] = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "drag_area_y",
+        211,
+        "m2",
+        pos,
+        "Fuselage drag area CD*A along body y",
+        |m| m.params.drag_area[1],
+        |m, x| {
+            m.params.drag_area[1] = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "drag_area_z",
+        212,
+        "m2",
+        pos,
+        "Fuselage drag area CD*A along body z",
+        |m| m.params.drag_area[2],
+        |m, x| {
+            m.params.drag_area[2] = x;
+            Ok(())
+        },
+    ));
     v.push(Variable {
         name: "rotor_model",
         vr: 213,
@@ -225,7 +542,8 @@ fn variables() -> Vec<Variable<Q>> {
         display_unit: None,
         min: None,
         max: None,
-        description: "Use all six rotor loads (true) or the paper's four: thrust, H-force, torque, rolling moment (false)",
+        description:
+            "Use all six rotor loads (true) or the paper's four: thrust, H-force, torque, rolling moment (false)",
         access: Access::Boolean {
             get: |m| m.six_component_loads,
             set: Some(|m, x| {
@@ -235,14 +553,30 @@ fn variables() -> Vec<Variable<Q>> {
         },
         initial_dependencies: &[],
     });
-    v.push(param("k_thrust", 215, "N.s2/rad2", pos, "Quadratic thrust coefficient (rotor_model = 1)", |m| m.params.k_thrust, |m, x| {
-        m.params.k_thrust = x;
-        Ok(())
-    }));
-    v.push(param("k_torque", 216, "N.m.s2/rad2", pos, "Quadratic torque coefficient (rotor_model = 1)", |m| m.params.k_torque, |m, x| {
-        m.params.k_torque = x;
-        Ok(())
-    }));
+    v.push(param(
+        "k_thrust",
+        215,
+        "N.s2/rad2",
+        pos,
+        "Quadratic thrust coefficient (rotor_model = 1)",
+        |m| m.params.k_thrust,
+        |m, x| {
+            m.params.k_thrust = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "k_torque",
+        216,
+        "N.m.s2/rad2",
+        pos,
+        "Quadratic torque coefficient (rotor_model = 1)",
+        |m| m.params.k_torque,
+        |m, x| {
+            m.params.k_torque = x;
+            Ok(())
+        },
+    ));
     v.push(Variable {
         name: "loadmap_file",
         vr: 217,
@@ -258,8 +592,13 @@ fn variables() -> Vec<Variable<Q>> {
             get: |m| m.loadmap_file.as_str(),
             set: Some(|m, x| {
                 let p = std::path::Path::new(x);
-                if x.is_empty() || p.is_absolute() || p.components().any(|c| matches!(c, std::path::Component::ParentDir)) {
-                    return Err(format!("'{x}' must be a non-empty path inside the FMU's resources (relative, without '..')"));
+                if x.is_empty()
+                    || p.is_absolute()
+                    || p.components().any(|c| matches!(c, std::path::Component::ParentDir))
+                {
+                    return Err(format!(
+                        "'{x}' must be a non-empty path inside the FMU's resources (relative, without '..')"
+                    ));
                 }
                 m.loadmap_file = x.to_owned();
                 Ok(())
@@ -267,16 +606,32 @@ fn variables() -> Vec<Variable<Q>> {
         },
         initial_dependencies: &[],
     });
-    v.push(param("max_step", 218, "s", pos, "Largest internal RK4 step; each communication step is split into equal sub-steps", |m| m.max_step, |m, x| {
-        m.max_step = x;
-        Ok(())
-    }));
+    v.push(param(
+        "max_step",
+        218,
+        "s",
+        pos,
+        "Largest internal RK4 step; each communication step is split into equal sub-steps",
+        |m| m.max_step,
+        |m, x| {
+            m.max_step = x;
+            Ok(())
+        },
+    ));
     macro_rules! ic {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident, $k:literal) => {
-            v.push(param($name, $vr, $unit, None, $desc, |m| m.initial.$field[$k], |m, x| {
-                m.initial.$field[$k] = x;
-                Ok(())
-            }));
+            v.push(param(
+                $name,
+                $vr,
+                $unit,
+                None,
+                $desc,
+                |m| m.initial.$field[$k],
+                |m, x| {
+                    m.initial.$field[$k] = x;
+                    Ok(())
+                },
+            ));
         };
     }
     ic!("x0", 220, "m", "Initial position north (NED)", position, 0);
@@ -299,7 +654,11 @@ fn variables() -> Vec<Variable<Q>> {
 pub fn units() -> Vec<UnitDefinition> {
     const DEG: f64 = 180.0 / std::f64::consts::PI;
     const RPM: f64 = 30.0 / std::f64::consts::PI;
-    let u = |name, exponents, display_units| UnitDefinition { name, exponents, display_units };
+    let u = |name, exponents, display_units| UnitDefinition {
+        name,
+        exponents,
+        display_units,
+    };
     vec![
         u("m", [0, 1, 0, 0, 0, 0, 0, 0], &[]),
         u("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[]),
@@ -325,7 +684,12 @@ pub fn interface() -> &'static Interface<Quadrotor> {
         Interface::build(
             VariableTable::new(variables()),
             units(),
-            DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: 1e-6, step_size: 1e-3 },
+            DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                tolerance: 1e-6,
+                step_size: 1e-3,
+            },
             &Quadrotor::default(),
         )
     })

@@ -153,10 +153,16 @@ mod tests {
 
     #[test]
     fn unphysical_inertia_is_refused() {
-        let p = VehicleParams { inertia: [0.01, 0.01, 0.5], ..Default::default() };
+        let p = VehicleParams {
+            inertia: [0.01, 0.01, 0.5],
+            ..Default::default()
+        };
         let e = p.validate().unwrap_err();
         assert!(e.contains("not physical"), "{e}");
-        let p = VehicleParams { mass: -1.0, ..Default::default() };
+        let p = VehicleParams {
+            mass: -1.0,
+            ..Default::default()
+        };
         assert!(p.validate().unwrap_err().contains("mass"));
     }
 }

@@ -53,7 +53,9 @@ impl RotorModelKind {
                 "rotor_model = {code} ({}) is not available in this version of Quadrotor.fmu; use 1 (quadratic)",
                 if code == 2 { "load map" } else { "direct blade-element" }
             )),
-            _ => Err(format!("rotor_model = {code} is not a rotor model (1 quadratic, 2 load map, 3 blade element)")),
+            _ => Err(format!(
+                "rotor_model = {code} is not a rotor model (1 quadratic, 2 load map, 3 blade element)"
+            )),
         }
     }
 }
@@ -184,7 +186,13 @@ impl Quadrotor {
         force += fuselage_drag(&v_air, p.rho, &p.drag_area);
         let weight = gravity_body(&q, p.mass, p.g);
         force += weight;
-        Loads { force, moment, weight, thrust, torque }
+        Loads {
+            force,
+            moment,
+            weight,
+            thrust,
+            torque,
+        }
     }
 
     /// State derivative for given rotor speeds and accelerations.
@@ -250,7 +258,9 @@ impl Quadrotor {
     /// Is the state inside the model's envelope? The message says what left it.
     fn check_envelope(&self, body: &RigidBodyState, omega: &[f64; 4], t: f64) -> Result<(), String> {
         if !body.is_finite() || omega.iter().any(|o| !o.is_finite()) {
-            return Err(format!("the state became non-finite at t = {t} s (diverged); the step was not taken"));
+            return Err(format!(
+                "the state became non-finite at t = {t} s (diverged); the step was not taken"
+            ));
         }
         let speed = body.velocity.norm();
         if speed > MAX_SPEED {
@@ -304,7 +314,10 @@ impl FmuModel for Quadrotor {
     }
 
     fn instantiate(resources: Option<&Path>, _log: &mut dyn ModelLog) -> Result<Self, String> {
-        Ok(Quadrotor { resources: resources.map(Path::to_path_buf), ..Default::default() })
+        Ok(Quadrotor {
+            resources: resources.map(Path::to_path_buf),
+            ..Default::default()
+        })
     }
 
     fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {

@@ -64,7 +64,11 @@ impl RigidBodyState {
 
     /// Are all components finite?
     pub fn is_finite(&self) -> bool {
-        self.position.iter().chain(self.velocity.iter()).chain(self.rates.iter()).all(|x| x.is_finite())
+        self.position
+            .iter()
+            .chain(self.velocity.iter())
+            .chain(self.rates.iter())
+            .all(|x| x.is_finite())
             && self.attitude.coords.iter().all(|x| x.is_finite())
     }
 }
@@ -72,9 +76,7 @@ impl RigidBodyState {
 impl RigidBodyDerivative {
     /// Weighted sum of the four RK4 slopes: (k1 + 2 k2 + 2 k3 + k4) / 6.
     pub fn rk4_combination(k: &[RigidBodyDerivative; 4]) -> Self {
-        let c = |f: fn(&RigidBodyDerivative) -> Vector3<f64>| {
-            (f(&k[0]) + (f(&k[1]) + f(&k[2])) * 2.0 + f(&k[3])) / 6.0
-        };
+        let c = |f: fn(&RigidBodyDerivative) -> Vector3<f64>| (f(&k[0]) + (f(&k[1]) + f(&k[2])) * 2.0 + f(&k[3])) / 6.0;
         RigidBodyDerivative {
             position: c(|d| d.position),
             velocity: c(|d| d.velocity),

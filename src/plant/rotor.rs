@@ -40,7 +40,11 @@ impl RotorLoads {
         let [cx, cy] = inflow.direction;
         let x_w = Vector3::new(cx, cy, 0.0);
         let y_w = Vector3::new(-cy, cx, 0.0);
-        let (side, pitch) = if six_components { (self.side_force, self.pitch_moment) } else { (0.0, 0.0) };
+        let (side, pitch) = if six_components {
+            (self.side_force, self.pitch_moment)
+        } else {
+            (0.0, 0.0)
+        };
         let force = Vector3::new(0.0, 0.0, -self.thrust) - x_w * self.h_force + y_w * (s * side);
         let moment = Vector3::new(0.0, 0.0, -s * self.torque) + x_w * (s * self.roll_moment) + y_w * pitch;
         (force, moment)
@@ -51,7 +55,11 @@ impl RotorLoads {
 /// dependence on inflow (valid in hover only: the paper's point).
 pub fn quadratic_loads(omega: f64, k_thrust: f64, k_torque: f64) -> RotorLoads {
     let o2 = omega * omega;
-    RotorLoads { thrust: k_thrust * o2, torque: k_torque * o2, ..Default::default() }
+    RotorLoads {
+        thrust: k_thrust * o2,
+        torque: k_torque * o2,
+        ..Default::default()
+    }
 }
 
 #[cfg(test)]
@@ -59,12 +67,20 @@ mod tests {
     use super::*;
 
     fn inflow(dir: [f64; 2]) -> RotorInflow {
-        RotorInflow { axial: 0.0, in_plane: 5.0, direction: dir }
+        RotorInflow {
+            axial: 0.0,
+            in_plane: 5.0,
+            direction: dir,
+        }
     }
 
     #[test]
     fn thrust_is_up_and_torque_reaction_follows_spin() {
-        let l = RotorLoads { thrust: 10.0, torque: 0.2, ..Default::default() };
+        let l = RotorLoads {
+            thrust: 10.0,
+            torque: 0.2,
+            ..Default::default()
+        };
         let (f, m) = l.to_body(&inflow([1.0, 0.0]), Spin::Clockwise, false);
         assert_eq!(f, Vector3::new(0.0, 0.0, -10.0));
         assert_eq!(m, Vector3::new(0.0, 0.0, -0.2));
@@ -74,7 +90,11 @@ mod tests {
 
     #[test]
     fn h_force_opposes_motion_and_roll_moment_points_to_retreating_side() {
-        let l = RotorLoads { h_force: 1.0, roll_moment: 0.1, ..Default::default() };
+        let l = RotorLoads {
+            h_force: 1.0,
+            roll_moment: 0.1,
+            ..Default::default()
+        };
         // Moving east (direction +y_body).
         let (f, m) = l.to_body(&inflow([0.0, 1.0]), Spin::Clockwise, false);
         assert!((f - Vector3::new(0.0, -1.0, 0.0)).norm() < 1e-15);
@@ -87,7 +107,11 @@ mod tests {
 
     #[test]
     fn four_component_mode_drops_side_force_and_pitch_moment() {
-        let l = RotorLoads { side_force: 1.0, pitch_moment: 0.1, ..Default::default() };
+        let l = RotorLoads {
+            side_force: 1.0,
+            pitch_moment: 0.1,
+            ..Default::default()
+        };
         let (f, m) = l.to_body(&inflow([1.0, 0.0]), Spin::Clockwise, false);
         assert_eq!((f.norm(), m.norm()), (0.0, 0.0));
         let (f, m) = l.to_body(&inflow([1.0, 0.0]), Spin::CounterClockwise, true);

@@ -14,7 +14,10 @@ mod package;
 mod pytests;
 
 fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the repository").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the repository")
+        .to_path_buf()
 }
 
 fn cargo() -> Command {
@@ -73,7 +76,9 @@ fn test() -> Result<(), String> {
 }
 
 fn bench() -> Result<(), String> {
+    package::package()?;
     let mut b = cargo();
-    b.args(["bench", "--bench", "do_step"]);
-    run(b, "cargo bench")
+    b.args(["bench", "--bench", "do_step", "--", "--noplot"]);
+    b.env("QUADROTOR_SO", repo_root().join("target/release/libQuadrotor.so"));
+    run(b, "cargo bench (target: one 1 ms Quadrotor doStep <= 1 us)")
 }

@@ -41,7 +41,12 @@ fn generated_files() -> Vec<(PathBuf, String)> {
     let root = repo_root();
     let mut files: Vec<(PathBuf, String)> = specs()
         .into_iter()
-        .map(|s| (root.join("modelDescription").join(format!("{}.xml", s.id)), s.model_description))
+        .map(|s| {
+            (
+                root.join("modelDescription").join(format!("{}.xml", s.id)),
+                s.model_description,
+            )
+        })
         .collect();
     let header = std::fs::read_dir(root.join("target"))
         .ok()
@@ -56,7 +61,9 @@ fn generated_files() -> Vec<(PathBuf, String)> {
 fn find_generated_header(root: &Path) -> Option<String> {
     let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
     for profile in ["debug", "release"] {
-        let Ok(dirs) = std::fs::read_dir(root.join("target").join(profile).join("build")) else { continue };
+        let Ok(dirs) = std::fs::read_dir(root.join("target").join(profile).join("build")) else {
+            continue;
+        };
         for d in dirs.flatten() {
             let p = d.path().join("out/quadrotor_fmu_fmi2.h");
             if let Ok(m) = p.metadata().and_then(|m| m.modified()) {
@@ -90,7 +97,10 @@ pub fn codegen(check: bool) -> Result<(), String> {
     if stale.is_empty() {
         Ok(())
     } else {
-        Err(format!("generated files are stale (run `cargo xtask codegen`): {}", stale.join(", ")))
+        Err(format!(
+            "generated files are stale (run `cargo xtask codegen`): {}",
+            stale.join(", ")
+        ))
     }
 }
 

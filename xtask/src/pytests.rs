@@ -42,7 +42,8 @@ fn ensure_venv() -> Result<PathBuf, String> {
     create.args(["-m", "venv"]).arg(&venv);
     run(create, "python3 -m venv target/venv")?;
     let mut pip = Command::new(&python);
-    pip.args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"]).arg(&requirements);
+    pip.args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-r"])
+        .arg(&requirements);
     run(pip, "pip install -r fmu-tests/requirements.txt")?;
     std::fs::write(&stamp, wanted).map_err(|e| e.to_string())?;
     Ok(python)
@@ -62,5 +63,3 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
     }
     run(pytest, "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host)")
 }
-
-

@@ -1,0 +1,225 @@
+//! Committed generated files match what the code generates, and the
+//! interface carries every variable of SPEC §5 with its unit.
+
+use quadrotor_fmu::export::logging::MemoryLog;
+use quadrotor_fmu::export::variables::{Access, BaseType, Causality};
+use quadrotor_fmu::export::FmuModel;
+use quadrotor_fmu::plant::Quadrotor;
+
+fn repo(path: &str) -> String {
+    std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path))
+        .unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn committed_model_description_is_current() {
+    assert!(
+        repo("modelDescription/Quadrotor.xml") == Quadrotor::interface().model_description,
+        "modelDescription/Quadrotor.xml is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
+fn committed_c_header_is_current() {
+    let generated = include_str!(concat!(env!("OUT_DIR"), "/quadrotor_fmu_fmi2.h"));
+    assert!(
+        repo("include/quadrotor_fmu_fmi2.h") == generated,
+        "include/quadrotor_fmu_fmi2.h is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
+fn the_header_declares_all_44_functions() {
+    let h = include_str!(concat!(env!("OUT_DIR"), "/quadrotor_fmu_fmi2.h"));
+    let n = h
+        .lines()
+        .filter(|l| !l.starts_with([' ', '*', '/', '#']) && !l.starts_with("typedef") && l.contains('('))
+        .filter(|l| {
+            l.split('(')
+                .next()
+                .and_then(|head| head.rsplit([' ', '*']).next())
+                .is_some_and(|name| name.starts_with("fmi2"))
+        })
+        .count();
+    assert_eq!(n, 44, "{h}");
+}
+
+/// SPEC §5, Quadrotor: (name, causality, unit).
+const SPEC: &[(&str, Causality, Option<&str>)] = {
+    use Causality::*;
+    &[
+        ("omega_cmd_1", Input, Some("rad/s")),
+        ("omega_cmd_2", Input, Some("rad/s")),
+        ("omega_cmd_3", Input, Some("rad/s")),
+        ("omega_cmd_4", Input, Some("rad/s")),
+        ("wind_n", Input, Some("m/s")),
+        ("wind_e", Input, Some("m/s")),
+        ("wind_d", Input, Some("m/s")),
+        ("x", Output, Some("m")),
+        ("y", Output, Some("m")),
+        ("z", Output, Some("m")),
+        ("altitude", Output, Some("m")),
+        ("u", Output, Some("m/s")),
+        ("v", Output, Some("m/s")),
+        ("w", Output, Some("m/s")),
+        ("p", Output, Some("rad/s")),
+        ("q", Output, Some("rad/s")),
+        ("r", Output, Some("rad/s")),
+        ("phi", Output, Some("rad")),
+        ("theta", Output, Some("rad")),
+        ("psi", Output, Some("rad")),
+        ("v_n", Output, Some("m/s")),
+        ("v_e", Output, Some("m/s")),
+        ("v_d", Output, Some("m/s")),
+        ("omega_1", Output, Some("rad/s")),
+        ("omega_2", Output, Some("rad/s")),
+        ("omega_3", Output, Some("rad/s")),
+        ("omega_4", Output, Some("rad/s")),
+        ("thrust_1", Output, Some("N")),
+        ("thrust_2", Output, Some("N")),
+        ("thrust_3", Output, Some("N")),
+        ("thrust_4", Output, Some("N")),
+        ("torque_1", Output, Some("N.m")),
+        ("torque_2", Output, Some("N.m")),
+        ("torque_3", Output, Some("N.m")),
+        ("torque_4", Output, Some("N.m")),
+        ("acc_x", Output, Some("m/s2")),
+        ("acc_y", Output, Some("m/s2")),
+        ("acc_z", Output, Some("m/s2")),
+        ("inclination", Output, Some("rad")),
+        ("mass", Parameter, Some("kg")),
+        ("Ixx", Parameter, Some("kg.m2")),
+        ("Iyy", Parameter, Some("kg.m2")),
+        ("Izz", Parameter, Some("kg.m2")),
+        ("arm_length", Parameter, Some("m")),
+        ("rotor_inertia", Parameter, Some("kg.m2")),
+        ("motor_time_constant", Parameter, Some("s")),
+        ("omega_max", Parameter, Some("rad/s")),
+        ("rho", Parameter, Some("kg/m3")),
+        ("g", Parameter, Some("m/s2")),
+        ("drag_area_x", Parameter, Some("m2")),
+        ("drag_area_y", Parameter, Some("m2")),
+        ("drag_area_z", Parameter, Some("m2")),
+        ("rotor_model", Parameter, None),
+        ("six_component_loads", Parameter, None),
+        ("k_thrust", Parameter, Some("N.s2/rad2")),
+        ("k_torque", Parameter, Some("N.m.s2/rad2")),
+        ("loadmap_file", Parameter, None),
+        ("max_step", Parameter, Some("s")),
+        ("x0", Parameter, Some("m")),
+        ("y0", Parameter, Some("m")),
+        ("z0", Parameter, Some("m")),
+        ("u0", Parameter, Some("m/s")),
+        ("v0", Parameter, Some("m/s")),
+        ("w0", Parameter, Some("m/s")),
+        ("phi0", Parameter, Some("rad")),
+        ("theta0", Parameter, Some("rad")),
+        ("psi0", Parameter, Some("rad")),
+        ("p0", Parameter, Some("rad/s")),
+        ("q0", Parameter, Some("rad/s")),
+        ("r0", Parameter, Some("rad/s")),
+    ]
+};
+
+#[test]
+fn every_spec_variable_is_there_with_its_causality_and_unit() {
+    let iface = Quadrotor::interface();
+    let xml = &iface.model_description;
+    for (name, causality, unit) in SPEC {
+        let v = iface.table.by_name(name).unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(v.causality, *causality, "{name}");
+        assert_eq!(v.unit, *unit, "{name}");
+        assert!(!v.description.is_empty());
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name} not in the XML");
+    }
+    assert_eq!(iface.table.all().len(), SPEC.len(), "no variable beyond SPEC §5");
+    assert!(!xml.contains("name=\"time\""), "no independent time variable (SPEC §5)");
+    let kind = |n: &str| iface.table.by_name(n).unwrap().base_type();
+    assert_eq!(kind("rotor_model"), BaseType::Integer);
+    assert_eq!(kind("six_component_loads"), BaseType::Boolean);
+    assert_eq!(kind("loadmap_file"), BaseType::String);
+}
+
+#[test]
+fn guid_follows_the_content() {
+    let iface = Quadrotor::interface();
+    assert!(iface.model_description.contains(&format!("guid=\"{}\"", iface.guid)));
+    // A different start value is a different interface: a different GUID.
+    let mut other = Quadrotor::default();
+    other.params.mass = 6.0;
+    let (g2, _) = quadrotor_fmu::export::model_description::generate::<Quadrotor>(
+        &iface.table,
+        &iface.units,
+        &iface.default_experiment,
+        &other,
+    );
+    assert_ne!(g2, iface.guid);
+    let (g3, x3) = quadrotor_fmu::export::model_description::generate::<Quadrotor>(
+        &iface.table,
+        &iface.units,
+        &iface.default_experiment,
+        &Quadrotor::default(),
+    );
+    assert_eq!(
+        (g3, x3),
+        (iface.guid.clone(), iface.model_description.clone()),
+        "deterministic"
+    );
+}
+
+/// Perturb each input and exact parameter from its start value; an output's
+/// initial value may only change if the knob is among its declared
+/// InitialUnknowns dependencies (an independent check of the table).
+#[test]
+fn declared_initial_dependencies_cover_what_really_changes() {
+    let iface = Quadrotor::interface();
+    let initial_outputs = |m: &Quadrotor| -> Vec<(&'static str, u64)> {
+        let mut m = m.clone();
+        m.exit_initialization(&mut MemoryLog::default()).unwrap();
+        iface
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real { get, .. } => (v.name, get(&m).to_bits()),
+                _ => unreachable!("all outputs are Real"),
+            })
+            .collect()
+    };
+    let mut base_model = Quadrotor::default();
+    // Off the trivial point, so that every dependency can show.
+    base_model.initial.euler = [0.1, 0.2, 0.3];
+    base_model.initial.velocity = [1.0, 2.0, 3.0];
+    base_model.wind_ned = [1.0, -2.0, 0.5];
+    let base = initial_outputs(&base_model);
+    for knob in iface
+        .table
+        .all()
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
+    {
+        let mut m = base_model.clone();
+        match knob.access {
+            Access::Real { get, set: Some(set) } => {
+                let x = get(&m) * 1.001 + 1e-4;
+                set(&mut m, x).unwrap()
+            }
+            Access::Boolean { get, set: Some(set) } => {
+                let x = !get(&m);
+                set(&mut m, x).unwrap()
+            }
+            _ => continue, // rotor_model has one legal value; loadmap_file is not read by rotor_model 1
+        }
+        for ((name, a), (_, b)) in base.iter().zip(initial_outputs(&m)) {
+            if *a != b {
+                let out = iface.table.by_name(name).unwrap();
+                assert!(
+                    out.initial_dependencies.contains(&knob.name),
+                    "{name} changes with {} but does not declare it",
+                    knob.name
+                );
+            }
+        }
+    }
+}
