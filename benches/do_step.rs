@@ -28,9 +28,9 @@ type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status
 type Free = unsafe extern "C" fn(fmi2Component);
 
 fn library() -> PathBuf {
-    std::env::var_os("QUADROTOR_SO").map(PathBuf::from).unwrap_or_else(|| {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libQuadrotor.so")
-    })
+    std::env::var_os("QUADROTOR_SO")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/release/libQuadrotor.so"))
 }
 
 fn bench(c: &mut Criterion) {
@@ -65,7 +65,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 let s = do_step(inst, t, h, 1);
                 t += h;
-                criterion::black_box(s)
+                std::hint::black_box(s)
             })
         });
         free(inst);

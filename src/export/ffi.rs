@@ -419,12 +419,17 @@ pub unsafe fn set_string<M: FmuModel>(
     value: *const fmi2String,
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2SetString", Function::SetValues, |inst| {
+        let vrs = slice(vr, n, "vr[]")?;
         let ptrs = slice(value, n, "value[]")?;
         let mut values = Vec::with_capacity(n);
-        for (i, p) in ptrs.iter().enumerate() {
-            values.push(c_str(*p, &format!("value[{i}]"))?.to_owned());
+        for (i, (p, r)) in ptrs.iter().zip(vrs).enumerate() {
+            let target = match M::interface().table.by_vr(*r) {
+                Some(v) => format!("value[{i}] (for '{}', vr {r})", v.name),
+                None => format!("value[{i}] (for unknown vr {r})"),
+            };
+            values.push(c_str(*p, &target)?.to_owned());
         }
-        inst.set_string(slice(vr, n, "vr[]")?, &values)
+        inst.set_string(vrs, &values)
     })
 }
 

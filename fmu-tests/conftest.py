@@ -1,0 +1,169 @@
+"""Fixtures shared by the importer-side tests of Quadrotor.fmu.
+
+The FMU under test is the file named by $QUADROTOR_FMU, by default
+<repo>/target/fmu/Quadrotor.fmu (repo = the parent of fmu-tests/), as written
+by `cargo xtask package`. A missing FMU FAILS every test that needs it: it
+never turns into a skip.
+"""
+import importlib
+import json
+import os
+import shutil
+import signal
+import sys
+import traceback
+from pathlib import Path
+
+import pytest
+
+import quadfmu
+
+REPO = Path(__file__).resolve().parent.parent
+DEFAULT_FMU = REPO / "target" / "fmu" / "Quadrotor.fmu"
+
+
+def _fmu_path() -> Path:
+    return Path(os.environ.get("QUADROTOR_FMU") or DEFAULT_FMU).resolve()
+
+
+@pytest.fixture(scope="session")
+def fmu_path(tmp_path_factory) -> Path:
+    """A private copy of the FMU under test, taken once per session, so that
+    a `cargo xtask package` rewriting the original mid-run cannot mix two
+    builds in one test run."""
+    path = _fmu_path()
+    if not path.is_file():
+        pytest.fail(
+            f"Quadrotor.fmu not found at {path} "
+            f"(set QUADROTOR_FMU or run `cargo xtask package` in {REPO})",
+            pytrace=False,
+        )
+    copy = tmp_path_factory.mktemp("fmu_under_test") / "Quadrotor.fmu"
+    shutil.copyfile(path, copy)
+    print(f"testing {path} (copied to {copy})")
+    return copy
+
+
+@pytest.fixture(scope="session")
+def md(fmu_path):
+    """The parsed modelDescription.xml (not validated here: that is a test)."""
+    from fmpy import read_model_description
+
+    return read_model_description(str(fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory) -> Path:
+    """The FMU extracted once per session into a plain ASCII directory."""
+    from fmpy import extract
+
+    return Path(extract(str(fmu_path), tmp_path_factory.mktemp("quadrotor_fmu")))
+
+
+@pytest.fixture(scope="session")
+def variables(md):
+    """name -> fmpy ModelVariable, for every variable of the modelDescription."""
+    return {v.name: v for v in md.modelVariables}
+
+
+@pytest.fixture
+def fmu_log():
+    """The FMU's log messages (quadfmu.LogMessage) from this test only."""
+    quadfmu.LOG.clear()
+    yield quadfmu.LOG
+    quadfmu.LOG.clear()
+
+
+# --------------------------------------------------------------------------
+# @pytest.mark.isolated: run the test *body* in a forked child process.
+#
+# Fixtures are set up (and torn down) in the pytest process as usual; only
+# the call runs in the child, which inherits them by fork. A segfault or an
+# abort inside the FMU then fails that test with the signal's name instead of
+# killing the whole run. (pytest-forked 1.7.5 cannot serialise pytest 9's
+# reports, hence this small hook.)
+# --------------------------------------------------------------------------
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "isolated: run the test body in a forked child so that a crash "
+                   "inside the FMU fails only this test")
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_pyfunc_call(pyfuncitem):
+    if pyfuncitem.get_closest_marker("isolated") is None:
+        return None
+    __tracebackhide__ = True  # failures show the child's traceback, not this hook
+    funcargs = pyfuncitem.funcargs
+    testargs = {arg: funcargs[arg] for arg in pyfuncitem._fixtureinfo.argnames}
+    read_fd, write_fd = os.pipe()
+    sys.stdout.flush()
+    sys.stderr.flush()
+    pid = os.fork()
+    if pid == 0:  # child: run the test, report through the pipe, never return
+        os.close(read_fd)
+        code, message = 0, b""
+        try:
+            pyfuncitem.obj(**testargs)
+        except BaseException as e:  # noqa: BLE001 - everything goes to the parent
+            code = 1
+            message = json.dumps({
+                "module": type(e).__module__,
+                "qualname": type(e).__qualname__,
+                "traceback": "".join(traceback.format_exception(e)),
+            }).encode()
+        try:
+            view = memoryview(message)
+            while view:
+                view = view[os.write(write_fd, view):]
+            sys.stdout.flush()
+            sys.stderr.flush()
+        finally:
+            os._exit(code)
+    os.close(write_fd)
+    chunks = []
+    try:
+        while chunk := os.read(read_fd, 65536):
+            chunks.append(chunk)
+        _, status = os.waitpid(pid, 0)
+    except BaseException:
+        # e.g. pytest-timeout fired in the parent: do not leave the child behind
+        os.kill(pid, signal.SIGKILL)
+        os.waitpid(pid, 0)
+        raise
+    finally:
+        os.close(read_fd)
+    if os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        pytest.fail(f"the test process died from signal {sig} ({signal.Signals(sig).name}): "
+                    f"a crash inside the FMU (output above)", pytrace=False)
+    if os.WEXITSTATUS(status) != 0:
+        _reraise_from_child(pyfuncitem, b"".join(chunks))
+    return True
+
+
+def _reraise_from_child(item, payload: bytes):
+    """Fail the test with the child's traceback. If the test is marked
+    xfail(raises=...) and the child raised such an exception, raise one of
+    that type instead, so that the xfail still matches."""
+    __tracebackhide__ = True
+    try:
+        info = json.loads(payload.decode())
+        text = "in the isolated child process:\n" + info["traceback"]
+    except ValueError:
+        info, text = {}, "the isolated child process failed:\n" + payload.decode(errors="replace")
+    cls = None
+    try:
+        cls = importlib.import_module(info["module"])
+        for part in info["qualname"].split("."):
+            cls = getattr(cls, part)
+    except (KeyError, ImportError, AttributeError):
+        cls = None  # e.g. pytest's Failed, whose __module__ is "builtins"
+    xfail = item.get_closest_marker("xfail")
+    raises = xfail.kwargs.get("raises") if xfail is not None else None
+    if raises is not None and isinstance(cls, type) and issubclass(cls, raises):
+        exc = cls.__new__(cls)
+        exc.args = (text,)
+        raise exc
+    pytest.fail(text, pytrace=False)
