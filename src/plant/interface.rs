@@ -355,162 +355,93 @@ fn variables() -> Vec<Variable<Q>> {
         &["phi0", "theta0", "psi0"],
     ));
 
-    let pos = Some(0.0);
-    v.push(param(
-        "mass",
-        200,
-        "kg",
-        pos,
-        "Vehicle mass",
-        |m| m.params.mass,
-        |m, x| {
-            m.params.mass = x;
-            Ok(())
-        },
-    ));
-    v.push(param(
+    // A positive, fixed Real parameter stored at `m.<field>`.
+    macro_rules! param {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
+            param($name, $vr, $unit, Some(0.0), $desc, |m| m.$($field)+, |m, x| {
+                m.$($field)+ = x;
+                Ok(())
+            })
+        };
+    }
+    v.push(param!("mass", 200, "kg", "Vehicle mass", params.mass));
+    v.push(param!(
         "Ixx",
         201,
         "kg.m2",
-        pos,
         "Principal moment of inertia about body x",
-        |m| m.params.inertia[0],
-        |m, x| {
-            m.params.inertia[0] = x;
-            Ok(())
-        },
+        params.inertia[0]
     ));
-    v.push(param(
+    v.push(param!(
         "Iyy",
         202,
         "kg.m2",
-        pos,
         "Principal moment of inertia about body y",
-        |m| m.params.inertia[1],
-        |m, x| {
-            m.params.inertia[1] = x;
-            Ok(())
-        },
+        params.inertia[1]
     ));
-    v.push(param(
+    v.push(param!(
         "Izz",
         203,
         "kg.m2",
-        pos,
         "Principal moment of inertia about body z",
-        |m| m.params.inertia[2],
-        |m, x| {
-            m.params.inertia[2] = x;
-            Ok(())
-        },
+        params.inertia[2]
     ));
-    v.push(param(
+    v.push(param!(
         "arm_length",
         204,
         "m",
-        pos,
         "Distance from the centre of mass to each rotor axis",
-        |m| m.params.arm_length,
-        |m, x| {
-            m.params.arm_length = x;
-            Ok(())
-        },
+        params.arm_length
     ));
-    v.push(param(
+    v.push(param!(
         "rotor_inertia",
         205,
         "kg.m2",
-        pos,
         "Spin inertia of one rotor with its motor bell",
-        |m| m.params.rotor_inertia,
-        |m, x| {
-            m.params.rotor_inertia = x;
-            Ok(())
-        },
+        params.rotor_inertia
     ));
-    v.push(param(
+    v.push(param!(
         "motor_time_constant",
         206,
         "s",
-        pos,
         "First-order motor lag time constant (0 = ideal motor)",
-        |m| m.params.motor_time_constant,
-        |m, x| {
-            m.params.motor_time_constant = x;
-            Ok(())
-        },
+        params.motor_time_constant
     ));
-    v.push(rpm(param(
+    v.push(rpm(param!(
         "omega_max",
         207,
         "rad/s",
-        pos,
         "Upper limit of rotor speed",
-        |m| m.params.omega_max,
-        |m, x| {
-            m.params.omega_max = x;
-            Ok(())
-        },
+        params.omega_max
     )));
-    v.push(param(
-        "rho",
-        208,
-        "kg/m3",
-        pos,
-        "Air density",
-        |m| m.params.rho,
-        |m, x| {
-            m.params.rho = x;
-            Ok(())
-        },
-    ));
-    v.push(param(
+    v.push(param!("rho", 208, "kg/m3", "Air density", params.rho));
+    v.push(param!(
         "g",
         209,
         "m/s2",
-        pos,
         "Gravitational acceleration (along +z NED)",
-        |m| m.params.g,
-        |m, x| {
-            m.params.g = x;
-            Ok(())
-        },
+        params.g
     ));
-    v.push(param(
+    v.push(param!(
         "drag_area_x",
         210,
         "m2",
-        pos,
         "Fuselage drag area CD*A along body x",
-        |m| m.params.drag_area[0],
-        |m, x| {
-            m.params.drag_area[0] = x;
-            Ok(())
-        },
+        params.drag_area[0]
     ));
-    v.push(param(
+    v.push(param!(
         "drag_area_y",
         211,
         "m2",
-        pos,
         "Fuselage drag area CD*A along body y",
-        |m| m.params.drag_area[1],
-        |m, x| {
-            m.params.drag_area[1] = x;
-            Ok(())
-        },
+        params.drag_area[1]
     ));
-    v.push(param(
+    v.push(param!(
         "drag_area_z",
         212,
         "m2",
-        pos,
         "Fuselage drag area CD*A along body z",
-        |m| m.params.drag_area[2],
-        |m, x| {
-            m.params.drag_area[2] = x;
-            Ok(())
-        },
+        params.drag_area[2]
     ));
     v.push(Variable {
         name: "rotor_model",
@@ -553,29 +484,19 @@ fn variables() -> Vec<Variable<Q>> {
         },
         initial_dependencies: &[],
     });
-    v.push(param(
+    v.push(param!(
         "k_thrust",
         215,
         "N.s2/rad2",
-        pos,
         "Quadratic thrust coefficient (rotor_model = 1)",
-        |m| m.params.k_thrust,
-        |m, x| {
-            m.params.k_thrust = x;
-            Ok(())
-        },
+        params.k_thrust
     ));
-    v.push(param(
+    v.push(param!(
         "k_torque",
         216,
         "N.m.s2/rad2",
-        pos,
         "Quadratic torque coefficient (rotor_model = 1)",
-        |m| m.params.k_torque,
-        |m, x| {
-            m.params.k_torque = x;
-            Ok(())
-        },
+        params.k_torque
     ));
     v.push(Variable {
         name: "loadmap_file",
@@ -606,17 +527,12 @@ fn variables() -> Vec<Variable<Q>> {
         },
         initial_dependencies: &[],
     });
-    v.push(param(
+    v.push(param!(
         "max_step",
         218,
         "s",
-        pos,
         "Largest internal RK4 step; each communication step is split into equal sub-steps",
-        |m| m.max_step,
-        |m, x| {
-            m.max_step = x;
-            Ok(())
-        },
+        max_step
     ));
     macro_rules! ic {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident, $k:literal) => {
