@@ -136,9 +136,6 @@ def test_unpacked_under_path_with_spaces_and_unicode(fmu_path, md, tmp_path, fmu
     assert errors == [], "\n".join(map(str, errors))
 
 
-@pytest.mark.xfail(strict=True, raises=FMICallException,
-                   reason="rotor_model = 2 (load map) is 'not yet available' "
-                          "(modelDescription); remove this mark when it is")
 def test_load_map_rotors_read_resources_under_unicode_path(fmu_path, md, tmp_path, fmu_log):
     """rotor_model = 2 reads loadmap_file from the resources directory named
     by the percent-encoded resource URI: instantiate under a path with spaces

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{4e34918c-9120-5ae6-82a3-91ee1cfbd774}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{77524d6f-4f4e-5bc2-911a-878ff869c57a}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -214,19 +214,19 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="mass" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Vehicle mass">
-      <Real unit="kg" min="0.0" start="5.7"/>
+      <Real unit="kg" min="0.0" start="7.686717"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="Ixx" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body x">
-      <Real unit="kg.m2" min="0.0" start="0.074"/>
+      <Real unit="kg.m2" min="0.0" start="0.077"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="Iyy" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body y">
-      <Real unit="kg.m2" min="0.0" start="0.074"/>
+      <Real unit="kg.m2" min="0.0" start="0.077"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="Izz" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body z">
-      <Real unit="kg.m2" min="0.0" start="0.137"/>
+      <Real unit="kg.m2" min="0.0" start="0.142"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="arm_length" valueReference="204" causality="parameter" variability="fixed" initial="exact" description="Distance from the centre of mass to each rotor axis">
@@ -265,8 +265,8 @@
       <Real unit="m2" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="rotor_model" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map, 3 direct blade element (2 and 3 not yet available)">
-      <Integer min="1" max="3" start="1"/>
+    <ScalarVariable name="rotor_model" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (trilinear in loadmap_file), 3 blade-element model solved at every evaluation (slow)">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="six_component_loads" valueReference="214" causality="parameter" variability="fixed" initial="exact" description="Use all six rotor loads (true) or the paper&apos;s four: thrust, H-force, torque, rolling moment (false)">
@@ -274,14 +274,14 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="k_thrust" valueReference="215" causality="parameter" variability="fixed" initial="exact" description="Quadratic thrust coefficient (rotor_model = 1)">
-      <Real unit="N.s2/rad2" min="0.0" start="3.881798958333333e-5"/>
+      <Real unit="N.s2/rad2" min="0.0" start="5.234787726947916e-5"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="k_torque" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Quadratic torque coefficient (rotor_model = 1)">
-      <Real unit="N.m.s2/rad2" min="0.0" start="7e-7"/>
+      <Real unit="N.m.s2/rad2" min="0.0" start="9.652958333333334e-7"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (read when rotor_model = 2)">
+    <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3)">
       <String start="loadmap_15x4.json"/>
     </ScalarVariable>
     <!-- index 58 -->
@@ -374,17 +374,17 @@
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="1 47"/>
-      <Unknown index="3" dependencies="1 47 53 55"/>
-      <Unknown index="4" dependencies="1 47 53 56"/>
+      <Unknown index="3" dependencies="1 17 18 19 44 47 48 53 55 57 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="4" dependencies="1 17 18 19 44 47 48 53 56 57 62 63 64 65 66 67 68 69 70"/>
       <Unknown index="6" dependencies="5 47"/>
-      <Unknown index="7" dependencies="5 47 53 55"/>
-      <Unknown index="8" dependencies="5 47 53 56"/>
+      <Unknown index="7" dependencies="5 17 18 19 44 47 48 53 55 57 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="8" dependencies="5 17 18 19 44 47 48 53 56 57 62 63 64 65 66 67 68 69 70"/>
       <Unknown index="10" dependencies="9 47"/>
-      <Unknown index="11" dependencies="9 47 53 55"/>
-      <Unknown index="12" dependencies="9 47 53 56"/>
+      <Unknown index="11" dependencies="9 17 18 19 44 47 48 53 55 57 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="12" dependencies="9 17 18 19 44 47 48 53 56 57 62 63 64 65 66 67 68 69 70"/>
       <Unknown index="14" dependencies="13 47"/>
-      <Unknown index="15" dependencies="13 47 53 55"/>
-      <Unknown index="16" dependencies="13 47 53 56"/>
+      <Unknown index="15" dependencies="13 17 18 19 44 47 48 53 55 57 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="16" dependencies="13 17 18 19 44 47 48 53 56 57 62 63 64 65 66 67 68 69 70"/>
       <Unknown index="20" dependencies="59"/>
       <Unknown index="21" dependencies="60"/>
       <Unknown index="22" dependencies="61"/>
@@ -401,9 +401,9 @@
       <Unknown index="33" dependencies="62 63 64 65 66 67"/>
       <Unknown index="34" dependencies="62 63 64 65 66 67"/>
       <Unknown index="35" dependencies="62 63 64 65 66 67"/>
-      <Unknown index="36" dependencies="1 5 9 13 17 18 19 40 47 48 50 51 52 53 55 62 63 64 65 66 67"/>
-      <Unknown index="37" dependencies="1 5 9 13 17 18 19 40 47 48 50 51 52 53 55 62 63 64 65 66 67"/>
-      <Unknown index="38" dependencies="1 5 9 13 17 18 19 40 47 48 50 51 52 53 55 62 63 64 65 66 67"/>
+      <Unknown index="36" dependencies="1 5 9 13 17 18 19 40 44 47 48 50 51 52 53 54 55 57 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="37" dependencies="1 5 9 13 17 18 19 40 44 47 48 50 51 52 53 54 55 57 62 63 64 65 66 67 68 69 70"/>
+      <Unknown index="38" dependencies="1 5 9 13 17 18 19 40 44 47 48 50 51 52 53 54 55 57 62 63 64 65 66 67 68 69 70"/>
       <Unknown index="39" dependencies="65 66 67"/>
     </InitialUnknowns>
   </ModelStructure>

@@ -13,10 +13,14 @@
 //! * [`plant`] — the 6-DOF quadrotor (paper eqs. 1–4): parameters, per-rotor
 //!   inflow, rotor models, airframe loads, rigid-body derivative, motors and the
 //!   RK4 integrator, and the FMU model that binds them to the variable table.
+//! * [`aero`] — the rotor aerodynamics of the paper's section 2: airfoil polars,
+//!   the blade-element model with Glauert inflow, its calibration against
+//!   measured propellers, and the load maps the plant interpolates.
 //!
 //! Conventions (SPEC §1): SI units; earth frame NED, body frame FRD; Euler
 //! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
 #![warn(missing_docs)]
 
+pub mod aero;
 pub mod export;
 pub mod plant;

@@ -6,6 +6,8 @@ use quadrotor_fmu::export::variables::{Access, BaseType, Causality};
 use quadrotor_fmu::export::FmuModel;
 use quadrotor_fmu::plant::Quadrotor;
 
+mod common;
+
 fn repo(path: &str) -> String {
     std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path))
         .unwrap_or_else(|e| panic!("{path}: {e}"))
@@ -187,8 +189,9 @@ fn declared_initial_dependencies_cover_what_really_changes() {
             })
             .collect()
     };
-    let mut base_model = Quadrotor::default();
+    let mut base_model = Quadrotor::with_aero(common::default_aero());
     // Off the trivial point, so that every dependency can show.
+    base_model.initial.rates = [0.3, -0.2, 0.1];
     base_model.initial.euler = [0.1, 0.2, 0.3];
     base_model.initial.velocity = [1.0, 2.0, 3.0];
     base_model.wind_ned = [1.0, -2.0, 0.5];
@@ -209,7 +212,14 @@ fn declared_initial_dependencies_cover_what_really_changes() {
                 let x = !get(&m);
                 set(&mut m, x).unwrap()
             }
-            _ => continue, // rotor_model has one legal value; loadmap_file is not read by rotor_model 1
+            Access::Integer { get, set: Some(set) } => {
+                // rotor_model: the map (2) against the quadratic model (1).
+                let x = if get(&m) == 1 { 2 } else { 1 };
+                set(&mut m, x).unwrap()
+            }
+            // loadmap_file: another file would need another map in the
+            // resources; it is declared wherever the map's loads reach.
+            _ => continue,
         }
         for ((name, a), (_, b)) in base.iter().zip(initial_outputs(&m)) {
             if *a != b {

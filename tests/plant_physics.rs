@@ -3,11 +3,14 @@
 use quadrotor_fmu::export::logging::MemoryLog;
 use quadrotor_fmu::export::FmuModel;
 use quadrotor_fmu::plant::params::STANDARD_GRAVITY;
+use quadrotor_fmu::plant::quadrotor::RotorModelKind;
 use quadrotor_fmu::plant::Quadrotor;
+
+mod common;
 
 fn initialized(setup: impl FnOnce(&mut Quadrotor)) -> Quadrotor {
     let mut log = MemoryLog::default();
-    let mut m = Quadrotor::instantiate(None, &mut log).unwrap();
+    let mut m = Quadrotor::with_aero(common::default_aero());
     setup(&mut m);
     m.exit_initialization(&mut log).unwrap();
     m
@@ -24,6 +27,9 @@ fn run(m: &mut Quadrotor, seconds: f64, h: f64) {
 #[test]
 fn free_fall_matches_half_g_t_squared() {
     let mut m = initialized(|m| {
+        // Analytic case: no rotor aerodynamics (a stopped map rotor still
+        // has blade drag), hence the quadratic model at Ω = 0.
+        m.rotor_model = RotorModelKind::Quadratic;
         m.omega_cmd = [0.0; 4];
         m.params.drag_area = [0.0; 3];
         m.initial.position[2] = -100.0;
@@ -45,6 +51,9 @@ fn free_fall_matches_half_g_t_squared() {
 #[test]
 fn falling_with_drag_reaches_terminal_velocity() {
     let mut m = initialized(|m| {
+        // Analytic case: no rotor aerodynamics (a stopped map rotor still
+        // has blade drag), hence the quadratic model at Ω = 0.
+        m.rotor_model = RotorModelKind::Quadratic;
         m.omega_cmd = [0.0; 4];
         m.initial.position[2] = -5000.0;
     });
@@ -61,15 +70,49 @@ fn falling_with_drag_reaches_terminal_velocity() {
 }
 
 #[test]
-fn default_vehicle_hovers_at_600_rad_s() {
-    let mut m = initialized(|m| m.initial.position[2] = -50.0);
-    assert_eq!(m.omega_cmd, [600.0; 4]);
-    run(&mut m, 10.0, 1e-3);
-    let drift = (m.body.position - nalgebra::Vector3::new(0.0, 0.0, -50.0)).norm();
-    assert!(drift < 1e-3, "drifted {drift} m in 10 s");
-    assert!(m.body.rates.norm() < 1e-9 && m.out.euler.iter().all(|a| a.abs() < 1e-9));
-    // Accelerometer reads −g along body z in hover.
-    assert!((m.out.specific_force[2] + STANDARD_GRAVITY).abs() < 1e-9);
+fn default_vehicle_hovers_at_600_rad_s_with_map_and_quadratic_rotors() {
+    for model in [RotorModelKind::LoadMap, RotorModelKind::Quadratic] {
+        let mut m = initialized(|m| {
+            m.rotor_model = model;
+            m.initial.position[2] = -50.0;
+        });
+        assert_eq!(m.omega_cmd, [600.0; 4]);
+        run(&mut m, 10.0, 1e-3);
+        let drift = (m.body.position - nalgebra::Vector3::new(0.0, 0.0, -50.0)).norm();
+        // The default mass is 4·T_map(600)/g to 7 significant digits: a
+        // thrust mismatch of 5e-8 relative drifts 0.02 mm in 10 s.
+        assert!(drift < 1e-3, "{model:?}: drifted {drift} m in 10 s");
+        assert!(m.body.rates.norm() < 1e-9 && m.out.euler.iter().all(|a| a.abs() < 1e-9));
+        // Accelerometer reads −g along body z in hover.
+        assert!((m.out.specific_force[2] + STANDARD_GRAVITY).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn climbing_at_fixed_rotor_speed_loses_thrust_with_the_map_not_with_the_quadratic_model() {
+    // Paper section 2 (Figs. 2, 3): thrust falls with axial inflow at a fixed
+    // rotor speed, the quadratic model does not see it.
+    for (model, falls) in [(RotorModelKind::LoadMap, true), (RotorModelKind::Quadratic, false)] {
+        let mut m = initialized(|m| {
+            m.rotor_model = model;
+            m.initial.position[2] = -50.0;
+            m.initial.velocity = [0.0, 0.0, -5.0]; // climbing at 5 m/s
+        });
+        let t0 = m.out.thrust[0];
+        let q0 = m.out.torque[0];
+        let hover = initialized(|m| m.rotor_model = model);
+        let (th, qh) = (hover.out.thrust[0], hover.out.torque[0]);
+        if falls {
+            assert!(t0 < 0.85 * th, "5 m/s climb: thrust {t0} N vs hover {th} N");
+            // Torque is less sensitive than thrust (paper Fig. 3).
+            assert!((q0 / qh - 1.0).abs() < (t0 / th - 1.0).abs(), "torque {q0} vs {qh}");
+            // At fixed speed the climb decays: the vehicle decelerates upwards.
+            run(&mut m, 1.0, 1e-3);
+            assert!(m.body.velocity.z > -5.0 + 0.5, "w = {}", m.body.velocity.z);
+        } else {
+            assert_eq!(t0, th);
+        }
+    }
 }
 
 fn energy_and_momentum(m: &Quadrotor) -> (f64, f64) {
@@ -82,6 +125,9 @@ fn energy_and_momentum(m: &Quadrotor) -> (f64, f64) {
 #[test]
 fn torque_free_rotation_conserves_energy_and_angular_momentum() {
     let mut m = initialized(|m| {
+        // Analytic case: no rotor aerodynamics (a stopped map rotor still
+        // has blade drag), hence the quadratic model at Ω = 0.
+        m.rotor_model = RotorModelKind::Quadratic;
         m.omega_cmd = [0.0; 4];
         m.params.g = 0.0;
         m.params.drag_area = [0.0; 3];
@@ -215,6 +261,9 @@ fn result_does_not_depend_on_the_communication_step() {
 #[test]
 fn diverging_state_is_refused_and_the_state_kept() {
     let mut m = initialized(|m| {
+        // Analytic case: no rotor aerodynamics (a stopped map rotor still
+        // has blade drag), hence the quadratic model at Ω = 0.
+        m.rotor_model = RotorModelKind::Quadratic;
         m.initial.rates = [0.0, 0.0, 150.0];
         m.params.inertia = [0.074, 0.074, 0.137];
     });

@@ -103,12 +103,18 @@ const DEPS_ACC: &[&str] = &[
     "drag_area_z",
     "rotor_model",
     "k_thrust",
+    "arm_length",
+    "six_component_loads",
+    "loadmap_file",
     "u0",
     "v0",
     "w0",
     "phi0",
     "theta0",
     "psi0",
+    "p0",
+    "q0",
+    "r0",
 ];
 const DEPS_EULER: &[&str] = &["phi0", "theta0", "psi0"];
 const DEPS_VNED: &[&str] = &["u0", "v0", "w0", "phi0", "theta0", "psi0"];
@@ -140,7 +146,27 @@ macro_rules! rotor_rows {
             "N",
             concat!("Thrust of rotor ", $i, " along -z_body"),
             |m| m.out.thrust[$i - 1],
-            &[$cmd, "omega_max", "k_thrust", "rotor_model"],
+            &[
+                $cmd,
+                "omega_max",
+                "k_thrust",
+                "rotor_model",
+                "rho",
+                "wind_n",
+                "wind_e",
+                "wind_d",
+                "arm_length",
+                "loadmap_file",
+                "u0",
+                "v0",
+                "w0",
+                "phi0",
+                "theta0",
+                "psi0",
+                "p0",
+                "q0",
+                "r0",
+            ],
         ));
         $v.push(output(
             $tq,
@@ -148,7 +174,27 @@ macro_rules! rotor_rows {
             "N.m",
             concat!("Shaft torque of rotor ", $i, " (its reaction yaws the body)"),
             |m| m.out.torque[$i - 1],
-            &[$cmd, "omega_max", "k_torque", "rotor_model"],
+            &[
+                $cmd,
+                "omega_max",
+                "k_torque",
+                "rotor_model",
+                "rho",
+                "wind_n",
+                "wind_e",
+                "wind_d",
+                "arm_length",
+                "loadmap_file",
+                "u0",
+                "v0",
+                "w0",
+                "phi0",
+                "theta0",
+                "psi0",
+                "p0",
+                "q0",
+                "r0",
+            ],
         ));
     }};
 }
@@ -453,7 +499,7 @@ fn variables() -> Vec<Variable<Q>> {
         display_unit: None,
         min: Some(1.0),
         max: Some(3.0),
-        description: "Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map, 3 direct blade element (2 and 3 not yet available)",
+        description: "Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (trilinear in loadmap_file), 3 blade-element model solved at every evaluation (slow)",
         access: Access::Integer {
             get: |m| m.rotor_model as i32,
             set: Some(|m, x| {
@@ -508,7 +554,7 @@ fn variables() -> Vec<Variable<Q>> {
         display_unit: None,
         min: None,
         max: None,
-        description: "Load-map file, relative to the FMU's resources directory (read when rotor_model = 2)",
+        description: "Load-map file, relative to the FMU's resources directory (rotor_model = 2 and 3)",
         access: Access::String {
             get: |m| m.loadmap_file.as_str(),
             set: Some(|m, x| {

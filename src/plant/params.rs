@@ -5,25 +5,29 @@
 //! is Ω_H ≈ 600 rad/s (section 2). Its mass and inertia are not published, so
 //! the defaults describe a vehicle of that class, built up from parts:
 //!
-//! * **Mass 5.7 kg**: four 15×4″ rotors give about 14 N each at 600 rad/s
-//!   (the 14×4.8″ bench data in `data/` gives C_T ≈ 0.07, i.e. 12.5 N for a
-//!   14″ and ~16 N for a 15″ disk at that speed; a 15×4″ has less pitch),
-//!   and 4 × 14 N / g ≈ 5.7 kg.
-//! * **Inertia** (principal, body axes): central body 4.38 kg as a
-//!   0.22 × 0.22 × 0.12 m box (Ixx = 0.023, Izz = 0.035 kg·m²), four
-//!   0.25 kg motor-and-propeller sets at the rotor positions (0.045 / 0.090),
-//!   four 0.08 kg arms from 0.05 to 0.30 m (0.006 / 0.012): Ixx = Iyy =
-//!   0.074 kg·m², Izz = 0.137 kg·m².
+//! * **Mass 7.686717 kg**: the mass the default 15×4″ load map lifts at
+//!   exactly 600 rad/s, 4·T(600 rad/s)/g with T = 18.845 N per rotor at
+//!   ρ = 1.225 kg/m³ (the blade-element model of `aero`, derived 15×4″ with
+//!   the APC 11×3.8SF calibration; a test recomputes it from the model).
+//!   Built up from parts: a 4.38 kg central body, four 0.25 kg motor and
+//!   propeller sets, four 0.08 kg arms and a 1.99 kg battery and payload at
+//!   the centre.
+//! * **Inertia** (principal, body axes): central body as a
+//!   0.22 × 0.22 × 0.12 m box (Ixx = 0.023, Izz = 0.035 kg·m²), the motor
+//!   sets at the rotor positions (0.045 / 0.090), the arms from 0.05 to
+//!   0.30 m (0.006 / 0.012), the battery as a 0.15 × 0.10 × 0.06 m box
+//!   (0.003 / 0.005): Ixx = Iyy = 0.077 kg·m², Izz = 0.142 kg·m².
 //! * **Arm length 0.30 m** (centre to rotor axis): adjacent rotors are then
 //!   0.42 m apart, clear of two 0.381 m disks.
 //! * **Rotor inertia 3.5·10⁻⁴ kg·m²**: a 25 g, 0.381 m carbon blade pair
 //!   (m L²/12 ≈ 3.0·10⁻⁴) plus the motor bell.
 //! * **Motor time constant 0.03 s**: typical of 4–5 kg-class brushless
 //!   drives with 15″ propellers.
-//! * **Quadratic rotor coefficients** (rotor_model = 1, paper eq. 11):
-//!   k_T = m g / (4 · 600²) = 3.882·10⁻⁵ N·s², so hover is exactly at
-//!   600 rad/s; k_Q = 7.0·10⁻⁷ N·m·s² (0.25 N·m at hover: 151 W of shaft
-//!   power per rotor, a figure of merit of 0.66 against the ideal 99 W).
+//! * **Quadratic rotor coefficients** (rotor_model = 1, paper eq. 11): the
+//!   map's hover point, k_T = m g / (4 · 600²) = 5.235·10⁻⁵ N·s² and
+//!   k_Q = Q(600 rad/s)/600² = 9.653·10⁻⁷ N·m·s² (0.3475 N·m), so both
+//!   models agree exactly in hover and differ everywhere else (the paper's
+//!   point, Figs. 2 and 3).
 //! * **omega_max 1000 rad/s**: the 60° inclination manoeuvre needs twice the
 //!   hover thrust, Ω ≈ 850 rad/s, plus control margin.
 //! * **Drag areas** C_D·A: 0.05 m² along x and y (frontal area ≈ 0.05 m²,
@@ -35,8 +39,10 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 pub const SEA_LEVEL_DENSITY: f64 = 1.225;
 /// The paper's design hover speed [rad/s].
 pub const DESIGN_HOVER_OMEGA: f64 = 600.0;
-/// Default mass [kg].
-pub const DEFAULT_MASS: f64 = 5.7;
+/// Default mass [kg]: 4·T_map(600 rad/s)/g (see the module documentation).
+pub const DEFAULT_MASS: f64 = 7.686717;
+/// Shaft torque of the default map at 600 rad/s in hover [N·m].
+pub const DEFAULT_HOVER_TORQUE: f64 = 0.3475065;
 
 /// The physical parameters of the vehicle.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,7 +75,7 @@ impl Default for VehicleParams {
     fn default() -> Self {
         VehicleParams {
             mass: DEFAULT_MASS,
-            inertia: [0.074, 0.074, 0.137],
+            inertia: [0.077, 0.077, 0.142],
             arm_length: 0.30,
             rotor_inertia: 3.5e-4,
             motor_time_constant: 0.03,
@@ -78,7 +84,7 @@ impl Default for VehicleParams {
             g: STANDARD_GRAVITY,
             drag_area: [0.05, 0.05, 0.10],
             k_thrust: DEFAULT_MASS * STANDARD_GRAVITY / (4.0 * DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
-            k_torque: 7.0e-7,
+            k_torque: DEFAULT_HOVER_TORQUE / (DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
         }
     }
 }
@@ -148,7 +154,7 @@ mod tests {
         // One rounding of k_thrust: the hover speed is 600 rad/s to 1 ulp-ish.
         assert!((p.quadratic_hover_omega() - DESIGN_HOVER_OMEGA).abs() < 1e-9);
         let thrust = p.k_thrust * DESIGN_HOVER_OMEGA.powi(2);
-        assert!((13.0..15.0).contains(&thrust), "~14 N per rotor, got {thrust}");
+        assert!((18.0..20.0).contains(&thrust), "~18.8 N per rotor, got {thrust}");
     }
 
     #[test]

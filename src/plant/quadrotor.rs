@@ -13,7 +13,9 @@
 //! and each rotor starts at its commanded speed, clamped to
 //! [0, `omega_max`]: with the default inputs the vehicle starts in trim.
 
+use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use nalgebra::Vector3;
 
@@ -25,7 +27,9 @@ use super::integrator::{rk4_step, substeps};
 use super::motor::{clamp_command, MotorTrajectory};
 use super::params::{VehicleParams, DESIGN_HOVER_OMEGA};
 use super::rigid_body::{derivative, RigidBodyDerivative, RigidBodyState};
-use super::rotor::quadratic_loads;
+use super::rotor::{quadratic_loads, RotorLoads};
+use crate::aero::bem::{BladeElementRotor, RotorCondition};
+use crate::aero::loadmap::{LoadMap, LoadMapFile};
 use crate::export::fmu_state::{StateReader, StateWriter};
 use crate::export::logging::ModelLog;
 use crate::export::FmuModel;
@@ -42,6 +46,11 @@ pub const MAX_RATE: f64 = 200.0;
 pub enum RotorModelKind {
     /// 1: T = k_T Ω², Q = k_Q Ω² (paper eq. 11).
     Quadratic = 1,
+    /// 2: trilinear interpolation in the embedded load map (default).
+    LoadMap = 2,
+    /// 3: the blade-element model solved at every evaluation (slow; the
+    /// paper's "comprehensive" model, for validating the maps in the loop).
+    BladeElement = 3,
 }
 
 impl RotorModelKind {
@@ -49,16 +58,57 @@ impl RotorModelKind {
     pub fn from_code(code: i32) -> Result<Self, String> {
         match code {
             1 => Ok(RotorModelKind::Quadratic),
-            2 | 3 => Err(format!(
-                "rotor_model = {code} ({}) is not available in this version of Quadrotor.fmu; use 1 (quadratic)",
-                if code == 2 { "load map" } else { "direct blade-element" }
-            )),
+            2 => Ok(RotorModelKind::LoadMap),
+            3 => Ok(RotorModelKind::BladeElement),
             _ => Err(format!(
                 "rotor_model = {code} is not a rotor model (1 quadratic, 2 load map, 3 blade element)"
             )),
         }
     }
+
+    /// Does this model need the load-map file?
+    pub fn needs_map(self) -> bool {
+        self != RotorModelKind::Quadratic
+    }
 }
+
+/// The aerodynamic data of the map-based rotor models: the validated load
+/// map and the blade-element model it was computed from (rebuilt from the
+/// map file's own metadata, so `rotor_model` 2 and 3 are the same model).
+#[derive(Debug)]
+pub struct RotorAero {
+    /// The map.
+    pub map: LoadMap,
+    /// The blade-element model of the map.
+    pub bem: BladeElementRotor,
+    /// The file name (relative to the resources) it was read from.
+    pub file: String,
+}
+
+impl RotorAero {
+    /// From a parsed map file; `file` names it.
+    pub fn from_file(data: LoadMapFile, file: &str) -> Result<RotorAero, String> {
+        let bem = data.rotor().map_err(|e| format!("load map {file}: {e}"))?;
+        Ok(RotorAero {
+            map: LoadMap::from_file(data, file)?,
+            bem,
+            file: file.to_owned(),
+        })
+    }
+
+    /// Read `file` from the resources directory `resources`.
+    pub fn read(resources: &Path, file: &str) -> Result<RotorAero, String> {
+        let path = resources.join(file);
+        let (_, data) = LoadMap::read(&path)?;
+        RotorAero::from_file(data, &path.display().to_string()).map(|mut a| {
+            a.file = file.to_owned();
+            a
+        })
+    }
+}
+
+/// Where a rotor first left the load map's envelope: rotor, Ω, V_ip, V_ax.
+type Excursion = Option<(usize, f64, f64, f64)>;
 
 /// Initial conditions (parameters `x0 … r0`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -131,13 +181,20 @@ pub struct Quadrotor {
     /// Outputs of the last step.
     pub out: Outputs,
     resources: Option<PathBuf>,
+    aero: Option<Arc<RotorAero>>,
+    /// First excursion outside the map's envelope since the last check.
+    excursion: Cell<Excursion>,
+    /// Has the envelope warning been logged (once per instance)?
+    envelope_warned: bool,
+    /// A blade-element solution that failed during the step.
+    aero_fault: RefCell<Option<String>>,
 }
 
 impl Default for Quadrotor {
     fn default() -> Self {
         Quadrotor {
             params: VehicleParams::default(),
-            rotor_model: RotorModelKind::Quadratic,
+            rotor_model: RotorModelKind::LoadMap,
             six_component_loads: false,
             loadmap_file: "loadmap_15x4.json".to_owned(),
             max_step: 1e-3,
@@ -148,6 +205,10 @@ impl Default for Quadrotor {
             omega: [0.0; 4],
             out: Outputs::default(),
             resources: None,
+            aero: None,
+            excursion: Cell::new(None),
+            envelope_warned: false,
+            aero_fault: RefCell::new(None),
         }
     }
 }
@@ -168,8 +229,36 @@ impl Quadrotor {
         let mut spin_accel = 0.0; // Σ s_i Ω̇_i [rad/s²]
         for i in 0..4 {
             let inflow = rotor_inflow(&s.velocity, &s.rates, &positions[i], &wind_b);
-            let rotor = match self.rotor_model {
-                RotorModelKind::Quadratic => quadratic_loads(omega[i], p.k_thrust, p.k_torque),
+            let rotor = match (self.rotor_model, &self.aero) {
+                (RotorModelKind::Quadratic, _) => quadratic_loads(omega[i], p.k_thrust, p.k_torque),
+                (RotorModelKind::LoadMap, Some(a)) => {
+                    let (l, clamped) = a.map.lookup(omega[i], inflow.in_plane, inflow.axial, p.rho);
+                    if clamped && self.excursion.get().is_none() {
+                        self.excursion.set(Some((i, omega[i], inflow.in_plane, inflow.axial)));
+                    }
+                    l
+                }
+                (RotorModelKind::BladeElement, Some(a)) => {
+                    let c = RotorCondition {
+                        omega: omega[i].max(0.0),
+                        v_inplane: inflow.in_plane,
+                        v_axial: inflow.axial,
+                        rho: p.rho,
+                    };
+                    match a.bem.solve(&c) {
+                        Ok(s) => s.loads,
+                        Err(e) => {
+                            self.aero_fault.borrow_mut().get_or_insert(e);
+                            RotorLoads::default()
+                        }
+                    }
+                }
+                (_, None) => {
+                    self.aero_fault
+                        .borrow_mut()
+                        .get_or_insert_with(|| "no load map is loaded".to_owned());
+                    RotorLoads::default()
+                }
             };
             let (f, m) = rotor.to_body(&inflow, SPIN[i], self.six_component_loads);
             force += f;
@@ -277,6 +366,37 @@ impl Quadrotor {
         Ok(())
     }
 
+    /// A plant that uses the given map data (for tests and tools that
+    /// work without an FMU's resources directory).
+    pub fn with_aero(aero: Arc<RotorAero>) -> Quadrotor {
+        Quadrotor {
+            loadmap_file: aero.file.clone(),
+            aero: Some(aero),
+            ..Default::default()
+        }
+    }
+
+    /// The map data in use, if loaded.
+    pub fn aero(&self) -> Option<&RotorAero> {
+        self.aero.as_deref()
+    }
+
+    /// Make sure the map named by `loadmap_file` is loaded when the rotor
+    /// model needs it.
+    fn ensure_aero(&mut self) -> Result<(), String> {
+        if !self.rotor_model.needs_map() || self.aero.as_ref().is_some_and(|a| a.file == self.loadmap_file) {
+            return Ok(());
+        }
+        let Some(dir) = self.resources.clone() else {
+            return Err(format!(
+                "rotor_model = {} needs the load map '{}' from the FMU's resources, but the importer gave no resource location",
+                self.rotor_model as i32, self.loadmap_file
+            ));
+        };
+        self.aero = Some(Arc::new(RotorAero::read(&dir, &self.loadmap_file)?));
+        Ok(())
+    }
+
     /// The directory of the FMU's resources, if the importer gave one.
     pub fn resources(&self) -> Option<&Path> {
         self.resources.as_deref()
@@ -285,6 +405,7 @@ impl Quadrotor {
     /// Set the initial state from the parameters (fmi2ExitInitializationMode).
     pub fn initialize(&mut self) -> Result<(), String> {
         self.params.validate()?;
+        self.ensure_aero()?;
         if !(self.max_step > 0.0 && self.max_step.is_finite()) {
             return Err(format!("parameter max_step = {} must be positive", self.max_step));
         }
@@ -313,20 +434,42 @@ impl FmuModel for Quadrotor {
         super::interface::interface()
     }
 
+    /// With a resource location the default load map is read and
+    /// validated here, so a missing or corrupt map makes fmi2Instantiate
+    /// fail (NULL) with a message that names the file and the fault.
     fn instantiate(resources: Option<&Path>, _log: &mut dyn ModelLog) -> Result<Self, String> {
-        Ok(Quadrotor {
+        let mut m = Quadrotor {
             resources: resources.map(Path::to_path_buf),
             ..Default::default()
-        })
+        };
+        if let Some(dir) = resources {
+            m.aero = Some(Arc::new(RotorAero::read(dir, &m.loadmap_file)?));
+        }
+        Ok(m)
     }
 
     fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
-        self.initialize()
+        self.initialize()?;
+        self.excursion.set(None);
+        Ok(())
     }
 
-    fn do_step(&mut self, time: f64, h: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
+    fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String> {
         let (body, omega) = self.integrate(h);
+        if let Some(e) = self.aero_fault.borrow_mut().take() {
+            return Err(format!("at t = {time} s: {e}; the step was not taken"));
+        }
         self.check_envelope(&body, &omega, time + h)?;
+        if let Some((i, o, vip, vax)) = self.excursion.take() {
+            if !self.envelope_warned {
+                self.envelope_warned = true;
+                let [(o0, o1), (p0, p1), (a0, a1)] = self.aero.as_ref().map_or([(0.0, 0.0); 3], |a| a.map.envelope());
+                log.warning(&format!(
+                    "at t = {time} s rotor {} left the load map's envelope (Ω = {o:.1} rad/s in [{o0}, {o1}], V_ip = {vip:.2} m/s in [{p0}, {p1}], V_ax = {vax:.2} m/s in [{a0}, {a1}]); its loads are clamped to the envelope's edge (this warning is given once per instance)",
+                    i + 1
+                ));
+            }
+        }
         self.body = body;
         self.omega = omega;
         self.update_outputs();
@@ -387,6 +530,7 @@ impl FmuModel for Quadrotor {
         self.rotor_model = RotorModelKind::from_code(r.i32()?)?;
         self.six_component_loads = r.bool()?;
         self.loadmap_file = r.string()?;
+        self.ensure_aero()?;
         self.max_step = r.f64()?;
         let ic = &mut self.initial;
         for a in [&mut ic.position, &mut ic.velocity, &mut ic.euler, &mut ic.rates] {

@@ -4,11 +4,54 @@
 
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_void};
-use std::sync::Mutex;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex, OnceLock};
 
 use quadrotor_fmu::export::ffi;
 use quadrotor_fmu::export::types::*;
 use quadrotor_fmu::export::FmuModel;
+
+/// The default load map, generated once per test process (deterministic:
+/// the same bits as the map `cargo xtask package` puts into the FMU).
+pub fn default_map() -> &'static quadrotor_fmu::aero::loadmap::LoadMapFile {
+    static MAP: OnceLock<quadrotor_fmu::aero::loadmap::LoadMapFile> = OnceLock::new();
+    MAP.get_or_init(|| quadrotor_fmu::aero::default_loadmap(&|_, _| {}).expect("the default map generates"))
+}
+
+/// The plant's aerodynamic data from the default map.
+pub fn default_aero() -> Arc<quadrotor_fmu::plant::quadrotor::RotorAero> {
+    static AERO: OnceLock<Arc<quadrotor_fmu::plant::quadrotor::RotorAero>> = OnceLock::new();
+    AERO.get_or_init(|| {
+        Arc::new(
+            quadrotor_fmu::plant::quadrotor::RotorAero::from_file(
+                default_map().clone(),
+                quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE,
+            )
+            .expect("the default map is valid"),
+        )
+    })
+    .clone()
+}
+
+/// A resources directory holding the default map (one per test process).
+pub fn resources_dir() -> &'static PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("resources-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join(quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE),
+            default_map().to_json(),
+        )
+        .unwrap();
+        dir
+    })
+}
+
+/// The resources directory as the file URI an importer passes.
+pub fn resources_uri() -> String {
+    format!("file://{}", resources_dir().display())
+}
 
 /// One logged message.
 #[derive(Debug, Clone)]
@@ -103,7 +146,7 @@ impl<M: FmuModel> Fmu<M> {
     }
 
     pub fn new() -> Self {
-        Self::try_new("test", &M::interface().guid, None, false)
+        Self::try_new("test", &M::interface().guid, Some(&resources_uri()), false)
             .0
             .expect("instantiates")
     }

@@ -6,10 +6,13 @@
 //! * `test` — every test: formatting, clippy, Rust tests, packaging, and the
 //!   importer tests of `fmu-tests/` in a virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
+//! * `loadmap` — generate the default load map into `target/loadmap/`.
+//! * `rotor-report` — the rotor model's validation against measurements.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod loadmap;
 mod package;
 mod pytests;
 
@@ -44,9 +47,11 @@ fn main() -> ExitCode {
         Some("codegen") => package::codegen(args.iter().any(|a| a == "--check")),
         Some("test") => test(),
         Some("bench") => bench(),
+        Some("loadmap") => loadmap::loadmap().map(|_| ()),
+        Some("rotor-report") => loadmap::rotor_report(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | bench>\n\
+                "usage: cargo xtask <package | codegen [--check] | test | bench | loadmap | rotor-report>\n\
                  (the paper's evaluation, `cargo xtask demo`, arrives with the autopilot and the co-simulation master)"
             );
             return ExitCode::from(2);

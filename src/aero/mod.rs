@@ -1,0 +1,43 @@
+//! Rotor aerodynamics (paper section 2, SPEC §3): airfoil polars, blade
+//! geometry, the blade-element model with Glauert inflow, its calibration
+//! against measured propeller data, and the load maps interpolated by the
+//! plant in real time.
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`polar`] | airfoil tables, post-stall extension to ±180°, lookup in α and Re |
+//! | [`geometry`] | chord/twist stations, hub cut-out, the four airfoil sections |
+//! | [`induced`] | the momentum side: Glauert with the vortex-ring/windmill extension |
+//! | [`bem`] | the blade-element solution: six loads for (Ω, V_ip, V_ax, ρ) |
+//! | [`measurements`] | UIUC static and J-sweep data, the 14×4.8 bench test |
+//! | [`propellers`] | the built-in APC propellers, the derived 15×4″, their airfoils |
+//! | [`calibration`] | the fit of lift/drag factors on static data, sweep predictions |
+//! | [`validation`] | the figures against measurements and momentum theory, the printed report |
+//! | [`loadmap`] | the map file format, its generator, validation and trilinear lookup |
+
+pub mod bem;
+pub mod calibration;
+pub mod geometry;
+pub mod induced;
+pub mod loadmap;
+pub mod measurements;
+pub mod polar;
+pub mod propellers;
+pub mod validation;
+
+/// File name of the default load map in Quadrotor.fmu's resources.
+pub const DEFAULT_LOADMAP_FILE: &str = "loadmap_15x4.json";
+/// Reference density of the default map [kg/m³] (ISA sea level).
+pub const REFERENCE_DENSITY: f64 = 1.225;
+
+/// Generate the default load map: the paper's 15×4″ rotor over the default
+/// envelope at ρ_ref = 1.225 kg/m³. Deterministic (the same bits on every
+/// run and any number of threads).
+pub fn default_loadmap(progress: &(dyn Fn(usize, usize) + Sync)) -> Result<loadmap::LoadMapFile, String> {
+    loadmap::generate(
+        &propellers::paper_15x4(),
+        &loadmap::Axes::default_envelope(),
+        REFERENCE_DENSITY,
+        progress,
+    )
+}

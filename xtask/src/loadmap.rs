@@ -1,0 +1,44 @@
+//! `cargo xtask loadmap`: generate the default load map (SPEC §3) with a
+//! progress bar, and `cargo xtask rotor-report`: the validation report.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::repo_root;
+
+/// Generate `target/loadmap/loadmap_15x4.json` and return its path.
+pub fn loadmap() -> Result<PathBuf, String> {
+    let bar = ProgressBar::new(0);
+    bar.set_style(
+        ProgressStyle::with_template("xtask: load map {bar:40} {pos}/{len} rotor speeds ({elapsed})")
+            .map_err(|e| e.to_string())?,
+    );
+    let start = Instant::now();
+    let map = quadrotor_fmu::aero::default_loadmap(&|done, total| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    })?;
+    bar.finish_and_clear();
+    let elapsed = start.elapsed();
+    let dir = repo_root().join("target/loadmap");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join(quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE);
+    let json = map.to_json();
+    std::fs::write(&path, &json).map_err(|e| format!("{}: {e}", path.display()))?;
+    eprintln!(
+        "xtask: wrote {} ({} nodes, {:.1} MB) in {:.2} s",
+        path.display(),
+        map.axes.len(),
+        json.len() as f64 / 1e6,
+        elapsed.as_secs_f64()
+    );
+    Ok(path)
+}
+
+/// Print the validation report.
+pub fn rotor_report() -> Result<(), String> {
+    print!("{}", quadrotor_fmu::aero::validation::report());
+    Ok(())
+}
