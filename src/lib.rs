@@ -13,10 +13,14 @@
 //! * [`plant`] — the 6-DOF quadrotor (paper eqs. 1–4): parameters, per-rotor
 //!   inflow, rotor models, airframe loads, rigid-body derivative, motors and the
 //!   RK4 integrator, and the FMU model that binds them to the variable table.
+//! * [`autopilot`] — the flight control system (paper section 3, eqs. 5–14):
+//!   velocity, flight-level and attitude control, control signal formation,
+//!   the two enhancements, and the FMU model with its variable table.
 //!
 //! Conventions (SPEC §1): SI units; earth frame NED, body frame FRD; Euler
 //! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
 #![warn(missing_docs)]
 
+pub mod autopilot;
 pub mod export;
 pub mod plant;

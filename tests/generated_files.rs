@@ -1,6 +1,7 @@
 //! Committed generated files match what the code generates, and the
 //! interface carries every variable of SPEC §5 with its unit.
 
+use quadrotor_fmu::autopilot::Autopilot;
 use quadrotor_fmu::export::logging::MemoryLog;
 use quadrotor_fmu::export::variables::{Access, BaseType, Causality};
 use quadrotor_fmu::export::FmuModel;
@@ -16,6 +17,14 @@ fn committed_model_description_is_current() {
     assert!(
         repo("modelDescription/Quadrotor.xml") == Quadrotor::interface().model_description,
         "modelDescription/Quadrotor.xml is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
+fn committed_autopilot_model_description_is_current() {
+    assert!(
+        repo("modelDescription/Autopilot.xml") == Autopilot::interface().model_description,
+        "modelDescription/Autopilot.xml is stale: run `cargo xtask codegen`"
     );
 }
 
@@ -222,4 +231,222 @@ fn declared_initial_dependencies_cover_what_really_changes() {
             }
         }
     }
+}
+
+/// SPEC §5, Autopilot: (name, causality, unit), plus the parameters beyond
+/// the names SPEC spells out (it asks for all loop gains `kp_…`, `ki_…`,
+/// `kd_…` and the adaptive law's parameters).
+const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
+    use Causality::*;
+    &[
+        ("v_n", Input, Some("m/s")),
+        ("v_e", Input, Some("m/s")),
+        ("v_d", Input, Some("m/s")),
+        ("p", Input, Some("rad/s")),
+        ("q", Input, Some("rad/s")),
+        ("r", Input, Some("rad/s")),
+        ("phi", Input, Some("rad")),
+        ("theta", Input, Some("rad")),
+        ("psi", Input, Some("rad")),
+        ("altitude", Input, Some("m")),
+        ("mode", Input, None),
+        ("u_ref", Input, Some("m/s")),
+        ("v_ref", Input, Some("m/s")),
+        ("climb_rate_ref", Input, Some("m/s")),
+        ("psi_ref", Input, Some("rad")),
+        ("phi_ref", Input, Some("rad")),
+        ("theta_ref", Input, Some("rad")),
+        ("omega_cmd_1", Output, Some("rad/s")),
+        ("omega_cmd_2", Output, Some("rad/s")),
+        ("omega_cmd_3", Output, Some("rad/s")),
+        ("omega_cmd_4", Output, Some("rad/s")),
+        ("phi_demand", Output, Some("rad")),
+        ("theta_demand", Output, Some("rad")),
+        ("altitude_hold", Output, Some("m")),
+        ("u_phi", Output, Some("rad/s")),
+        ("u_theta", Output, Some("rad/s")),
+        ("u_psi", Output, Some("rad/s")),
+        ("u_w", Output, Some("rad/s")),
+        ("delta_omega_gamma", Output, Some("rad/s")),
+        ("omega_hover", Parameter, Some("rad/s")),
+        ("w_omega", Parameter, Some("1")),
+        ("omega_min", Parameter, Some("rad/s")),
+        ("omega_max", Parameter, Some("rad/s")),
+        ("max_tilt", Parameter, Some("rad")),
+        ("enhanced_altitude", Parameter, None),
+        ("k_gamma", Parameter, Some("1")),
+        ("enhanced_azimuth", Parameter, None),
+        ("k_wf", Parameter, Some("1/(rad.s)")),
+        ("washout_time_constant", Parameter, Some("s")),
+    ]
+};
+
+#[test]
+fn every_spec_autopilot_variable_is_there_with_its_causality_and_unit() {
+    use quadrotor_fmu::export::variables::Variability;
+    let iface = Autopilot::interface();
+    let xml = &iface.model_description;
+    for (name, causality, unit) in SPEC_AUTOPILOT {
+        let v = iface.table.by_name(name).unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(v.causality, *causality, "{name}");
+        assert_eq!(v.unit, *unit, "{name}");
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name} not in the XML");
+    }
+    for v in iface.table.all() {
+        assert!(!v.description.is_empty(), "{}", v.name);
+        match v.causality {
+            // gains and switches are tunable during a run (SPEC §5)
+            Causality::Parameter => assert_eq!(v.variability, Variability::Tunable, "{}", v.name),
+            Causality::Input | Causality::Output => {
+                let expected = if v.base_type() == BaseType::Real {
+                    Variability::Continuous
+                } else {
+                    Variability::Discrete
+                };
+                assert_eq!(v.variability, expected, "{}", v.name)
+            }
+            Causality::Local => panic!("{}: no locals", v.name),
+        }
+        if v.base_type() == BaseType::Real {
+            assert!(v.unit.is_some(), "{} has no unit", v.name);
+        }
+    }
+    // every loop has its gains, named after the loop
+    for lp in ["u", "v", "w", "psi"] {
+        for k in ["kp", "ki", "kd"] {
+            assert!(iface.table.by_name(&format!("{k}_{lp}")).is_some(), "{k}_{lp}");
+        }
+    }
+    for lp in ["phi", "theta", "h"] {
+        assert!(iface.table.by_name(&format!("kp_{lp}")).is_some(), "kp_{lp}");
+    }
+    assert!(!xml.contains("name=\"time\""), "no independent time variable (SPEC §5)");
+    let kind = |n: &str| iface.table.by_name(n).unwrap().base_type();
+    assert_eq!(kind("mode"), BaseType::Integer);
+    assert_eq!(kind("enhanced_altitude"), BaseType::Boolean);
+    assert_eq!(kind("enhanced_azimuth"), BaseType::Boolean);
+    // the autopilot's measured inputs are the plant's outputs of the same name and unit
+    let plant = Quadrotor::interface();
+    for v in iface.table.all().iter().filter(|v| v.causality == Causality::Input) {
+        if let Some(p) = plant.table.by_name(v.name) {
+            assert_eq!(p.causality, Causality::Output, "{}", v.name);
+            assert_eq!(p.unit, v.unit, "{}", v.name);
+        }
+    }
+    for i in 1..=4 {
+        let name = format!("omega_cmd_{i}");
+        assert_eq!(plant.table.by_name(&name).unwrap().causality, Causality::Input);
+        assert_eq!(iface.table.by_name(&name).unwrap().causality, Causality::Output);
+    }
+}
+
+/// The autopilot's outputs after initialization may only change with the
+/// knobs they declare (perturb every input and parameter, as for the plant).
+#[test]
+fn autopilot_initial_dependencies_cover_what_really_changes() {
+    let iface = Autopilot::interface();
+    let initial_outputs = |m: &Autopilot| -> Vec<(&'static str, u64)> {
+        let mut m = m.clone();
+        m.exit_initialization(&mut MemoryLog::default()).unwrap();
+        iface
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real { get, .. } => (v.name, get(&m).to_bits()),
+                _ => unreachable!("all outputs are Real"),
+            })
+            .collect()
+    };
+    let mut base_model = Autopilot::default();
+    // Off the trivial point: a tilted, moving, climbing vehicle with references set.
+    base_model.measured.v_ned = [1.0, -2.0, 0.5];
+    base_model.measured.rates = [0.1, -0.2, 0.3];
+    base_model.measured.euler = [0.1, 0.2, 0.3];
+    base_model.measured.altitude = 50.0;
+    base_model.operator.u_ref = 1.0;
+    base_model.operator.phi_ref = 0.2;
+    base_model.params.omega_hover = 610.0; // inside the limits, so every limit can show
+    let base = initial_outputs(&base_model);
+    for knob in iface
+        .table
+        .all()
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
+    {
+        let mut m = base_model.clone();
+        let changed = match knob.access {
+            Access::Real { get, set: Some(set) } => {
+                let x = get(&m) * 0.999 - 1e-4;
+                set(&mut m, x)
+            }
+            Access::Boolean { get, set: Some(set) } => {
+                let x = !get(&m);
+                set(&mut m, x)
+            }
+            Access::Integer { get, set: Some(set) } => {
+                let x = 1 - get(&m);
+                set(&mut m, x)
+            }
+            _ => continue,
+        };
+        changed.unwrap_or_else(|e| panic!("{}: {e}", knob.name));
+        for ((name, a), (_, b)) in base.iter().zip(initial_outputs(&m)) {
+            if *a != b {
+                let out = iface.table.by_name(name).unwrap();
+                assert!(
+                    out.initial_dependencies.contains(&knob.name),
+                    "{name} changes with {} but does not declare it",
+                    knob.name
+                );
+            }
+        }
+    }
+    // and the declared ones are real: the rotor commands follow omega_hover
+    let mut m = base_model.clone();
+    m.params.omega_hover = 620.0;
+    assert_ne!(initial_outputs(&m)[0], base[0]);
+}
+
+/// No direct feedthrough (the discrete-time design): after a step, setting
+/// any input changes no output until the next step; ModelStructure says so.
+#[test]
+fn autopilot_outputs_do_not_feed_through() {
+    let iface = Autopilot::interface();
+    assert!(iface.model_description.contains(r#"dependencies=""/>"#));
+    let mut m = Autopilot::default();
+    let mut log = MemoryLog::default();
+    m.measured.altitude = 50.0;
+    m.exit_initialization(&mut log).unwrap();
+    m.do_step(0.0, 1e-3, &mut log).unwrap();
+    let outputs = |m: &Autopilot| -> Vec<u64> {
+        iface
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real { get, .. } => get(m).to_bits(),
+                _ => unreachable!(),
+            })
+            .collect()
+    };
+    let before = outputs(&m);
+    for v in iface.table.all().iter().filter(|v| v.causality == Causality::Input) {
+        match v.access {
+            Access::Real { get, set: Some(set) } => {
+                let x = get(&m) + 0.3;
+                set(&mut m, x).unwrap()
+            }
+            Access::Integer { get, set: Some(set) } => {
+                let x = 1 - get(&m);
+                set(&mut m, x).unwrap()
+            }
+            _ => unreachable!(),
+        }
+    }
+    assert_eq!(outputs(&m), before, "inputs reach the outputs only through a step");
+    m.do_step(1e-3, 1e-3, &mut log).unwrap();
+    assert_ne!(outputs(&m), before, "and they do after it");
 }

@@ -6,6 +6,10 @@
 //! * `test` — every test: formatting, clippy, Rust tests, packaging, and the
 //!   importer tests of `fmu-tests/` in a virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
+//! * `evaluate` — the evaluation manoeuvre of SPEC §6, basic vs enhanced
+//!   autopilot: the table of integral square errors (plant and autopilot
+//!   co-simulated in-process through their FMU models, 1 ms steps; the
+//!   figures through the packaged FMUs are checked by `fmu-tests/`).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -44,9 +48,10 @@ fn main() -> ExitCode {
         Some("codegen") => package::codegen(args.iter().any(|a| a == "--check")),
         Some("test") => test(),
         Some("bench") => bench(),
+        Some("evaluate") => evaluate(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | bench>\n\
+                "usage: cargo xtask <package | codegen [--check] | test | bench | evaluate>\n\
                  (the paper's evaluation, `cargo xtask demo`, arrives with the autopilot and the co-simulation master)"
             );
             return ExitCode::from(2);
@@ -80,5 +85,20 @@ fn bench() -> Result<(), String> {
     let mut b = cargo();
     b.args(["bench", "--bench", "do_step", "--", "--noplot"]);
     b.env("QUADROTOR_SO", repo_root().join("target/release/libQuadrotor.so"));
-    run(b, "cargo bench (target: one 1 ms Quadrotor doStep <= 1 us)")
+    run(b, "cargo bench (target: one 1 ms Quadrotor doStep <= 1 us)")?;
+    let mut b = cargo();
+    b.args(["bench", "--bench", "autopilot_do_step", "--", "--noplot"]);
+    b.env("AUTOPILOT_SO", repo_root().join("target/release/libAutopilot.so"));
+    run(b, "cargo bench (target: one Autopilot doStep <= 0.3 us)")
+}
+
+/// `cargo xtask evaluate`: SPEC §6, basic vs enhanced, default plant and
+/// autopilot (every gain shared; only the two switches differ).
+fn evaluate() -> Result<(), String> {
+    use quadrotor_fmu::autopilot::evaluation::{report, run_manoeuvre};
+    let h = 1e-3;
+    let basic = run_manoeuvre(false, h, |_, _| {})?;
+    let enhanced = run_manoeuvre(true, h, |_, _| {})?;
+    println!("{}", report(&basic, &enhanced));
+    Ok(())
 }

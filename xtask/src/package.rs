@@ -3,6 +3,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use quadrotor_fmu::autopilot::{self, Autopilot};
 use quadrotor_fmu::export::{documentation, FmuModel};
 use quadrotor_fmu::plant::{self, Quadrotor};
 
@@ -24,16 +25,29 @@ struct FmuSpec {
 
 fn specs() -> Vec<FmuSpec> {
     let q = Quadrotor::default();
-    vec![FmuSpec {
-        id: Quadrotor::MODEL_IDENTIFIER,
-        crate_name: "quadrotor-fmu-plant",
-        model_description: Quadrotor::interface().model_description.clone(),
-        documentation: documentation::html::<Quadrotor>(plant::interface::DOCUMENTATION_HTML, &q),
-        resources: vec![(
-            "README.txt".into(),
-            b"Resources of Quadrotor.fmu. The load maps of rotor_model = 2 are stored here.\n".to_vec(),
-        )],
-    }]
+    let a = Autopilot::default();
+    vec![
+        FmuSpec {
+            id: Quadrotor::MODEL_IDENTIFIER,
+            crate_name: "quadrotor-fmu-plant",
+            model_description: Quadrotor::interface().model_description.clone(),
+            documentation: documentation::html::<Quadrotor>(plant::interface::DOCUMENTATION_HTML, &q),
+            resources: vec![(
+                "README.txt".into(),
+                b"Resources of Quadrotor.fmu. The load maps of rotor_model = 2 are stored here.\n".to_vec(),
+            )],
+        },
+        FmuSpec {
+            id: Autopilot::MODEL_IDENTIFIER,
+            crate_name: "quadrotor-fmu-autopilot",
+            model_description: Autopilot::interface().model_description.clone(),
+            documentation: documentation::html::<Autopilot>(autopilot::interface::DOCUMENTATION_HTML, &a),
+            resources: vec![(
+                "README.txt".into(),
+                b"Resources of Autopilot.fmu (none are needed: the controller has no data files).\n".to_vec(),
+            )],
+        },
+    ]
 }
 
 /// The committed copies of generated files and their current content.

@@ -1,0 +1,208 @@
+//! The autopilot against the plant, co-simulated in-process at 1 ms (the
+//! same models the FMUs run, without the C ABI): hover, disturbance
+//! rejection, velocity, azimuth and climb steps, and the evaluation
+//! manoeuvre of SPEC §6. The same specifications are checked through the
+//! packaged FMUs in `fmu-tests/test_autopilot_closed_loop.py`.
+
+use quadrotor_fmu::autopilot::attitude_control::wrap_pi;
+use quadrotor_fmu::autopilot::autopilot::Mode;
+use quadrotor_fmu::autopilot::evaluation::{report, run_manoeuvre, ClosedLoop};
+use quadrotor_fmu::autopilot::Autopilot;
+use quadrotor_fmu::plant::Quadrotor;
+
+const H: f64 = 1e-3;
+
+fn closed_loop(plant: impl FnOnce(&mut Quadrotor), ap: impl FnOnce(&mut Autopilot)) -> ClosedLoop {
+    let mut q = Quadrotor::default();
+    q.initial.position[2] = -50.0;
+    plant(&mut q);
+    let mut a = Autopilot::default();
+    ap(&mut a);
+    ClosedLoop::new(q, a, H).unwrap()
+}
+
+/// Run until `t_end`, calling `each` after every step.
+fn run_until(cl: &mut ClosedLoop, t_end: f64, mut each: impl FnMut(&ClosedLoop)) {
+    let n = (t_end / H).round() as u64;
+    while cl.steps < n {
+        cl.step().unwrap();
+        each(cl);
+    }
+}
+
+/// Step-response figures of a signal y(t) towards `target` from `start`.
+struct StepFigures {
+    overshoot: f64,
+    settling_time: f64,
+}
+
+fn step_figures(samples: &[(f64, f64)], t_step: f64, start: f64, target: f64, band: f64) -> StepFigures {
+    let span = target - start;
+    let mut overshoot: f64 = 0.0;
+    let mut settling_time = 0.0;
+    for &(t, y) in samples {
+        if t < t_step {
+            continue;
+        }
+        overshoot = overshoot.max((y - target) / span);
+        if ((y - target) / span).abs() > band {
+            settling_time = t - t_step;
+        }
+    }
+    StepFigures {
+        overshoot,
+        settling_time,
+    }
+}
+
+/// Hover in velocity mode with a plant 3 % heavier than the autopilot's
+/// trim assumes and a tilted start: after 5 s of settling the altitude stays
+/// within 1 cm and the azimuth within 0.1° for 30 s.
+#[test]
+fn hover_holds_altitude_and_azimuth() {
+    let mut cl = closed_loop(
+        |q| {
+            q.params.mass *= 1.03;
+            q.initial.euler = [0.03, -0.02, 0.0];
+        },
+        |_| {},
+    );
+    run_until(&mut cl, 5.0, |_| {});
+    let h_hold = cl.autopilot.out.altitude_hold;
+    let (mut dh, mut dpsi) = (0.0f64, 0.0f64);
+    run_until(&mut cl, 35.0, |cl| {
+        dh = dh.max((cl.altitude() - h_hold).abs());
+        dpsi = dpsi.max(wrap_pi(cl.plant.out.euler[2]).abs());
+    });
+    println!(
+        "hover: max |dh| = {dh:.3e} m, max |dpsi| = {:.3e} deg",
+        dpsi.to_degrees()
+    );
+    assert!(dh < 0.01, "{dh}");
+    assert!(dpsi < 0.1f64.to_radians(), "{dpsi}");
+}
+
+/// A +40 rad/s offset on rotor 1's command (a weak motor's opposite: a
+/// rotor that runs fast) for 10 s: velocity, altitude and azimuth come back.
+#[test]
+fn rotor_speed_disturbance_is_rejected() {
+    let mut cl = closed_loop(|_| {}, |_| {});
+    run_until(&mut cl, 1.0, |_| {});
+    cl.command_offset = [40.0, 0.0, 0.0, 0.0];
+    let (mut dh, mut dpsi, mut dv) = (0.0f64, 0.0f64, 0.0f64);
+    run_until(&mut cl, 11.0, |cl| {
+        dh = dh.max((cl.altitude() - 50.0).abs());
+        dpsi = dpsi.max(wrap_pi(cl.plant.out.euler[2]).abs());
+        dv = dv.max(cl.horizontal_speed());
+    });
+    let (h_end, psi_end, v_end) = (cl.altitude(), cl.plant.out.euler[2], cl.horizontal_speed());
+    println!(
+        "disturbance: peak dh {dh:.3} m, dpsi {:.2} deg, speed {dv:.3} m/s; after 10 s: dh {:.2e} m, dpsi {:.2e} deg, speed {:.2e} m/s",
+        dpsi.to_degrees(),
+        h_end - 50.0,
+        psi_end.to_degrees(),
+        v_end
+    );
+    assert!((h_end - 50.0).abs() < 0.01);
+    assert!(psi_end.abs() < 0.1f64.to_radians());
+    assert!(v_end < 0.05);
+}
+
+fn velocity_step(lateral: bool) -> (StepFigures, f64) {
+    let mut cl = closed_loop(|_| {}, |_| {});
+    run_until(&mut cl, 1.0, |_| {});
+    if lateral {
+        cl.autopilot.operator.v_ref = 5.0;
+    } else {
+        cl.autopilot.operator.u_ref = 5.0;
+    }
+    let mut samples = Vec::new();
+    let mut dh = 0.0f64;
+    run_until(&mut cl, 11.0, |cl| {
+        let v = cl.plant.out.velocity_ned;
+        samples.push((cl.time(), if lateral { v[1] } else { v[0] }));
+        dh = dh.max((cl.altitude() - 50.0).abs());
+    });
+    (step_figures(&samples, 1.0, 0.0, 5.0, 0.1), dh)
+}
+
+#[test]
+fn forward_velocity_step() {
+    let (f, dh) = velocity_step(false);
+    println!(
+        "forward 0->5 m/s: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
+        f.settling_time,
+        f.overshoot * 100.0
+    );
+    assert!(f.settling_time < 5.0 && f.overshoot < 0.2 && dh < 0.5);
+}
+
+#[test]
+fn lateral_velocity_step() {
+    let (f, dh) = velocity_step(true);
+    println!(
+        "lateral 0->5 m/s: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
+        f.settling_time,
+        f.overshoot * 100.0
+    );
+    assert!(f.settling_time < 5.0 && f.overshoot < 0.2 && dh < 0.5);
+}
+
+#[test]
+fn azimuth_step_of_90_degrees() {
+    let mut cl = closed_loop(|_| {}, |_| {});
+    run_until(&mut cl, 1.0, |_| {});
+    cl.autopilot.operator.psi_ref = std::f64::consts::FRAC_PI_2;
+    let mut samples = Vec::new();
+    let mut dh = 0.0f64;
+    run_until(&mut cl, 9.0, |cl| {
+        samples.push((cl.time(), cl.plant.out.euler[2]));
+        dh = dh.max((cl.altitude() - 50.0).abs());
+    });
+    let f = step_figures(&samples, 1.0, 0.0, std::f64::consts::FRAC_PI_2, 0.1);
+    println!(
+        "azimuth 0->90 deg: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
+        f.settling_time,
+        f.overshoot * 100.0
+    );
+    assert!(f.settling_time < 5.0 && f.overshoot < 0.2);
+}
+
+#[test]
+fn climb_then_hold() {
+    let mut cl = closed_loop(|_| {}, |_| {});
+    run_until(&mut cl, 1.0, |_| {});
+    cl.autopilot.operator.climb_rate_ref = 2.0;
+    let mut climb = Vec::new();
+    run_until(&mut cl, 6.0, |cl| {
+        climb.push((cl.time(), -cl.plant.out.velocity_ned[2]))
+    });
+    cl.autopilot.operator.climb_rate_ref = 0.0;
+    let latched_at = cl.altitude();
+    let mut overshoot = 0.0f64;
+    run_until(&mut cl, 16.0, |cl| {
+        overshoot = overshoot.max(cl.altitude() - latched_at)
+    });
+    let f = step_figures(&climb, 1.0, 0.0, 2.0, 0.1);
+    let hold = cl.autopilot.out.altitude_hold;
+    println!(
+        "climb 2 m/s: settling {:.2} s, overshoot {:.1} %; latched {latched_at:.3} m, hold {hold:.3} m, rise past it {overshoot:.3} m, final error {:.2e} m",
+        f.settling_time,
+        f.overshoot * 100.0,
+        cl.altitude() - hold
+    );
+    assert_eq!(
+        hold, latched_at,
+        "the hold is the altitude where the demand returned to zero"
+    );
+    assert!(f.settling_time < 5.0);
+    assert!((cl.altitude() - hold).abs() < 0.01);
+}
+
+#[test]
+fn evaluation_manoeuvre_basic_vs_enhanced() {
+    let basic = run_manoeuvre(false, H, |_, _| {}).unwrap();
+    let enhanced = run_manoeuvre(true, H, |_, _| {}).unwrap();
+    println!("{}", report(&basic, &enhanced));
+    let _ = Mode::Attitude;
+}
