@@ -1,9 +1,11 @@
-"""Fixtures shared by the importer-side tests of Quadrotor.fmu.
+"""Fixtures shared by the importer-side tests of Quadrotor.fmu and
+Autopilot.fmu.
 
 The FMU under test is the file named by $QUADROTOR_FMU, by default
 <repo>/target/fmu/Quadrotor.fmu (repo = the parent of fmu-tests/), as written
 by `cargo xtask package`. A missing FMU FAILS every test that needs it: it
-never turns into a skip.
+never turns into a skip. Autopilot.fmu likewise comes from $AUTOPILOT_FMU,
+by default <repo>/target/fmu/Autopilot.fmu (fixtures `ap_*`).
 """
 import importlib
 import json
@@ -20,6 +22,7 @@ import quadfmu
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_FMU = REPO / "target" / "fmu" / "Quadrotor.fmu"
+DEFAULT_AUTOPILOT_FMU = REPO / "target" / "fmu" / "Autopilot.fmu"
 
 
 def _fmu_path() -> Path:
@@ -42,6 +45,39 @@ def fmu_path(tmp_path_factory) -> Path:
     shutil.copyfile(path, copy)
     print(f"testing {path} (copied to {copy})")
     return copy
+
+
+@pytest.fixture(scope="session")
+def ap_fmu_path(tmp_path_factory) -> Path:
+    """A private copy of Autopilot.fmu ($AUTOPILOT_FMU, by default
+    <repo>/target/fmu/Autopilot.fmu); missing FAILS, never skips."""
+    path = Path(os.environ.get("AUTOPILOT_FMU") or DEFAULT_AUTOPILOT_FMU).resolve()
+    if not path.is_file():
+        pytest.fail(
+            f"Autopilot.fmu not found at {path} "
+            f"(set AUTOPILOT_FMU or run `cargo xtask package` in {REPO})",
+            pytrace=False,
+        )
+    copy = tmp_path_factory.mktemp("ap_fmu_under_test") / "Autopilot.fmu"
+    shutil.copyfile(path, copy)
+    print(f"testing {path} (copied to {copy})")
+    return copy
+
+
+@pytest.fixture(scope="session")
+def ap_md(ap_fmu_path):
+    """Autopilot.fmu's parsed modelDescription.xml."""
+    from fmpy import read_model_description
+
+    return read_model_description(str(ap_fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def ap_unzipdir(ap_fmu_path, tmp_path_factory) -> Path:
+    """Autopilot.fmu extracted once per session."""
+    from fmpy import extract
+
+    return Path(extract(str(ap_fmu_path), tmp_path_factory.mktemp("autopilot_fmu")))
 
 
 @pytest.fixture(scope="session")
