@@ -1,8 +1,8 @@
 //! Control Signal Formation (paper eqs. 5–7) and the saturation of the rotor
 //! commands.
 //!
-//! * Cyclic signal (eq. 7): Ω_C = u_Φ·[−0.33 −0.33 0.33 0.33]ᵀ
-//!   + u_Θ·[0.33 −0.33 −0.33 0.33]ᵀ + u_Ψ·[−0.34 0.34 −0.34 0.34]ᵀ, rotors
+//! * Cyclic signal (eq. 7): Ω_C = u_Φ·[−0.33 −0.33 0.33 0.33]ᵀ +
+//!   u_Θ·[0.33 −0.33 −0.33 0.33]ᵀ + u_Ψ·[−0.34 0.34 −0.34 0.34]ᵀ, rotors
 //!   numbered as in SPEC §1 (1 front-right CW, 2 rear-right CCW, 3 rear-left
 //!   CW, 4 front-left CCW): +u_Φ speeds up the left rotors 3, 4 (roll
 //!   right), +u_Θ the front rotors 1, 4 (nose up), +u_Ψ the

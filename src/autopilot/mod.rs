@@ -22,6 +22,8 @@
 //! Euler angles, SI units (rotor-speed signals in rad/s).
 
 pub mod attitude_control;
+// the FMU model of the module, named as the team's layout asks (cf. plant::quadrotor)
+#[allow(clippy::module_inception)]
 pub mod autopilot;
 pub mod enhancements;
 pub mod evaluation;
