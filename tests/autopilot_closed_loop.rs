@@ -5,7 +5,6 @@
 //! packaged FMUs in `fmu-tests/test_autopilot_closed_loop.py`.
 
 use quadrotor_fmu::autopilot::attitude_control::wrap_pi;
-use quadrotor_fmu::autopilot::autopilot::Mode;
 use quadrotor_fmu::autopilot::evaluation::{report, run_manoeuvre, ClosedLoop};
 use quadrotor_fmu::autopilot::Autopilot;
 use quadrotor_fmu::plant::Quadrotor;
@@ -199,10 +198,42 @@ fn climb_then_hold() {
     assert!((cl.altitude() - hold).abs() < 0.01);
 }
 
+/// SPEC §6 with the default plant and gains: both autopilots fly it
+/// through and recover (no saturation-induced loss of control), and the
+/// enhanced azimuth halves the ISE of azimuth at least. The altitude ratio
+/// is printed, not asserted: with the default plant both autopilots run
+/// into the rotors' limit at high speed (see the report and the xfail in
+/// fmu-tests/test_autopilot_closed_loop.py).
 #[test]
 fn evaluation_manoeuvre_basic_vs_enhanced() {
     let basic = run_manoeuvre(false, H, |_, _| {}).unwrap();
     let enhanced = run_manoeuvre(true, H, |_, _| {}).unwrap();
     println!("{}", report(&basic, &enhanced));
-    let _ = Mode::Attitude;
+    for r in [&basic, &enhanced] {
+        // the paper's 60° of inclination was flown
+        assert!((r.peak_inclination - 60f64.to_radians()).abs() < 2f64.to_radians());
+        // and control was recovered by the end: on the held altitude (10 cm)
+        // and azimuth (0.5°) after 26 s of the coast
+        assert!(r.final_errors.0.abs() < 0.1, "{:?}", r.final_errors);
+        assert!(r.final_errors.1.abs() < 0.5f64.to_radians(), "{:?}", r.final_errors);
+    }
+    assert!(basic.ise_azimuth / enhanced.ise_azimuth >= 2.0);
+}
+
+/// With thrust margin (rotor limit 1300 rad/s on plant and autopilot, the
+/// same for both runs) nothing saturates, and the inclination compensation
+/// shows what it does on its own: a clear reduction of ISE_h.
+#[test]
+fn evaluation_manoeuvre_with_thrust_margin() {
+    let margin = |q: &mut Quadrotor, a: &mut Autopilot| {
+        q.params.omega_max = 1300.0;
+        a.params.omega_max = 1300.0;
+    };
+    let basic = run_manoeuvre(false, H, margin).unwrap();
+    let enhanced = run_manoeuvre(true, H, margin).unwrap();
+    println!("with omega_max = 1300 rad/s:\n{}", report(&basic, &enhanced));
+    assert_eq!(basic.saturated_fraction, 0.0);
+    assert_eq!(enhanced.saturated_fraction, 0.0);
+    assert!(basic.ise_altitude / enhanced.ise_altitude > 2.0);
+    assert!(enhanced.max_altitude_error < basic.max_altitude_error);
 }

@@ -529,3 +529,127 @@ fn read_params(r: &mut StateReader) -> Result<AutopilotParams, String> {
         washout_time_constant: r.f64()?,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::export::logging::MemoryLog;
+
+    fn initialized(setup: impl FnOnce(&mut Autopilot)) -> Autopilot {
+        let mut a = Autopilot::default();
+        a.measured.altitude = 50.0;
+        setup(&mut a);
+        a.exit_initialization(&mut MemoryLog::default()).unwrap();
+        a
+    }
+
+    fn step(a: &mut Autopilot) {
+        a.do_step(0.0, 1e-3, &mut MemoryLog::default()).unwrap();
+    }
+
+    /// With the default k_γ = 1/w_Ω the enhanced flight level puts exactly
+    /// ΔΩ of eq. 14 on every rotor: the same sample with the switch off and
+    /// on differs by ΔΩ on each command (to round-off, 1e-12 rad/s).
+    #[test]
+    fn the_inclination_compensation_reaches_the_rotors_as_delta_omega() {
+        let tilt = |a: &mut Autopilot| {
+            a.measured.euler = [0.3, -0.2, 0.0];
+            a.operator.mode = Mode::Attitude;
+            a.operator.phi_ref = 0.3;
+            a.operator.theta_ref = -0.2;
+        };
+        let mut basic = initialized(tilt);
+        let mut enhanced = initialized(|a| {
+            tilt(a);
+            a.params.enhanced_altitude = true;
+        });
+        step(&mut basic);
+        step(&mut enhanced);
+        let d = delta_omega_gamma(0.3, -0.2, 600.0);
+        assert!(d > 10.0, "a real increment: {d}");
+        for i in 0..4 {
+            let inc = enhanced.out.omega_cmd[i] - basic.out.omega_cmd[i];
+            assert!((inc - d).abs() < 1e-12, "rotor {}: {inc} vs {d}", i + 1);
+        }
+        assert_eq!(basic.out.delta_omega_gamma, d, "reported in both");
+    }
+
+    /// Velocity mode: a forward demand gives θ_D < 0 (nose down), a right
+    /// demand φ_D > 0, both within max_tilt; a heading of 90° turns a north
+    /// velocity into a leftward one.
+    #[test]
+    fn velocity_mode_demands_the_right_attitude() {
+        let mut a = initialized(|a| {
+            a.operator.u_ref = 5.0;
+            a.operator.v_ref = 0.5;
+        });
+        step(&mut a);
+        assert_eq!(a.out.theta_demand, -a.params.max_tilt, "kp·5 m/s is beyond the limit");
+        assert!(a.out.phi_demand > 0.0 && a.out.phi_demand < a.params.max_tilt);
+        // heading east, moving north = moving left: roll left to stop it
+        let mut b = initialized(|a| {
+            a.measured.euler[2] = std::f64::consts::FRAC_PI_2;
+            a.measured.v_ned = [1.0, 0.0, 0.0];
+        });
+        step(&mut b);
+        assert!(b.out.phi_demand > 0.0, "{}", b.out.phi_demand);
+        assert!(b.out.theta_demand.abs() < 1e-12);
+    }
+
+    /// Leaving velocity mode freezes its integrals; entering it again starts
+    /// them from zero.
+    #[test]
+    fn mode_switch_resets_the_velocity_integrals() {
+        let mut a = initialized(|a| a.operator.u_ref = 0.5);
+        for _ in 0..100 {
+            step(&mut a);
+        }
+        let i = a.state.velocity.longitudinal.integral;
+        assert!(i > 0.0);
+        a.operator.mode = Mode::Attitude;
+        step(&mut a);
+        assert_eq!(a.state.velocity.longitudinal.integral, i, "frozen in attitude mode");
+        a.operator.mode = Mode::Velocity;
+        step(&mut a);
+        let expected = adaptive_increment(&a, 0.5);
+        assert_eq!(a.state.velocity.longitudinal.integral, expected, "restarted from zero");
+    }
+
+    fn adaptive_increment(a: &Autopilot, e: f64) -> f64 {
+        let g = &a.params.velocity_u;
+        super::super::velocity_control::adaptive_ki(g.ki, e, a.params.ki_velocity_error_scale) * e * 1e-3
+    }
+
+    /// A step whose result would not be finite is refused and changes
+    /// nothing (here an input so large that the heading-frame rotation
+    /// overflows).
+    #[test]
+    fn a_non_finite_result_is_an_error_and_leaves_the_state() {
+        let mut a = initialized(|_| {});
+        step(&mut a);
+        let before = (a.state, a.out);
+        a.measured.v_ned = [f64::MAX, f64::MAX, 0.0];
+        a.measured.euler[2] = 0.7;
+        let e = a.do_step(1e-3, 1e-3, &mut MemoryLog::default()).unwrap_err();
+        assert!(e.contains("non-finite"), "{e}");
+        assert_eq!((a.state, a.out), before);
+    }
+
+    /// Parameters changed one by one into an inconsistent set are caught
+    /// by the step (the setters check each against the others too).
+    #[test]
+    fn inconsistent_parameters_are_refused_at_the_step() {
+        let mut a = initialized(|_| {});
+        a.params.omega_min = 2000.0;
+        let e = a.do_step(0.0, 1e-3, &mut MemoryLog::default()).unwrap_err();
+        assert!(e.contains("omega_min") && e.contains("omega_max"), "{e}");
+    }
+
+    /// The initial outputs are the hover trim.
+    #[test]
+    fn initialization_gives_the_trim() {
+        let a = initialized(|a| a.params.omega_hover = 610.0);
+        assert_eq!(a.out.omega_cmd, [610.0; 4]);
+        assert_eq!(a.out.altitude_hold, 50.0);
+    }
+}
