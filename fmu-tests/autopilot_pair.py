@@ -20,7 +20,8 @@ from quadfmu import Quad
 MEASURED = ["v_n", "v_e", "v_d", "p", "q", "r", "phi", "theta", "psi", "altitude"]
 COMMANDS = [f"omega_cmd_{i}" for i in range(1, 5)]
 # what every run records after each step (plant outputs)
-RECORD = ["altitude", "v_n", "v_e", "v_d", "phi", "theta", "psi", "inclination"]
+RECORD = ["altitude", "v_n", "v_e", "v_d", "phi", "theta", "psi", "inclination",
+          "thrust_1", "thrust_2", "thrust_3", "thrust_4"]
 AP_RECORD = COMMANDS + ["altitude_hold", "u_psi", "u_w", "delta_omega_gamma"]
 
 

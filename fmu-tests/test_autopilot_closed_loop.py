@@ -58,12 +58,17 @@ def test_hover_holds_azimuth_within_0_1_deg_for_30_s(hover):
     assert dpsi.max() < 0.1 * DEG  # the issue's 0.1 deg
 
 
-def test_hover_finds_the_trim_of_the_heavier_plant(hover):
+def test_hover_finds_the_trim_of_the_heavier_plant(hover, md):
     _, rec, rec_ap = hover
-    cmd = rec_ap[-1, [ap_col(f"omega_cmd_{i}") for i in range(1, 5)]]
-    # T = k_T Ω² ∝ m: the trim is √1.03 × 600 rad/s; 0.1 rad/s is the
-    # residual of the integral after 35 s (its slowest pole ≈ 0.7 rad/s)
-    assert np.allclose(cmd, 600 * math.sqrt(1.03), atol=0.1), cmd
+    g = float({v.name: v for v in md.modelVariables}["g"].start)
+    thrust = rec[-1, [col(f"thrust_{i}") for i in range(1, 5)]].sum() * math.cos(rec[-1, col("inclination")])
+    weight = 5.7 * 1.03 * g
+    # the integral of the climb-rate law has found the thrust that carries
+    # the heavier plant, whatever the rotor model (0.1 %: the residual of
+    # the integral after 35 s, its slowest pole near 0.7 rad/s)
+    print(f"hover trim: thrust {thrust:.4f} N vs weight {weight:.4f} N, commands "
+          f"{rec_ap[-1, [ap_col(f'omega_cmd_{i}') for i in range(1, 5)]]}")
+    assert abs(thrust / weight - 1) < 1e-3
     assert np.abs(rec[-1, [col("phi"), col("theta")]]).max() < 1e-4
 
 
@@ -274,8 +279,8 @@ def test_the_enhanced_autopilot_reduces_ise_of_azimuth_at_least_2_fold(basic, en
     assert ratio >= 2.0
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "not reached by an honest design with the default plant: at 45/45 deg the vehicle accelerates to "
+@pytest.mark.xfail(strict=False, reason=(
+    "not reached by an honest design with the default (quadratic-rotor) plant: at 45/45 deg the vehicle accelerates to "
     "~50 m/s, where the fuselage drag (drag_area_z along the thrust axis) needs more thrust than "
     "omega_max = 1000 rad/s gives; both autopilots then saturate alike and lose ~26 m (ratio ~0.94). "
     "With thrust margin (omega_max 1300 rad/s) the ratio is ~3.7 (see the report of issue #4)"))

@@ -93,12 +93,41 @@ fn bench() -> Result<(), String> {
 }
 
 /// `cargo xtask evaluate`: SPEC §6, basic vs enhanced, default plant and
-/// autopilot (every gain shared; only the two switches differ).
+/// autopilot (every gain shared; only the two switches differ), then the
+/// same comparison with thrust margin (rotor limit 1300 rad/s on both
+/// models, for both runs) to show the enhancements apart from the rotors'
+/// limit. In-process co-simulation of the two FMU models.
 fn evaluate() -> Result<(), String> {
-    use quadrotor_fmu::autopilot::evaluation::{report, run_manoeuvre};
+    use quadrotor_fmu::autopilot::evaluation::{report, run_manoeuvre, ManoeuvreResult};
     let h = 1e-3;
+    let verdict = |b: &ManoeuvreResult, e: &ManoeuvreResult| {
+        let (rh, rpsi) = (b.ise_altitude / e.ise_altitude, b.ise_azimuth / e.ise_azimuth);
+        let word = |ok: bool| if ok { "met" } else { "NOT met" };
+        format!(
+            "issue #4 targets: ISE_h ratio >= 5: {rh:.2} ({}); ISE_psi ratio >= 2: {rpsi:.2} ({})\n",
+            word(rh >= 5.0),
+            word(rpsi >= 2.0)
+        )
+    };
     let basic = run_manoeuvre(false, h, |_, _| {})?;
     let enhanced = run_manoeuvre(true, h, |_, _| {})?;
-    println!("{}", report(&basic, &enhanced));
+    println!("{}{}", report(&basic, &enhanced), verdict(&basic, &enhanced));
+    if basic.saturated_fraction > 0.0 || enhanced.saturated_fraction > 0.0 {
+        println!(
+            "The rotor commands reach their limits in both runs: at 45/45 deg the vehicle accelerates until the\n\
+             fuselage drag needs more thrust than omega_max gives, and both autopilots lose altitude alike.\n"
+        );
+    }
+    let margin = |q: &mut quadrotor_fmu::plant::Quadrotor, a: &mut quadrotor_fmu::autopilot::Autopilot| {
+        q.params.omega_max = 1300.0;
+        a.params.omega_max = 1300.0;
+    };
+    let basic = run_manoeuvre(false, h, margin)?;
+    let enhanced = run_manoeuvre(true, h, margin)?;
+    println!(
+        "Sensitivity (not the SPEC run): plant and autopilot omega_max = 1300 rad/s, same for both runs\n\n{}{}",
+        report(&basic, &enhanced),
+        verdict(&basic, &enhanced)
+    );
     Ok(())
 }
