@@ -283,7 +283,9 @@ def test_the_enhanced_autopilot_reduces_ise_of_azimuth_at_least_2_fold(basic, en
     "not reached by an honest design with the default (quadratic-rotor) plant: at 45/45 deg the vehicle accelerates to "
     "~50 m/s, where the fuselage drag (drag_area_z along the thrust axis) needs more thrust than "
     "omega_max = 1000 rad/s gives; both autopilots then saturate alike and lose ~26 m (ratio ~0.94). "
-    "With thrust margin (omega_max 1300 rad/s) the ratio is ~3.7 (see the report of issue #4)"))
+    "With thrust margin (omega_max 1300 rad/s, `cargo xtask evaluate`) the ratio is ~3.7: the rest is "
+    "the same drag, whose thrust-axis component vanishes when the vehicle levels at 45 m/s (a climb "
+    "after the ramp-down, the paper's own 'deceleration' observation), which eq. 14 does not model"))
 def test_the_enhanced_autopilot_reduces_ise_of_altitude_at_least_5_fold(basic, enhanced):
     ratio = basic["ise_h"] / enhanced["ise_h"]
     print(f"ISE_h basic {basic['ise_h']:.4g}, enhanced {enhanced['ise_h']:.4g}, ratio {ratio:.2f}")
