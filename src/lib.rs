@@ -16,11 +16,15 @@
 //! * [`aero`] — the rotor aerodynamics of the paper's section 2: airfoil polars,
 //!   the blade-element model with Glauert inflow, its calibration against
 //!   measured propellers, and the load maps the plant interpolates.
+//! * [`autopilot`] — the flight control system (paper section 3, eqs. 5–14):
+//!   velocity, flight-level and attitude control, control signal formation,
+//!   the two enhancements, and the FMU model with its variable table.
 //!
 //! Conventions (SPEC §1): SI units; earth frame NED, body frame FRD; Euler
 //! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
 #![warn(missing_docs)]
 
 pub mod aero;
+pub mod autopilot;
 pub mod export;
 pub mod plant;

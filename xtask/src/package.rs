@@ -3,6 +3,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use quadrotor_fmu::autopilot::{self, Autopilot};
 use quadrotor_fmu::export::{documentation, FmuModel};
 use quadrotor_fmu::plant::{self, Quadrotor};
 
@@ -32,13 +33,26 @@ fn specs(loadmap: Option<&Path>) -> Result<Vec<FmuSpec>, String> {
         let bytes = std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
         resources.push((quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE.to_owned(), bytes));
     }
-    Ok(vec![FmuSpec {
-        id: Quadrotor::MODEL_IDENTIFIER,
-        crate_name: "quadrotor-fmu-plant",
-        model_description: Quadrotor::interface().model_description.clone(),
-        documentation: documentation::html::<Quadrotor>(plant::interface::DOCUMENTATION_HTML, &q),
-        resources,
-    }])
+    let a = Autopilot::default();
+    Ok(vec![
+        FmuSpec {
+            id: Quadrotor::MODEL_IDENTIFIER,
+            crate_name: "quadrotor-fmu-plant",
+            model_description: Quadrotor::interface().model_description.clone(),
+            documentation: documentation::html::<Quadrotor>(plant::interface::DOCUMENTATION_HTML, &q),
+            resources,
+        },
+        FmuSpec {
+            id: Autopilot::MODEL_IDENTIFIER,
+            crate_name: "quadrotor-fmu-autopilot",
+            model_description: Autopilot::interface().model_description.clone(),
+            documentation: documentation::html::<Autopilot>(autopilot::interface::DOCUMENTATION_HTML, &a),
+            resources: vec![(
+                "README.txt".into(),
+                b"Resources of Autopilot.fmu (none are needed: the controller has no data files).\n".to_vec(),
+            )],
+        },
+    ])
 }
 
 /// The committed copies of generated files and their current content.
