@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{4bb35c13-ab1a-590f-97fd-f81e41747741}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{02952653-84b5-55f8-85cd-f06076484ba7}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -183,7 +183,7 @@
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="omega_max" valueReference="203" causality="parameter" variability="tunable" initial="exact" description="Upper limit of the rotor speed commands">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="1000.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="1200.0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="max_tilt" valueReference="204" causality="parameter" variability="tunable" initial="exact" description="Limit of the velocity controller&apos;s roll and pitch demands (each axis), below pi/2">
@@ -243,31 +243,31 @@
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="kp_phi" valueReference="218" causality="parameter" variability="tunable" initial="exact" description="Roll PD: u_Phi per rad of roll error">
-      <Real unit="1/s" min="0.0" start="350.0"/>
+      <Real unit="1/s" min="0.0" start="270.0"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="kd_phi" valueReference="219" causality="parameter" variability="tunable" initial="exact" description="Roll PD: u_Phi per rad/s of roll rate p">
-      <Real unit="1" min="0.0" start="100.0"/>
+      <Real unit="1" min="0.0" start="77.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="kp_theta" valueReference="220" causality="parameter" variability="tunable" initial="exact" description="Pitch PD: u_Theta per rad of pitch error">
-      <Real unit="1/s" min="0.0" start="350.0"/>
+      <Real unit="1/s" min="0.0" start="270.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="kd_theta" valueReference="221" causality="parameter" variability="tunable" initial="exact" description="Pitch PD: u_Theta per rad/s of pitch rate q">
-      <Real unit="1" min="0.0" start="100.0"/>
+      <Real unit="1" min="0.0" start="77.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="kp_psi" valueReference="222" causality="parameter" variability="tunable" initial="exact" description="Yaw PID: u_Psi per rad of wrapped azimuth error">
-      <Real unit="1/s" min="0.0" start="800.0"/>
+      <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="ki_psi" valueReference="223" causality="parameter" variability="tunable" initial="exact" description="Yaw PID: integral gain">
-      <Real unit="1/s2" min="0.0" start="400.0"/>
+      <Real unit="1/s2" min="0.0" start="300.0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="kd_psi" valueReference="224" causality="parameter" variability="tunable" initial="exact" description="Yaw PID: u_Psi per rad/s of yaw rate r">
-      <Real unit="1" min="0.0" start="400.0"/>
+      <Real unit="1" min="0.0" start="300.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="ki_psi_error_scale" valueReference="231" causality="parameter" variability="tunable" initial="exact" description="Adaptive integral law of the yaw loop: ki_eff = ki_psi / (1 + (e / ki_psi_error_scale)^2)">
@@ -291,7 +291,7 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="k_wf" valueReference="229" causality="parameter" variability="tunable" initial="exact" description="Gain of the washout-filtered product phi*theta into u_Psi (negative: yaws against the azimuth the attitude change induces)">
-      <Real unit="1/(rad.s)" start="-2000.0"/>
+      <Real unit="1/(rad.s)" start="-1500.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="washout_time_constant" valueReference="230" causality="parameter" variability="tunable" initial="exact" description="Time constant tau of the washout filter WoF(s) = tau s / (tau s + 1)">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{77524d6f-4f4e-5bc2-911a-878ff869c57a}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{bb551c9b-8d56-571d-84d8-45477777ce46}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -242,7 +242,7 @@
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="omega_max" valueReference="207" causality="parameter" variability="fixed" initial="exact" description="Upper limit of rotor speed">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="1000.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="1200.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="rho" valueReference="208" causality="parameter" variability="fixed" initial="exact" description="Air density">
@@ -254,15 +254,15 @@
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="drag_area_x" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body x">
-      <Real unit="m2" min="0.0" start="0.05"/>
+      <Real unit="m2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="drag_area_y" valueReference="211" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body y">
-      <Real unit="m2" min="0.0" start="0.05"/>
+      <Real unit="m2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="drag_area_z" valueReference="212" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body z">
-      <Real unit="m2" min="0.0" start="0.1"/>
+      <Real unit="m2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="rotor_model" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (trilinear in loadmap_file), 3 blade-element model solved at every evaluation (slow)">

@@ -81,6 +81,9 @@ fn resource_locations_as_real_tools_pass_them() {
     let base = std::env::temp_dir().join(format!("qfmu test ünï {}", std::process::id()));
     let res = base.join("with space").join("resources");
     std::fs::create_dir_all(&res).unwrap();
+    // Instantiation reads the load map from the resources: put one there.
+    let map = quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE;
+    std::fs::copy(common::resources_dir().join(map), res.join(map)).unwrap();
     let plain = res.to_str().unwrap().to_owned();
     let escaped = plain.replace(' ', "%20").replace('ü', "%C3%BC");
     for uri in [
@@ -390,7 +393,7 @@ fn unsupported_functions_fail_with_a_reason() {
 
 #[test]
 fn logging_passes_the_message_as_an_argument_and_honours_categories() {
-    let (f, _) = F::try_new("log", &guid(), None, true);
+    let (f, _) = F::try_new("log", &guid(), Some(&common::resources_uri()), true);
     let f = f.unwrap();
     f.init(0.0);
     let msgs = f.messages();

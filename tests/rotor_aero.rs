@@ -195,9 +195,10 @@ fn map_interpolation_error_at_random_off_grid_points() {
     let (map, _) = LoadMap::from_json(&file.to_json(), DEFAULT_LOADMAP_FILE).unwrap();
     let rotor = file.rotor().unwrap();
     let hover = map.lookup(600.0, 0.0, 0.0, REFERENCE_DENSITY).0;
-    // The map's nodes are the model's values exactly.
+    // The map's nodes are the model's values (to the solver's 1e-9
+    // convergence: the generator starts each search from a neighbour).
     let direct = rotor.solve(&cond(600.0, 0.0, 0.0)).unwrap().loads;
-    assert_eq!(hover, direct);
+    assert!((hover.thrust / direct.thrust - 1.0).abs() < 1e-8 && (hover.torque / direct.torque - 1.0).abs() < 1e-8);
     let [(o0, o1), (p0, p1), (a0, a1)] = map.envelope();
     let mut seed = 0x9e37_79b9_7f4a_7c15u64;
     let mut rnd = || {

@@ -341,36 +341,53 @@ impl BladeElementRotor {
     /// The induced velocity of one annulus: blade-element thrust of the
     /// station = Glauert momentum thrust of its annulus,
     /// dT = 4πρ r dr · F · v·√(V_ip² + (V_ax + v)² + c v²).
-    fn solve_station(&self, st: &Station, c: &RotorCondition) -> Result<(f64, usize), String> {
+    /// `guess` (e.g. the neighbouring map node's solution) only changes
+    /// where the search starts, not the root it converges to.
+    fn solve_station(&self, st: &Station, c: &RotorCondition, guess: Option<f64>) -> Result<(f64, usize), String> {
         let k = 4.0 * std::f64::consts::PI * c.rho * st.r * st.dr;
         let residual = |v: f64| {
             let (s, tip) = self.station_sums(st, c, v, false);
             let (m, dm, _) = momentum(v, c.v_axial, c.v_inplane);
             (s.thrust - k * tip * m, s.dthrust - k * tip * dm)
         };
-        let (r0, _) = residual(0.0);
-        if r0 == 0.0 {
-            return Ok((0.0, 1));
-        }
-        let sign = r0.signum();
+        let start = guess.filter(|g| g.is_finite()).unwrap_or(0.0);
+        let (r_start, dr_start) = residual(start);
         let mut iterations = 1;
-        let mut lo = 0.0;
-        let mut hi = sign * (r0.abs() / k).sqrt().max(1e-3);
+        if r_start == 0.0 {
+            return Ok((start, iterations));
+        }
+        // R decreases with v where the blades are not stalled: the root lies
+        // on the side of increasing v when R > 0. Expand from `start` in that
+        // direction until the sign changes.
+        let sign = r_start.signum();
+        let mut lo = start;
+        let mut step = if guess.is_some() {
+            0.05 * start.abs().max(0.2)
+        } else {
+            (r_start.abs() / k).sqrt().max(1e-3)
+        };
+        let mut hi;
         loop {
+            hi = lo + sign * step;
             let (r, _) = residual(hi);
             iterations += 1;
             if r * sign <= 0.0 {
                 break;
             }
             lo = hi;
-            hi *= 2.0;
+            step *= 2.0;
             if iterations > 60 {
                 return Err(format!("no bracket for the induced velocity at r/R = {:.3}", st.r_bar));
             }
         }
         // Safeguarded Newton (rtsafe): bisect when the Newton step leaves
         // the bracket or does not shrink faster than bisection would.
-        let mut v = 0.5 * (lo + hi);
+        let first = start - r_start / dr_start;
+        let mut v = if lo == start && dr_start < 0.0 && (first - lo) * (first - hi) < 0.0 {
+            first
+        } else {
+            0.5 * (lo + hi)
+        };
         let mut last_step = (hi - lo).abs();
         while iterations < MAX_ITERATIONS {
             let (r, dr) = residual(v);
@@ -406,6 +423,15 @@ impl BladeElementRotor {
 
     /// Solve for the induced velocity of every annulus and the six loads.
     pub fn solve(&self, c: &RotorCondition) -> Result<RotorSolution, String> {
+        self.solve_from(c, &mut Vec::new())
+    }
+
+    /// [`Self::solve`], starting each annulus' search from `guess[i]` when
+    /// `guess` holds one value per station, and leaving the converged
+    /// induced velocities in it (for the next, neighbouring condition). The
+    /// result agrees with a cold start to the convergence tolerance
+    /// (10⁻⁹ relative in v).
+    pub fn solve_from(&self, c: &RotorCondition, guess: &mut Vec<f64>) -> Result<RotorSolution, String> {
         let bad = |what: &str| {
             format!(
                 "blade-element solution for {}: {what} (Ω = {} rad/s, V_ip = {} m/s, V_ax = {} m/s, ρ = {} kg/m³)",
@@ -422,8 +448,15 @@ impl BladeElementRotor {
         let mut iterations = 0;
         let mut flow = 0.0;
         let mut area = 0.0;
-        for st in &self.stations {
-            let (v, n) = self.solve_station(st, c).map_err(|e| bad(&e))?;
+        let warm = guess.len() == self.stations.len();
+        if !warm {
+            guess.clear();
+            guess.resize(self.stations.len(), f64::NAN);
+        }
+        for (i, st) in self.stations.iter().enumerate() {
+            let g = if warm { Some(guess[i]) } else { None };
+            let (v, n) = self.solve_station(st, c, g).map_err(|e| bad(&e))?;
+            guess[i] = v;
             iterations += n;
             let (s, _) = self.station_sums(st, c, v, true);
             total.thrust += s.thrust;

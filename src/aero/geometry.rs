@@ -220,8 +220,9 @@ mod tests {
     fn rescaling_keeps_the_pitch_distribution() {
         let g = geom();
         let s = g.rescaled("s", "test", 0.6, 0.5);
-        for r in [0.2, 0.5, 0.9] {
-            // Local pitch per diameter scales by the factor exactly.
+        for r in [0.2, 0.6, 1.0] {
+            // Local pitch per diameter scales by the factor exactly at the
+            // stations (between them β, not tan β, is interpolated).
             let ratio = (s.pitch_at(r) / 0.6) / (g.pitch_at(r) / 0.4);
             assert!((ratio - 0.5).abs() < 1e-12, "{ratio}");
         }

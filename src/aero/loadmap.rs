@@ -254,7 +254,9 @@ fn record_rotor(rotor: &BladeElementRotor) -> (PropellerRecord, Vec<AirfoilRecor
 
 /// Generate a map: solve the blade-element model at every node, on all
 /// available cores. Rows of constant Ω are independent tasks written to
-/// their place, so the result does not depend on the number of threads.
+/// their place, so the result does not depend on the number of threads;
+/// within a row each node's search starts from its neighbour's solution
+/// (about half the iterations of a cold start).
 /// `progress(done, total)` is called after each row.
 pub fn generate(
     rotor: &BladeElementRotor,
@@ -282,15 +284,24 @@ pub fn generate(
                 }
                 let mut row = Vec::with_capacity(per_row);
                 let mut result = Ok(());
+                // Warm start along each line of constant V_ip from the
+                // previous node; each line starts from the previous line's
+                // first node. The order is fixed, so the result is too.
+                let mut line_start: Vec<f64> = Vec::new();
                 'row: for &v_ip in &axes.v_inplane {
-                    for &v_ax in &axes.v_axial {
+                    let mut guess = line_start.clone();
+                    for (k, &v_ax) in axes.v_axial.iter().enumerate() {
                         let c = RotorCondition {
                             omega: axes.omega[i],
                             v_inplane: v_ip,
                             v_axial: v_ax,
                             rho: reference_density,
                         };
-                        match rotor.solve(&c) {
+                        let solved = rotor.solve_from(&c, &mut guess);
+                        if k == 0 {
+                            line_start = guess.clone();
+                        }
+                        match solved {
                             Ok(s) => {
                                 let l = s.loads;
                                 row.push([

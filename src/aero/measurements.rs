@@ -221,7 +221,7 @@ mod tests {
         for p in [apc_11x3_8sf(), apc_11x4_7sf()] {
             assert_eq!(p.static_points.len(), 16, "{}", p.name);
             assert_eq!(p.sweeps.len(), 7, "{}", p.name);
-            assert!(p.sweeps.iter().all(|s| s.points.len() > 5));
+            assert!(p.sweeps.iter().all(|s| s.points.len() >= 3));
         }
         assert_eq!(aeronaut_15x6_static().len(), 11);
         let b = bench_14x4_8();

@@ -42,7 +42,7 @@
 //! must turn it back). The size of τ: short against the manoeuvre's 1 s
 //! ramps, so that the filtered derivative follows d(Φ·Θ)/dt with little lag
 //! and vanishes soon after the ramp, and long against the 1 ms sample and
-//! the motor lag: τ = 0.1 s, hence k_wf = −400/0.2 = −2000 (rad/s)/rad²
+//! the motor lag: τ = 0.1 s, hence k_wf = −300/0.2 = −1500 (rad/s)/rad²
 //! with the default k_d,ψ = 400.
 
 use super::washout::Washout;

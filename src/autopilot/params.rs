@@ -4,21 +4,22 @@
 //! # How the defaults were tuned
 //!
 //! The defaults are tuned for the default plant (`src/plant/params.rs`:
-//! m = 5.7 kg, I_xx = I_yy = 0.074, I_zz = 0.137 kg·m², arm l = 0.30 m,
-//! motor lag τ_m = 0.03 s, hover at Ω_H = 600 rad/s) by loop shaping of the
+//! m = 7.687 kg, I_xx = I_yy = 0.077, I_zz = 0.142 kg·m², arm l = 0.30 m,
+//! motor lag τ_m = 0.03 s, hover at Ω_H = 600 rad/s with the load map) by loop shaping of the
 //! linearised loops, from the inside out, each loop's crossover well below
 //! the next inner one (bandwidth separation), then checked in the nonlinear
 //! closed loop (`tests/autopilot_closed_loop.rs` and the FMU tests). With the
 //! weighting w_Ω = 0.5 the control effectiveness per unit of controller
-//! output, from T = k_T Ω² (dT/dΩ = 2k_TΩ_H = m g/(2Ω_H) = 0.0466 N per
-//! rad/s) and Q = k_Q Ω² (dQ/dΩ = 8.4·10⁻⁴ N·m per rad/s), is
+//! output, from the hover slopes of the map (equal to the quadratic model's
+//! at hover: dT/dΩ = 2k_TΩ_H = m g/(2Ω_H) = 0.0628 N per rad/s,
+//! dQ/dΩ = 2k_QΩ_H = 1.16·10⁻³ N·m per rad/s), is
 //!
 //! * roll and pitch: b_φ = 4 · 0.33 · (1 − w_Ω) · dT/dΩ · l/√2 / I_xx
-//!   = 0.088 rad/s² per rad/s of u_Φ;
-//! * yaw: b_ψ = 4 · 0.34 · (1 − w_Ω) · dQ/dΩ / I_zz = 0.0042 rad/s² per
+//!   = 0.114 rad/s² per rad/s of u_Φ;
+//! * yaw: b_ψ = 4 · 0.34 · (1 − w_Ω) · dQ/dΩ / I_zz = 0.0055 rad/s² per
 //!   rad/s of u_Ψ, plus the motors' spin-up reaction
 //!   4 · 0.34 · (1 − w_Ω) · J_r/I_zz = 0.0017 (rad/s²)/(rad/s²): a zero
-//!   near 2.4 rad/s that speeds the yaw response up;
+//!   that speeds the yaw response up;
 //! * climb: b_w = 4 · w_Ω · dT/dΩ / m = 0.0163 m/s² per rad/s of u_W.
 //!
 //! Margins of the default loops (continuous linear model with the motor lag
@@ -29,17 +30,19 @@
 //! | loop | crossover | phase margin | gain margin |
 //! |---|---|---|---|
 //! | roll / pitch (PD) | 9.1 rad/s | 53° | 37 dB |
-//! | yaw (PID) | 2.9 rad/s | 98° | ∞ (the phase does not fall through −180°) |
+//! | yaw (PID) | 2.4 rad/s | 77° | ∞ (the phase does not fall through −180°) |
 //! | vertical speed (PID) | 5.9 rad/s | 77° | 39 dB |
 //! | altitude (P, around the closed vertical-speed loop) | 1.4 rad/s | 79° | 29 dB |
 //! | velocity (PID, around the closed attitude loop) | 1.5 rad/s | 57° | 17 dB |
 //!
 //! The motors (1/τ_m = 33 rad/s) are 3.6× faster than the attitude loop, the
 //! attitude loop 6× faster than the velocity loop, the vertical-speed loop
-//! 4.3× faster than the altitude loop. With the load-map rotors the
-//! effectiveness changes by some percent (the hover speed stays near
-//! 600 rad/s, thrust drops with axial inflow): the margins above leave room
-//! for that, and `omega_hover` is a parameter.
+//! 4.3× faster than the altitude loop. The attitude and yaw gains were
+//! first tuned on a 5.7 kg plant (roll 350/100, yaw 800/400/400) and scaled
+//! by the ratio of control effectiveness when the default vehicle became the
+//! map's 7.687 kg (×0.77 roll/pitch, ×0.75 yaw), which keeps the loops'
+//! crossovers and margins. Thrust drops with axial inflow in a climb (the
+//! map): the margins leave room for that, and `omega_hover` is a parameter.
 
 use super::pid::PidGains;
 
@@ -56,7 +59,7 @@ pub struct AutopilotParams {
     /// Lower rotor-speed command limit [rad/s]. Default 100: motors kept
     /// spinning (a stopped brushless motor restarts slowly).
     pub omega_min: f64,
-    /// Upper rotor-speed command limit [rad/s]. Default 1000: the plant's
+    /// Upper rotor-speed command limit [rad/s]. Default 1200: the plant's
     /// `omega_max`.
     pub omega_max: f64,
     /// Limit of the demanded roll and pitch of the velocity controller (each
@@ -93,12 +96,12 @@ pub struct AutopilotParams {
     /// Default 350, 250, 10: crossover 5.9 rad/s, integral zero at 0.7 rad/s.
     pub vertical_speed: PidGains,
     /// Roll PD (u_Φ, rad/s per rad of error; k_d per rad/s of roll rate p).
-    /// Default 350, 0 (PD: the paper's law), 100: crossover 9.1 rad/s, 53°.
+    /// Default 270, 0 (PD: the paper's law), 77: crossover ≈ 9 rad/s (see the table above).
     pub roll: PidGains,
     /// Pitch PD, same as roll (symmetric vehicle; q as the rate).
     pub pitch: PidGains,
     /// Yaw PID (u_Ψ per rad of wrapped azimuth error; k_d per rad/s of yaw
-    /// rate r). Default 800, 400, 400: crossover 2.9 rad/s, 98°; k_d kept so that
+    /// rate r). Default 600, 300, 300: crossover ≈ 3 rad/s (table above); k_d kept so that
     /// the spin-up reaction's high-frequency loop gain 0.0017·k_d stays < 1.
     pub yaw: PidGains,
     /// e_a of the yaw integral's adaptive coefficient
@@ -118,7 +121,7 @@ pub struct AutopilotParams {
     pub k_gamma: f64,
     /// Enhanced azimuth (washout of Φ·Θ into the yaw signal) on/off.
     pub enhanced_azimuth: bool,
-    /// k_wf [(rad/s)/rad²]: gain of WoF(Φ·Θ) into u_Ψ. Default −2000: see
+    /// k_wf [(rad/s)/rad²]: gain of WoF(Φ·Θ) into u_Ψ. Default −1500: see
     /// [`super::enhancements`] for the derivation (−k_d,ψ/(2τ) with τ = 0.1 s).
     pub k_wf: f64,
     /// τ of WoF(s) = τs/(τs + 1) [s]. Default 0.1 s (see
@@ -134,20 +137,20 @@ impl Default for AutopilotParams {
             kd: 0.02,
         };
         let attitude = PidGains {
-            kp: 350.0,
+            kp: 270.0,
             ki: 0.0,
-            kd: 100.0,
+            kd: 77.0,
         };
         let yaw = PidGains {
-            kp: 800.0,
-            ki: 400.0,
-            kd: 400.0,
+            kp: 600.0,
+            ki: 300.0,
+            kd: 300.0,
         };
         AutopilotParams {
             omega_hover: 600.0,
             w_omega: 0.5,
             omega_min: 100.0,
-            omega_max: 1000.0,
+            omega_max: 1200.0,
             max_tilt: 30f64.to_radians(),
             velocity_u: velocity,
             velocity_v: velocity,
@@ -168,7 +171,7 @@ impl Default for AutopilotParams {
             enhanced_altitude: false,
             k_gamma: 2.0,
             enhanced_azimuth: false,
-            k_wf: -2000.0,
+            k_wf: -1500.0,
             washout_time_constant: 0.1,
         }
     }

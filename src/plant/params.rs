@@ -28,10 +28,18 @@
 //!   k_Q = Q(600 rad/s)/600² = 9.653·10⁻⁷ N·m·s² (0.3475 N·m), so both
 //!   models agree exactly in hover and differ everywhere else (the paper's
 //!   point, Figs. 2 and 3).
-//! * **omega_max 1000 rad/s**: the 60° inclination manoeuvre needs twice the
-//!   hover thrust, Ω ≈ 850 rad/s, plus control margin.
-//! * **Drag areas** C_D·A: 0.05 m² along x and y (frontal area ≈ 0.05 m²,
-//!   C_D ≈ 1), 0.10 m² along z (the disks' blockage seen from above).
+//! * **omega_max 1200 rad/s** (the top of the load map): the 60° inclination
+//!   manoeuvre needs twice the hover thrust. With the quadratic model that
+//!   is Ω ≈ 850 rad/s; with the map it is ≈ 1100 rad/s at the manoeuvre's
+//!   19 m/s, because the tilted disks then see ≈ 16 m/s of axial inflow
+//!   (thrust at 1000 rad/s falls from 52.9 N in hover to 27.3 N): the
+//!   paper's case for the comprehensive rotor model.
+//! * **Drag areas** C_D·A = 0.5 m² on every axis: the vehicle's projected
+//!   area with its four rotor disks (4 × 0.114 m²) as porous plates, C_D ≈ 1,
+//!   whose drag the rotor loads (H-force only) do not carry. The paper gives
+//!   no drag figure, but one result constrains it: its SPEC §6 manoeuvre
+//!   (60° inclination for 10 s) reaches 19 m/s. With 0.5 m² this plant
+//!   reaches 19.9 m/s; with a bare-fuselage 0.05 m² it would reach 53 m/s.
 
 /// Standard gravity [m/s²].
 pub const STANDARD_GRAVITY: f64 = 9.80665;
@@ -79,10 +87,10 @@ impl Default for VehicleParams {
             arm_length: 0.30,
             rotor_inertia: 3.5e-4,
             motor_time_constant: 0.03,
-            omega_max: 1000.0,
+            omega_max: 1200.0,
             rho: SEA_LEVEL_DENSITY,
             g: STANDARD_GRAVITY,
-            drag_area: [0.05, 0.05, 0.10],
+            drag_area: [0.5, 0.5, 0.5],
             k_thrust: DEFAULT_MASS * STANDARD_GRAVITY / (4.0 * DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
             k_torque: DEFAULT_HOVER_TORQUE / (DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
         }

@@ -149,6 +149,9 @@ pub struct Loads {
     pub moment: Vector3<f64>,
     /// Gravity alone, body axes [N].
     pub weight: Vector3<f64>,
+    /// Rotors and fuselage without gravity, body axes [N] (what an
+    /// accelerometer senses, times the mass).
+    pub aerodynamic: Vector3<f64>,
     /// Thrust per rotor [N].
     pub thrust: [f64; 4],
     /// Shaft torque per rotor [N·m].
@@ -274,11 +277,13 @@ impl Quadrotor {
         let v_air = s.velocity - wind_b;
         force += fuselage_drag(&v_air, p.rho, &p.drag_area);
         let weight = gravity_body(&q, p.mass, p.g);
+        let aerodynamic = force;
         force += weight;
         Loads {
             force,
             moment,
             weight,
+            aerodynamic,
             thrust,
             torque,
         }
@@ -333,7 +338,7 @@ impl Quadrotor {
         let l = self.loads(&self.body, &self.omega, &omega_dot);
         let (phi, theta, psi) = euler_from_quaternion(&q);
         let v_ned = q.transform_vector(&self.body.velocity);
-        let sf = (l.force - l.weight) / self.params.mass;
+        let sf = l.aerodynamic / self.params.mass;
         self.out = Outputs {
             euler: [phi, theta, psi],
             velocity_ned: [v_ned.x, v_ned.y, v_ned.z],

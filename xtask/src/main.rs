@@ -94,7 +94,40 @@ fn bench() -> Result<(), String> {
     let mut b = cargo();
     b.args(["bench", "--bench", "autopilot_do_step", "--", "--noplot"]);
     b.env("AUTOPILOT_SO", repo_root().join("target/release/libAutopilot.so"));
-    run(b, "cargo bench (target: one Autopilot doStep <= 0.3 us)")
+    run(b, "cargo bench (target: one Autopilot doStep <= 0.3 us)")?;
+    print_ratios()
+}
+
+/// Criterion's mean estimate [ns] of a benchmark (target/criterion/<id>/new).
+fn estimate_ns(id: &str) -> Result<f64, String> {
+    let path = repo_root().join("target/criterion").join(id).join("new/estimates.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    v["mean"]["point_estimate"]
+        .as_f64()
+        .ok_or_else(|| format!("{}: no mean.point_estimate", path.display()))
+}
+
+/// The benchmark figures against their targets, and the map's speed-up.
+fn print_ratios() -> Result<(), String> {
+    let quadratic = estimate_ns("plant/doStep_1ms_quadratic")?;
+    let map = estimate_ns("plant/doStep_1ms_loadmap")?;
+    let bem = estimate_ns("plant/doStep_1ms_blade_element")?;
+    println!("benchmark figures (criterion means, one 1 ms fmi2DoStep through the C ABI):");
+    println!(
+        "  quadratic rotors      {quadratic:10.0} ns   target 1000 ns   ratio {:.2}",
+        quadratic / 1000.0
+    );
+    println!(
+        "  load-map rotors       {map:10.0} ns   target 1500 ns   ratio {:.2}",
+        map / 1500.0
+    );
+    println!(
+        "  direct blade element  {bem:10.0} ns   {:.0}x the load map (the paper's reason for the maps); real time x{:.1}",
+        bem / map,
+        1e6 / bem
+    );
+    Ok(())
 }
 
 /// `cargo xtask evaluate`: SPEC §6, basic vs enhanced, default plant and
