@@ -2,11 +2,22 @@
 //! entry-point file that every FMU crate includes and the C types.
 //! The result lands in OUT_DIR; a test compares it with the committed
 //! `include/quadrotor_fmu_fmi2.h` (`cargo xtask codegen` refreshes that).
+//!
+//! It also compiles the co-simulation master's variadic FMI logger
+//! (`src/cosim/logger.c`, see there why it is C) into a static library.
 
 fn main() {
     println!("cargo:rerun-if-changed=src/export/entry_points.rs");
     println!("cargo:rerun-if-changed=src/export/types.rs");
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src/cosim/logger.c");
+    cc::Build::new()
+        .file("src/cosim/logger.c")
+        .std("c11")
+        .warnings(true)
+        .extra_warnings(true)
+        .warnings_into_errors(true)
+        .compile("quadrotor_cosim_logger");
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
     let config = cbindgen::Config {
         language: cbindgen::Language::C,

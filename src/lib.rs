@@ -13,10 +13,15 @@
 //! * [`plant`] — the 6-DOF quadrotor (paper eqs. 1–4): parameters, per-rotor
 //!   inflow, rotor models, airframe loads, rigid-body derivative, motors and the
 //!   RK4 integrator, and the FMU model that binds them to the variable table.
+//! * [`cosim`] — a co-simulation master that imports FMI 2.0 Co-Simulation
+//!   FMUs through their C ABI (unzip, dlopen, the standard call sequence),
+//!   connects them by name and steps them at a fixed communication step;
+//!   scenario files, recording, metrics (`cargo xtask demo` runs on it).
 //!
 //! Conventions (SPEC §1): SI units; earth frame NED, body frame FRD; Euler
 //! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
 #![warn(missing_docs)]
 
+pub mod cosim;
 pub mod export;
 pub mod plant;

@@ -1,0 +1,39 @@
+//! A co-simulation master for FMI 2.0 Co-Simulation FMUs, driving them
+//! through their C ABI exactly as any importer does: unzip the `.fmu`, read
+//! `modelDescription.xml`, `dlopen` `binaries/<platform>/<id>.so`, call the
+//! standard sequence (instantiate, setup, initialization mode, set/get,
+//! doStep, terminate, free). It never reaches into the Rust models.
+//!
+//! * [`fmu_archive`] — extraction and the model description.
+//! * [`library`] — the shared library, the `fmi2*` functions, the logger.
+//! * [`slave`] — one instance: typed set/get by name, the life cycle, every
+//!   non-OK status an [`Error`].
+//! * [`system`] — instances and connections, Jacobi stepping (the call order
+//!   is documented there).
+//! * [`scenario`] — scenario files (TOML) and running them.
+//! * [`recorder`] — recording and CSV.
+//! * [`metrics`] — integral square errors and peaks.
+//!
+//! ```no_run
+//! use quadrotor_fmu::cosim::{Scenario, Simulation};
+//! let scenario = Scenario::load("examples/scenarios/hover.toml")?;
+//! let recording = Simulation::new(&scenario, "target/fmu".as_ref())?.run(|_, _| {})?;
+//! println!("{:?}", recording.column("plant.altitude").unwrap().last());
+//! # Ok::<(), quadrotor_fmu::cosim::Error>(())
+//! ```
+
+pub mod error;
+pub mod fmu_archive;
+pub mod library;
+pub mod metrics;
+pub mod recorder;
+pub mod scenario;
+pub mod slave;
+pub mod system;
+
+pub use error::{Error, Result};
+pub use fmu_archive::{Causality, FmuArchive, ModelDescription, ScalarVariable, VarType, Variability};
+pub use recorder::{Recorder, Recording};
+pub use scenario::{Scenario, Simulation};
+pub use slave::{Fmu, InstantiateOptions, LogRecord, Slave, Value};
+pub use system::{Connection, Endpoint, System};
