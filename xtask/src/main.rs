@@ -6,10 +6,15 @@
 //! * `test` — every test: formatting, clippy, Rust tests, packaging, and the
 //!   importer tests of `fmu-tests/` in a virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
+//! * `demo` — the paper's section 3 evaluation through the packaged FMUs:
+//!   CSVs, figures and the ISE table in `target/demo/` (see `demo.rs`).
+//! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
+//!   scenario through the co-simulation master.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod demo;
 mod package;
 mod pytests;
 
@@ -44,10 +49,11 @@ fn main() -> ExitCode {
         Some("codegen") => package::codegen(args.iter().any(|a| a == "--check")),
         Some("test") => test(),
         Some("bench") => bench(),
+        Some("demo") => demo::demo(&args[1..]),
+        Some("cosim") => demo::cosim(&args[1..]),
         _ => {
             eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | bench>\n\
-                 (the paper's evaluation, `cargo xtask demo`, arrives with the autopilot and the co-simulation master)"
+                "usage: cargo xtask <package | codegen [--check] | test | bench | demo | cosim SCENARIO.toml [options]>"
             );
             return ExitCode::from(2);
         }
@@ -68,10 +74,15 @@ fn test() -> Result<(), String> {
     let mut clippy = cargo();
     clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
     run(clippy, "cargo clippy -D warnings")?;
+    // Packaging comes before the Rust tests: the co-simulation master's tests
+    // (tests/cosim_*.rs) drive the packaged .fmu archives, as an importer does.
+    let fmus = package::package()?;
     let mut t = cargo();
     t.args(["test", "--workspace"]);
-    run(t, "cargo test (unit, physics, export layer, generated files)")?;
-    let fmus = package::package()?;
+    run(
+        t,
+        "cargo test (unit, physics, export layer, generated files, co-simulation master)",
+    )?;
     pytests::run_pytests(&fmus)
 }
 

@@ -1,0 +1,617 @@
+//! `cargo xtask demo`: the paper's section 3 evaluation through the two
+//! packaged FMUs, and `cargo xtask cosim`: any scenario file through the
+//! co-simulation master.
+//!
+//! The demo packages the FMUs (cargo's incremental release build: a no-op
+//! when nothing changed), then flies `examples/scenarios/evaluation.toml`
+//! four times through `quadrotor_fmu::cosim` — the basic and the enhanced
+//! autopilot, each with the load-map rotors of the file (`rotor_model = 2`)
+//! and with the quadratic ones (`rotor_model = 1`) — and writes to
+//! `target/demo/`:
+//! * `evaluation_<autopilot>_<rotors>.csv`, one row per 10 ms;
+//! * `fig15_roll.png` … `fig20_azimuth.png`, basic and enhanced on the same
+//!   axes (load-map rotors), as the paper's Figs. 15–20;
+//! * `table.md` and `table.json`: the table printed at the end.
+//!
+//! Figures are drawn by plotters' bitmap backend; text is rendered by
+//! ab_glyph from the DejaVu Sans font compiled into the binary (the `dejavu`
+//! crate), so no system font, fontconfig or freetype is needed.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use quadrotor_fmu::cosim::metrics::{ise_trapezoid, peak_abs, peak_norm, wrap_angle};
+use quadrotor_fmu::cosim::{Recording, Scenario, Simulation};
+
+use crate::{package, repo_root};
+
+/// One flight of the evaluation manoeuvre.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Variant {
+    /// Both enhancements on (SPEC §4) or both off.
+    pub enhanced: bool,
+    /// `rotor_model` of the plant: 2 load map, 1 quadratic.
+    pub rotor_model: i64,
+}
+
+impl Variant {
+    /// The four flights, in the order flown.
+    pub const ALL: [Variant; 4] = [
+        Variant {
+            enhanced: false,
+            rotor_model: 2,
+        },
+        Variant {
+            enhanced: true,
+            rotor_model: 2,
+        },
+        Variant {
+            enhanced: false,
+            rotor_model: 1,
+        },
+        Variant {
+            enhanced: true,
+            rotor_model: 1,
+        },
+    ];
+
+    /// "basic" / "enhanced".
+    pub fn autopilot(self) -> &'static str {
+        if self.enhanced {
+            "enhanced"
+        } else {
+            "basic"
+        }
+    }
+
+    /// "loadmap" / "quadratic".
+    pub fn rotors(self) -> &'static str {
+        if self.rotor_model == 1 {
+            "quadratic"
+        } else {
+            "loadmap"
+        }
+    }
+
+    /// `evaluation_<autopilot>_<rotors>`.
+    pub fn stem(self) -> String {
+        format!("evaluation_{}_{}", self.autopilot(), self.rotors())
+    }
+
+    /// The scenario with this variant's overrides.
+    pub fn apply(self, base: &Scenario) -> Result<Scenario, String> {
+        let mut s = base.clone();
+        s.name = self.stem();
+        s.set_start("plant", "rotor_model", self.rotor_model)
+            .map_err(|e| e.to_string())?;
+        for switch in ["enhanced_altitude", "enhanced_azimuth"] {
+            s.set_start("autopilot", switch, self.enhanced)
+                .map_err(|e| e.to_string())?;
+        }
+        Ok(s)
+    }
+}
+
+/// The figures of merit of one flight (SPEC §6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Metrics {
+    /// max √(v_n² + v_e²) [m/s].
+    pub peak_speed: f64,
+    /// max γ [rad].
+    pub peak_inclination: f64,
+    /// ∫(h − h(t0))² dt [m²·s]: h_hold is the start altitude (climb_rate_ref
+    /// is zero all along, so the autopilot holds the altitude it started at).
+    pub ise_altitude: f64,
+    /// ∫ wrap(ψ − ψ_ref)² dt [rad²·s].
+    pub ise_azimuth: f64,
+    /// h(t0) − min h [m].
+    pub altitude_loss: f64,
+}
+
+/// Column of a recording, or an error naming it.
+fn column(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
+    r.column(name)
+        .ok_or_else(|| format!("the recording has no column {name}"))
+}
+
+impl Metrics {
+    /// From a recording with `plant.{v_n,v_e,inclination,altitude,psi}` and
+    /// `autopilot.psi_ref` (integrals by the trapezoid rule over every
+    /// communication point).
+    pub fn of(r: &Recording) -> Result<Metrics, String> {
+        let h = column(r, "plant.altitude")?;
+        let psi = column(r, "plant.psi")?;
+        let psi_ref = column(r, "autopilot.psi_ref")?;
+        let h0 = *h.first().ok_or("empty recording")?;
+        let eh: Vec<f64> = h.iter().map(|x| x - h0).collect();
+        let epsi: Vec<f64> = psi.iter().zip(&psi_ref).map(|(a, b)| wrap_angle(a - b)).collect();
+        Ok(Metrics {
+            peak_speed: peak_norm(&column(r, "plant.v_n")?, &column(r, "plant.v_e")?),
+            peak_inclination: peak_abs(&column(r, "plant.inclination")?),
+            ise_altitude: ise_trapezoid(&r.time, &eh),
+            ise_azimuth: ise_trapezoid(&r.time, &epsi),
+            altitude_loss: h0 - h.iter().cloned().fold(f64::INFINITY, f64::min),
+        })
+    }
+}
+
+/// `cargo xtask demo`.
+pub fn demo(args: &[String]) -> Result<(), String> {
+    let root = repo_root();
+    let out = root.join("target/demo");
+    if args.iter().any(|a| a == "--help") {
+        eprintln!("usage: cargo xtask demo   (writes {})", out.display());
+        return Ok(());
+    }
+    let started = Instant::now();
+    let fmus = package::package()?;
+    let fmu_dir = root.join("target/fmu");
+    let autopilot = fmu_dir.join("Autopilot.fmu");
+    if !fmus.iter().any(|f| f.ends_with("Autopilot.fmu")) || !autopilot.is_file() {
+        return Err(format!(
+            "the demo flies Quadrotor.fmu under Autopilot.fmu, and Autopilot.fmu is not built yet \
+             (`cargo xtask package` wrote only {}; the autopilot arrives with issue #4). \
+             The master itself runs now: `cargo xtask cosim examples/scenarios/plant_rotor_step.toml`",
+            fmus.iter()
+                .map(|f| f.file_name().unwrap_or_default().to_string_lossy().into_owned())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    let base = Scenario::load(root.join("examples/scenarios/evaluation.toml")).map_err(|e| e.to_string())?;
+    let steps = base.steps().map_err(|e| e.to_string())?;
+    let bar = indicatif::ProgressBar::new(steps * Variant::ALL.len() as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg:<28} [{bar:40}] {percent:>3}% {elapsed_precise}")
+            .map_err(|e| e.to_string())?
+            .progress_chars("=> "),
+    );
+    let mut runs = Vec::new();
+    for (i, v) in Variant::ALL.iter().enumerate() {
+        bar.set_message(v.stem());
+        let scenario = v.apply(&base)?;
+        let t = Instant::now();
+        let offset = i as u64 * steps;
+        let rec = Simulation::new(&scenario, &fmu_dir)
+            .and_then(|s| {
+                s.run(|k, _| {
+                    if k % 500 == 0 {
+                        bar.set_position(offset + k)
+                    }
+                })
+            })
+            .map_err(|e| format!("{}: {e}", v.stem()))?;
+        let wall = t.elapsed().as_secs_f64();
+        rec.write_csv(&out.join(format!("{}.csv", v.stem())), Simulation::csv_every(&scenario))
+            .map_err(|e| e.to_string())?;
+        let m = Metrics::of(&rec)?;
+        runs.push((*v, rec, m, wall));
+    }
+    bar.finish_and_clear();
+    let recs: Vec<(&str, &Recording)> = runs
+        .iter()
+        .filter(|(v, ..)| v.rotor_model == 2)
+        .map(|(v, r, ..)| (v.autopilot(), r))
+        .collect();
+    let figures = draw_figures(&out, &recs)?;
+    let table = table(
+        &runs
+            .iter()
+            .map(|(v, _, m, wall)| (*v, *m, *wall, steps))
+            .collect::<Vec<_>>(),
+    );
+    std::fs::write(out.join("table.md"), &table).map_err(|e| e.to_string())?;
+    std::fs::write(
+        out.join("table.json"),
+        table_json(&runs.iter().map(|(v, _, m, _)| (*v, *m)).collect::<Vec<_>>()),
+    )
+    .map_err(|e| e.to_string())?;
+    println!("{table}");
+    println!(
+        "wrote {} CSVs, {} figures, table.md and table.json to {} in {:.1} s",
+        runs.len(),
+        figures.len(),
+        out.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// The table of the demo (Markdown).
+pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
+    let find = |enhanced: bool, rotor_model: i64| {
+        runs.iter()
+            .find(|(v, ..)| v.enhanced == enhanced && v.rotor_model == rotor_model)
+            .map(|(_, m, ..)| *m)
+    };
+    let mut s = String::new();
+    s.push_str("## Evaluation manoeuvre (SPEC §6): 45°/45° roll and pitch, altitude and azimuth held\n\n");
+    s.push_str(
+        "Load-map rotors (rotor_model = 2), 1 ms communication step, through Quadrotor.fmu and Autopilot.fmu.\n\n",
+    );
+    s.push_str("| | basic | enhanced | enhanced / basic |\n|---|---:|---:|---:|\n");
+    if let (Some(b), Some(e)) = (find(false, 2), find(true, 2)) {
+        let row = |name: &str, b: f64, e: f64, unit: &str, scale: f64| {
+            format!(
+                "| {name} [{unit}] | {:.4} | {:.4} | {:.3} |\n",
+                b * scale,
+                e * scale,
+                if b != 0.0 { e / b } else { f64::NAN }
+            )
+        };
+        let deg = 180.0 / std::f64::consts::PI;
+        s.push_str(&row("peak horizontal speed", b.peak_speed, e.peak_speed, "m/s", 1.0));
+        s.push_str(&row(
+            "peak inclination",
+            b.peak_inclination,
+            e.peak_inclination,
+            "deg",
+            deg,
+        ));
+        s.push_str(&row(
+            "ISE altitude ∫(h − h_hold)² dt",
+            b.ise_altitude,
+            e.ise_altitude,
+            "m²·s",
+            1.0,
+        ));
+        s.push_str(&row(
+            "ISE azimuth ∫(ψ − ψ_ref)² dt",
+            b.ise_azimuth,
+            e.ise_azimuth,
+            "rad²·s",
+            1.0,
+        ));
+    }
+    s.push_str(
+        "\nPaper (section 3, Table 1): \"Integral Square Errors (ISE) are much lower for enhancement \
+         controllers\"; the vehicle \"accelerated to 19 m/s of horizontal velocity at inclination angle of 60°\".\n\n",
+    );
+    s.push_str("### Rotor model: load map vs quadratic (T = k_T Ω²)\n\n");
+    s.push_str("| autopilot | rotors | peak speed [m/s] | altitude loss [m] | ISE altitude [m²·s] |\n|---|---|---:|---:|---:|\n");
+    for (v, m, ..) in runs {
+        s.push_str(&format!(
+            "| {} | {} | {:.3} | {:.3} | {:.4} |\n",
+            v.autopilot(),
+            v.rotors(),
+            m.peak_speed,
+            m.altitude_loss,
+            m.ise_altitude
+        ));
+    }
+    s.push_str(
+        "\nPaper: 19 m/s peak. Its case for the comprehensive rotor model is that thrust depends strongly on \
+         inflow: at 60° inclination the rotors see a large axial inflow, which the quadratic model ignores.\n\n",
+    );
+    s.push_str("| run | wall time [s] | per communication step [µs] |\n|---|---:|---:|\n");
+    for (v, _, wall, steps) in runs {
+        s.push_str(&format!(
+            "| {} | {:.2} | {:.2} |\n",
+            v.stem(),
+            wall,
+            wall / *steps as f64 * 1e6
+        ));
+    }
+    s
+}
+
+/// The table as JSON, for the test that re-flies it through fmpy.
+pub fn table_json(runs: &[(Variant, Metrics)]) -> String {
+    let mut s = String::from("{\n  \"runs\": [\n");
+    for (i, (v, m)) in runs.iter().enumerate() {
+        s.push_str(&format!(
+            "    {{\"name\": \"{}\", \"enhanced\": {}, \"rotor_model\": {}, \"peak_speed\": {:?}, \
+             \"peak_inclination\": {:?}, \"ise_altitude\": {:?}, \"ise_azimuth\": {:?}, \"altitude_loss\": {:?}}}{}\n",
+            v.stem(),
+            v.enhanced,
+            v.rotor_model,
+            m.peak_speed,
+            m.peak_inclination,
+            m.ise_altitude,
+            m.ise_azimuth,
+            m.altitude_loss,
+            if i + 1 < runs.len() { "," } else { "" }
+        ));
+    }
+    s.push_str("  ]\n}\n");
+    s
+}
+
+/// One figure: a signal of every run against time.
+pub struct Figure {
+    /// File name.
+    pub file: &'static str,
+    /// Title (the paper's caption).
+    pub title: &'static str,
+    /// y-axis label.
+    pub y_label: &'static str,
+    /// The value plotted, from a recording.
+    pub signal: fn(&Recording) -> Result<Vec<f64>, String>,
+}
+
+fn deg(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
+    Ok(column(r, name)?.into_iter().map(f64::to_degrees).collect())
+}
+
+/// The paper's Figs. 15–20.
+pub const FIGURES: [Figure; 6] = [
+    Figure {
+        file: "fig15_roll.png",
+        title: "Fig. 15 Roll angle for basic and enhanced autopilot",
+        y_label: "roll φ [deg]",
+        signal: |r| deg(r, "plant.phi"),
+    },
+    Figure {
+        file: "fig16_pitch.png",
+        title: "Fig. 16 Pitch angle for basic and enhanced autopilot",
+        y_label: "pitch θ [deg]",
+        signal: |r| deg(r, "plant.theta"),
+    },
+    Figure {
+        file: "fig17_horizontal_speed.png",
+        title: "Fig. 17 Horizontal speed for basic and enhanced autopilot",
+        y_label: "horizontal speed [m/s]",
+        signal: |r| {
+            let (n, e) = (column(r, "plant.v_n")?, column(r, "plant.v_e")?);
+            Ok(n.iter().zip(&e).map(|(a, b)| a.hypot(*b)).collect())
+        },
+    },
+    Figure {
+        file: "fig18_inclination.png",
+        title: "Fig. 18 Inclination angle for basic and enhanced autopilot",
+        y_label: "inclination γ [deg]",
+        signal: |r| deg(r, "plant.inclination"),
+    },
+    Figure {
+        file: "fig19_altitude.png",
+        title: "Fig. 19 Altitude for basic and enhanced autopilot",
+        y_label: "altitude h [m]",
+        signal: |r| column(r, "plant.altitude"),
+    },
+    Figure {
+        file: "fig20_azimuth.png",
+        title: "Fig. 20 Azimuth angle for basic and enhanced autopilot",
+        y_label: "azimuth ψ [deg]",
+        signal: |r| deg(r, "plant.psi"),
+    },
+];
+
+fn register_font() -> Result<(), String> {
+    use plotters::style::{register_font, FontStyle};
+    static ONCE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    ONCE.get_or_init(|| {
+        register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
+            .map_err(|_| "the embedded DejaVu Sans font is not a valid TrueType font".to_string())
+    })
+    .clone()
+}
+
+/// Draw every figure of [`FIGURES`] for the labelled recordings into `dir`;
+/// returns the files written.
+pub fn draw_figures(dir: &Path, runs: &[(&str, &Recording)]) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut written = Vec::new();
+    for f in &FIGURES {
+        let path = dir.join(f.file);
+        let series: Vec<(&str, &[f64], Vec<f64>)> = runs
+            .iter()
+            .map(|(label, r)| (f.signal)(r).map(|y| (*label, r.time.as_slice(), y)))
+            .collect::<Result<_, _>>()?;
+        draw(&path, f.title, f.y_label, &series).map_err(|e| format!("{}: {e}", path.display()))?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// One PNG (1000 × 560) of `series` (label, t, y) against time.
+pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Vec<f64>)]) -> Result<(), String> {
+    use plotters::prelude::*;
+    register_font()?;
+    let err = |e: &dyn std::fmt::Display| e.to_string();
+    let (mut t_max, mut y_min, mut y_max) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY);
+    for (_, t, y) in series {
+        t_max = t_max.max(t.last().copied().unwrap_or(0.0));
+        for v in y {
+            y_min = y_min.min(*v);
+            y_max = y_max.max(*v);
+        }
+    }
+    if !(y_min.is_finite() && y_max.is_finite()) {
+        return Err(format!("{title}: no finite values to plot"));
+    }
+    let pad = ((y_max - y_min) * 0.08).max(1e-6 * y_max.abs().max(1.0));
+    let root = BitMapBackend::new(path, (1000, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(14)
+        .x_label_area_size(44)
+        .y_label_area_size(72)
+        .build_cartesian_2d(0.0..t_max.max(1e-9), (y_min - pad)..(y_max + pad))
+        .map_err(|e| err(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc("time t [s]")
+        .y_desc(y_label)
+        .label_style(("sans-serif", 15))
+        .draw()
+        .map_err(|e| err(&e))?;
+    let colours = [
+        RGBColor(200, 30, 30),
+        RGBColor(20, 80, 200),
+        RGBColor(20, 150, 60),
+        RGBColor(120, 60, 160),
+    ];
+    for (i, (label, t, y)) in series.iter().enumerate() {
+        let c = colours[i % colours.len()];
+        chart
+            .draw_series(LineSeries::new(
+                t.iter().copied().zip(y.iter().copied()),
+                c.stroke_width(2),
+            ))
+            .map_err(|e| err(&e))?
+            .label(*label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 16))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+/// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]…`:
+/// run one scenario through the master and write its recording.
+pub fn cosim(args: &[String]) -> Result<(), String> {
+    let usage =
+        "usage: cargo xtask cosim SCENARIO.toml [--fmu-dir DIR] [--csv FILE] [--set instance.variable=VALUE]...";
+    let mut scenario_path = None;
+    let mut fmu_dir = repo_root().join("target/fmu");
+    let mut csv = None;
+    let mut sets = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--fmu-dir" => fmu_dir = PathBuf::from(it.next().ok_or(usage)?),
+            "--csv" => csv = Some(PathBuf::from(it.next().ok_or(usage)?)),
+            "--set" => sets.push(it.next().ok_or(usage)?.clone()),
+            s if !s.starts_with("--") && scenario_path.is_none() => scenario_path = Some(PathBuf::from(s)),
+            _ => return Err(usage.into()),
+        }
+    }
+    let scenario_path = scenario_path.ok_or(usage)?;
+    let mut scenario = Scenario::load(&scenario_path).map_err(|e| e.to_string())?;
+    for s in &sets {
+        let (target, value) = s.split_once('=').ok_or(usage)?;
+        let (instance, variable) = target.split_once('.').ok_or(usage)?;
+        let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
+            .map_err(|e| format!("--set {s}: {e}"))?
+            .remove("v")
+            .ok_or(usage)?;
+        scenario
+            .set_start(instance, variable, value)
+            .map_err(|e| e.to_string())?;
+    }
+    let t = Instant::now();
+    let rec = Simulation::new(&scenario, &fmu_dir)
+        .and_then(|s| s.run(|_, _| {}))
+        .map_err(|e| e.to_string())?;
+    let wall = t.elapsed().as_secs_f64();
+    let csv = csv.unwrap_or_else(|| repo_root().join("target/cosim").join(format!("{}.csv", scenario.name)));
+    rec.write_csv(&csv, Simulation::csv_every(&scenario))
+        .map_err(|e| e.to_string())?;
+    let steps = rec.time.len().saturating_sub(1);
+    println!(
+        "{}: {steps} steps of {} s in {wall:.3} s ({:.2} µs per step), wrote {}",
+        scenario.name,
+        scenario.step,
+        wall / steps.max(1) as f64 * 1e6,
+        csv.display()
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn recording(scale: f64) -> Recording {
+        let names = [
+            "plant.phi",
+            "plant.theta",
+            "plant.psi",
+            "plant.inclination",
+            "plant.altitude",
+            "plant.v_n",
+            "plant.v_e",
+            "autopilot.psi_ref",
+        ];
+        let time: Vec<f64> = (0..=400).map(|k| k as f64 * 0.1).collect();
+        let rows = time
+            .iter()
+            .map(|&t| {
+                let a = scale * (t / 6.0).sin();
+                vec![a, a, 0.01 * a, 1.2 * a.abs(), 50.0 - a, 10.0 * a, 5.0 * a, 0.0]
+            })
+            .collect();
+        Recording {
+            names: names.iter().map(|s| s.to_string()).collect(),
+            time,
+            rows,
+        }
+    }
+
+    /// Every figure renders with the embedded font (no system font) into a
+    /// PNG of the stated size that is not blank.
+    #[test]
+    fn figures_render_without_system_fonts() {
+        let dir = tempfile::tempdir().unwrap();
+        let dir = std::env::var_os("DEMO_FIGURE_DIR").map_or(dir.path().to_path_buf(), PathBuf::from);
+        let dir = dir.as_path();
+        let (a, b) = (recording(0.7), recording(0.5));
+        let files = draw_figures(dir, &[("basic", &a), ("enhanced", &b)]).unwrap();
+        assert_eq!(files.len(), 6);
+        for f in files {
+            let bytes = std::fs::read(&f).unwrap();
+            assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{}", f.display());
+            // IHDR: width and height, big-endian, at bytes 16..24
+            assert_eq!(u32::from_be_bytes(bytes[16..20].try_into().unwrap()), 1000);
+            assert_eq!(u32::from_be_bytes(bytes[20..24].try_into().unwrap()), 560);
+            // a white 1000 × 560 PNG compresses to ~2 kB; curves, ticks and
+            // text make it far larger
+            assert!(
+                bytes.len() > 20_000,
+                "{}: {} bytes, nothing drawn?",
+                f.display(),
+                bytes.len()
+            );
+        }
+    }
+
+    #[test]
+    fn metrics_of_a_recording() {
+        let r = recording(0.7);
+        let m = Metrics::of(&r).unwrap();
+        // peak of √((10a)² + (5a)²) = √125 · 0.7 (a reaches 0.7 at t = 3π ≈ 9.42 s,
+        // sampled at 0.1 s: within 1e-4 relative of the peak)
+        assert!((m.peak_speed - 125f64.sqrt() * 0.7).abs() < 1e-3, "{m:?}");
+        assert!((m.altitude_loss - 0.7).abs() < 1e-3);
+        // ∫ a² dt over 40 s by the trapezoid rule, as metrics.rs computes it
+        let e: Vec<f64> = r.time.iter().map(|t| 0.7 * (t / 6.0).sin()).collect();
+        // (h − h0) = (50 − a) − 50 carries 50's rounding (~7e-15 m) into
+        // every sample: relative 1e-12 is that, with margin
+        let ise = ise_trapezoid(&r.time, &e);
+        assert!(
+            (m.ise_altitude - ise).abs() <= 1e-12 * ise,
+            "{} vs {ise}",
+            m.ise_altitude
+        );
+        let text = table(&[(Variant::ALL[0], m, 1.0, 40_000), (Variant::ALL[1], m, 1.0, 40_000)]);
+        assert!(
+            text.contains("| peak horizontal speed [m/s] | 7.8262 | 7.8262 | 1.000 |"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn variants_override_the_scenario() {
+        let base = Scenario::load(repo_root().join("examples/scenarios/evaluation.toml")).unwrap();
+        let s = Variant {
+            enhanced: true,
+            rotor_model: 1,
+        }
+        .apply(&base)
+        .unwrap();
+        let ap = s.fmus.iter().find(|f| f.instance == "autopilot").unwrap();
+        assert_eq!(ap.start["enhanced_altitude"], toml::Value::Boolean(true));
+        assert_eq!(ap.start["enhanced_azimuth"], toml::Value::Boolean(true));
+        let plant = s.fmus.iter().find(|f| f.instance == "plant").unwrap();
+        assert_eq!(plant.start["rotor_model"], toml::Value::Integer(1));
+        assert_eq!(s.name, "evaluation_enhanced_quadratic");
+    }
+}
