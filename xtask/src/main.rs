@@ -10,6 +10,8 @@
 //!   CSVs, figures and the ISE table in `target/demo/` (see `demo.rs`).
 //! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
 //!   scenario through the co-simulation master.
+//! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
+//!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -17,6 +19,7 @@ use std::process::{Command, ExitCode};
 mod demo;
 mod package;
 mod pytests;
+mod ssp;
 
 fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -51,9 +54,10 @@ fn main() -> ExitCode {
         Some("bench") => bench(),
         Some("demo") => demo::demo(&args[1..]),
         Some("cosim") => demo::cosim(&args[1..]),
+        Some("ssp") => ssp::ssp(&args[1..]),
         _ => {
             eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | bench | demo | cosim SCENARIO.toml [options]>"
+                "usage: cargo xtask <package | codegen [--check] | test | bench | demo | cosim SCENARIO.toml [options] | ssp [SCENARIO.toml] [options]>"
             );
             return ExitCode::from(2);
         }
