@@ -1,0 +1,84 @@
+"""Helpers of the co-simulation tests (test_master_agreement.py,
+test_examples_cosim.py): the project's master through `cargo xtask`, the
+example scripts as modules, CSV reading, and the Autopilot.fmu lookup."""
+from __future__ import annotations
+
+import csv
+import importlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parent.parent
+EXAMPLES = REPO / "examples"
+SCENARIOS = EXAMPLES / "scenarios"
+TEST_SCENARIOS = Path(__file__).resolve().parent / "scenarios"
+
+
+class AutopilotMissing(FileNotFoundError):
+    """Autopilot.fmu is not built (issue #4). Tests that need it are marked
+    xfail(strict=True, raises=AutopilotMissing): they run, fail for exactly
+    this reason, and turn into failures (XPASS strict) the day the FMU
+    exists, so that the marker is removed then."""
+
+
+def autopilot_fmu() -> Path:
+    path = Path(os.environ.get("AUTOPILOT_FMU") or REPO / "target" / "fmu" / "Autopilot.fmu")
+    if not path.is_file():
+        raise AutopilotMissing(f"{path} does not exist: Autopilot.fmu arrives with issue #4")
+    return path
+
+
+NEEDS_AUTOPILOT = dict(strict=True, raises=AutopilotMissing, reason="needs Autopilot.fmu (issue #4)")
+
+
+def fmu_dir_with(tmp: Path, *fmus: Path) -> Path:
+    """A directory holding the given FMUs under their own names (scenario
+    files name them relative to the FMU directory)."""
+    tmp.mkdir(parents=True, exist_ok=True)
+    for f in fmus:
+        if not (tmp / f.name).exists():
+            shutil.copyfile(f, tmp / f.name)
+    return tmp
+
+
+def xtask(*args: str, timeout: float = 600) -> str:
+    """`cargo xtask ARGS` in the repository (the master, SSP building)."""
+    cmd = [os.environ.get("CARGO", "cargo"), "xtask", *args]
+    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stdout}{proc.stderr}"
+    return proc.stdout
+
+
+def master_run(scenario: Path, fmu_dir: Path, csv_path: Path, *sets: str):
+    """The project's master on a scenario: (names, times, rows) incl. t0."""
+    args = ["cosim", str(scenario), "--fmu-dir", str(fmu_dir), "--csv", str(csv_path)]
+    for s in sets:
+        args += ["--set", s]
+    xtask(*args)
+    return read_csv(csv_path)
+
+
+def read_csv(path: Path):
+    with open(path) as f:
+        r = csv.reader(f)
+        header = next(r)
+        data = np.array([[float(x) for x in row] for row in r])
+    return header[1:], data[:, 0], data[:, 1:]
+
+
+def example(name: str):
+    """Import examples/<name>.py as a module."""
+    if str(EXAMPLES) not in sys.path:
+        sys.path.insert(0, str(EXAMPLES))
+    return importlib.import_module(name)
+
+
+def load_scenario(path: Path) -> dict:
+    import tomllib
+    with open(path, "rb") as f:
+        return tomllib.load(f)
