@@ -161,7 +161,7 @@ impl Scenario {
     /// The number of communication steps.
     pub fn steps(&self) -> Result<u64> {
         let n = (self.duration / self.step).round();
-        if !(n >= 1.0) || (n * self.step - self.duration).abs() > 1e-9 * self.duration.max(1.0) {
+        if n.is_nan() || n < 1.0 || (n * self.step - self.duration).abs() > 1e-9 * self.duration.max(1.0) {
             return Err(Error::scenario(
                 &self.source,
                 format!(
@@ -181,7 +181,7 @@ impl Scenario {
                 self.step
             )));
         }
-        if !(self.duration > 0.0 && self.duration.is_finite()) || !self.start_time.is_finite() {
+        if !(self.duration > 0.0 && self.duration.is_finite() && self.start_time.is_finite()) {
             return Err(fault(format!(
                 "duration = {}: must be a positive number of seconds",
                 self.duration
@@ -214,7 +214,7 @@ impl Scenario {
             endpoint(v, "output.variables")?;
         }
         if let Some(dt) = self.output.csv_interval {
-            if !(dt >= self.step) {
+            if dt.is_nan() || dt < self.step {
                 return Err(fault(format!(
                     "output.csv_interval = {dt}: must be at least the step {}",
                     self.step

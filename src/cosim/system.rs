@@ -106,7 +106,7 @@ pub struct System {
 impl System {
     /// An empty system stepping by `step_size` [s] from `start_time`.
     pub fn new(start_time: f64, step_size: f64) -> Result<System> {
-        if !(step_size > 0.0 && step_size.is_finite()) || !start_time.is_finite() {
+        if !(step_size > 0.0 && step_size.is_finite() && start_time.is_finite()) {
             return Err(Error::variable(
                 "system",
                 format!("step size {step_size} s from {start_time} s: the step must be finite and positive"),
