@@ -427,6 +427,16 @@ impl Simulation {
         Ok(())
     }
 
+    /// Initialize the slaves (start values, series at t0) and hand the
+    /// system over, for a caller that steps it itself (operator inputs and
+    /// recording are then the caller's).
+    pub fn into_initialized_system(mut self) -> Result<System> {
+        let n = self.scenario.steps()?;
+        let stop = self.system.time_at(n);
+        self.system.initialize(Some(stop), &self.start_values)?;
+        Ok(self.system)
+    }
+
     /// Initialize, record t0, then for every step: operator inputs at t_k,
     /// [`System::step`], record. `progress(k, n)` is called after every
     /// step. Terminates the slaves at the end.

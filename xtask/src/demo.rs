@@ -170,15 +170,14 @@ pub fn demo(args: &[String]) -> Result<(), String> {
     for (i, v) in Variant::ALL.iter().enumerate() {
         bar.set_message(v.stem());
         let scenario = v.apply(&base)?;
-        let t = Instant::now();
         let offset = i as u64 * steps;
-        let rec = Simulation::new(&scenario, &fmu_dir)
-            .and_then(|s| {
-                s.run(|k, _| {
-                    if k % 500 == 0 {
-                        bar.set_position(offset + k)
-                    }
-                })
+        let sim = Simulation::new(&scenario, &fmu_dir).map_err(|e| format!("{}: {e}", v.stem()))?;
+        let t = Instant::now();
+        let rec = sim
+            .run(|k, _| {
+                if k % 500 == 0 {
+                    bar.set_position(offset + k)
+                }
             })
             .map_err(|e| format!("{}: {e}", v.stem()))?;
         let wall = t.elapsed().as_secs_f64();
@@ -465,11 +464,16 @@ pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Ve
     Ok(())
 }
 
-/// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]…`:
-/// run one scenario through the master and write its recording.
+/// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]… [--overhead]`:
+/// run one scenario through the master and write its recording. With
+/// `--overhead`, the same FMUs are then stepped bare (doStep only: no
+/// transfer, no inputs, no recording) for as many steps, and the master's
+/// cost per communication step is printed (xtask's build profile applies
+/// to the master; the FMUs are release builds).
 pub fn cosim(args: &[String]) -> Result<(), String> {
     let usage =
-        "usage: cargo xtask cosim SCENARIO.toml [--fmu-dir DIR] [--csv FILE] [--set instance.variable=VALUE]...";
+        "usage: cargo xtask cosim SCENARIO.toml [--fmu-dir DIR] [--csv FILE] [--set instance.variable=VALUE]... [--overhead]";
+    let mut overhead = false;
     let mut scenario_path = None;
     let mut fmu_dir = repo_root().join("target/fmu");
     let mut csv = None;
@@ -480,6 +484,7 @@ pub fn cosim(args: &[String]) -> Result<(), String> {
             "--fmu-dir" => fmu_dir = PathBuf::from(it.next().ok_or(usage)?),
             "--csv" => csv = Some(PathBuf::from(it.next().ok_or(usage)?)),
             "--set" => sets.push(it.next().ok_or(usage)?.clone()),
+            "--overhead" => overhead = true,
             s if !s.starts_with("--") && scenario_path.is_none() => scenario_path = Some(PathBuf::from(s)),
             _ => return Err(usage.into()),
         }
@@ -498,21 +503,48 @@ pub fn cosim(args: &[String]) -> Result<(), String> {
             .map_err(|e| e.to_string())?;
     }
     let t = Instant::now();
-    let rec = Simulation::new(&scenario, &fmu_dir)
-        .and_then(|s| s.run(|_, _| {}))
-        .map_err(|e| e.to_string())?;
+    let sim = Simulation::new(&scenario, &fmu_dir).map_err(|e| e.to_string())?;
+    let load = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let rec = sim.run(|_, _| {}).map_err(|e| e.to_string())?;
     let wall = t.elapsed().as_secs_f64();
     let csv = csv.unwrap_or_else(|| repo_root().join("target/cosim").join(format!("{}.csv", scenario.name)));
     rec.write_csv(&csv, Simulation::csv_every(&scenario))
         .map_err(|e| e.to_string())?;
     let steps = rec.time.len().saturating_sub(1);
     println!(
-        "{}: {steps} steps of {} s in {wall:.3} s ({:.2} µs per step), wrote {}",
+        "{}: loaded in {load:.3} s; {steps} steps of {} s in {wall:.3} s ({:.2} µs per step); wrote {}",
         scenario.name,
         scenario.step,
         wall / steps.max(1) as f64 * 1e6,
         csv.display()
     );
+    if overhead {
+        let mut system = Simulation::new(&scenario, &fmu_dir)
+            .and_then(Simulation::into_initialized_system)
+            .map_err(|e| e.to_string())?;
+        let h = system.step_size();
+        let n = system.slaves().len();
+        let t = Instant::now();
+        for k in 0..steps as u64 {
+            let tk = system.time_at(k);
+            for i in 0..n {
+                system.slave_at_mut(i).do_step(tk, h).map_err(|e| e.to_string())?;
+            }
+        }
+        let bare = t.elapsed().as_secs_f64();
+        let per = |x: f64| x / steps.max(1) as f64 * 1e6;
+        println!(
+            "bare doStep of the {n} slave(s): {:.2} µs per step; the master ({} build: transfer of {} connection(s), \
+             {} input series, {} recorded values) adds {:.2} µs per step",
+            per(bare),
+            if cfg!(debug_assertions) { "debug" } else { "release" },
+            scenario.connections.explicit.len() + scenario.connections.by_name.len(),
+            scenario.inputs.len(),
+            scenario.output.variables.len(),
+            per(wall - bare)
+        );
+    }
     Ok(())
 }
 
