@@ -14,7 +14,9 @@ so the two agree to the last bit (fmu-tests/test_master_agreement.py):
 
   initialization, slave by slave in the file's order: fmi2SetupExperiment(t0,
   stop), fmi2EnterInitializationMode, the [fmu.start] values, the input
-  series' values at t0; then fmi2ExitInitializationMode on every slave;
+  series' values at t0; then N transfers through the connections in
+  initialization mode (N = number of slaves, as libcosim does); then
+  fmi2ExitInitializationMode on every slave;
   each step k, t_k = t0 + k*h (from the step index, never accumulated):
   1. the operator input series at t_k,
   2. every connected output read (slave by slave), then every connected
@@ -164,6 +166,18 @@ def _run(scenario: dict, fmu_dir: Path, workdir: Path):
         for inst, v, points, linear in drivers:
             if inst is i:
                 i.set(v.name, evaluate(points, t0, linear))
+    buffer = [0.0] * len(position)
+
+    def transfer():
+        offset = 0
+        for i, vrs in reads:
+            buffer[offset:offset + len(vrs)] = i.fmu.getReal(vrs)
+            offset += len(vrs)
+        for i, vrs, idx in writes:
+            i.fmu.setReal(vrs, [buffer[p] for p in idx])
+
+    for _ in order:
+        transfer()
     for i in order:
         i.fmu.exitInitializationMode()
 
@@ -180,17 +194,11 @@ def _run(scenario: dict, fmu_dir: Path, workdir: Path):
 
     times = [t0]
     rows = [sample()]
-    buffer = [0.0] * len(position)
     for k in range(n):
         t = t0 + k * h
         for inst, v, points, linear in drivers:
             inst.set(v.name, evaluate(points, t, linear))
-        offset = 0
-        for i, vrs in reads:
-            buffer[offset:offset + len(vrs)] = i.fmu.getReal(vrs)
-            offset += len(vrs)
-        for i, vrs, idx in writes:
-            i.fmu.setReal(vrs, [buffer[p] for p in idx])
+        transfer()
         for i in order:
             i.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         times.append(t0 + (k + 1) * h)

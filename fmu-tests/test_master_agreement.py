@@ -13,10 +13,12 @@ are set to their values at t_k before the step):
 * libcosim: same order; its clock is integer nanoseconds, so each step size
   reaches the FMU as a difference of converted time points, an ulp or so
   from 0.001 s -> agreement to round-off, ~1e-13 here, checked at the
-  issue's 1e-9. Its transfer during initialization sets the inputs at t0 to
-  the outputs at t0, as the master's first transfer does.
-No importer reads outputs one step behind: the shifted comparison, printed
-for the record, differs at the 1e-2 level.
+  issue's 1e-9.
+All of them pass connected values during initialization mode as the master
+does (N passes for N slaves): two_plants tells, since the second plant's
+rotors start at the commands it receives from the first then.
+No importer reads outputs one step behind: the comparison shifted by one
+step, printed for the record, differs at the 1e-4..1e-2 level.
 
 Until Autopilot.fmu exists, the systems compared are the plant alone with
 input series (plant_rotor_step) and two plants wired rotor speed -> rotor

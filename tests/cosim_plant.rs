@@ -196,6 +196,11 @@ fn connections_wire_by_name_with_a_one_step_delay() {
     let b: Vec<Vec<f64>> = (1..=4).map(|i| col(&rec, &format!("b.omega_{i}"))).collect();
     // b.omega_cmd_{1,2,3,4} <- a.omega_{3,4,1,2}
     let from = [2, 3, 0, 1];
+    // initialization already carried A's rotor speeds at t0 into B's
+    // commands, and B's rotors start at their commands
+    for j in 0..4 {
+        assert_eq!(b[j][0], a[from[j]][0], "t0: b.omega_{}", j + 1);
+    }
     for k in 0..rec.time.len() - 1 {
         for j in 0..4 {
             assert_eq!(
@@ -226,12 +231,11 @@ fn connections_wire_by_name_with_a_one_step_delay() {
     // the delay is real: during the spin-up B lags A by one step
     let k = 110;
     assert!(b[2][k] < a[0][k] && b[2][k] == a[0][k - 1]);
-    // A's rotor 2 holds its start command; B's rotor 4 starts on its own
-    // start command (the hover speed: nothing flows during initialization)
-    // and takes A's from the first step on
+    // A's rotor 2 holds its start command, and B's rotor 4 has it from t0
+    // on: the connections carry A's rotor speeds into B's commands during
+    // initialization, and B's rotors start at their commanded speed
     assert!(a[1].iter().all(|&x| x == 605.0));
-    assert_eq!(b[3][0], 600.0);
-    assert!(b[3][1..].iter().all(|&x| x == 605.0));
+    assert!(b[3].iter().all(|&x| x == 605.0));
 }
 
 /// The system refuses what cannot be wired, naming both ends.

@@ -12,8 +12,11 @@
 //! # Call order (what the cross-importer comparison depends on)
 //! [`System::initialize`]: for every slave in the order added,
 //! `fmi2SetupExperiment(t0, stop)`, `fmi2EnterInitializationMode`, its start
-//! values; then for every slave `fmi2ExitInitializationMode`. No values flow
-//! through connections during initialization.
+//! values; then N transfers through the connections (N = the number of
+//! slaves: enough for a value to travel along any chain of connections, the
+//! scheme libcosim uses), still in initialization mode, so that, e.g., the
+//! autopilot initializes on the plant's real initial state and not on its
+//! inputs' start values; then for every slave `fmi2ExitInitializationMode`.
 //!
 //! [`System::step`], from t_k to t_{k+1} = t0 + (k+1)·h (the time is computed
 //! from the step index, never accumulated):
@@ -284,6 +287,9 @@ impl System {
                     slave.set(name, value)?;
                 }
             }
+        }
+        for _ in 0..self.slaves.len() {
+            self.transfer()?;
         }
         for slave in &mut self.slaves {
             slave.exit_initialization_mode()?;
