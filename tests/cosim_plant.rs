@@ -278,3 +278,31 @@ fn system_connections_check_causality_and_drive_each_input_once() {
     let err = sys.add(Slave::instantiate(&fmu, "a", InstantiateOptions::default()).unwrap());
     assert!(err.unwrap_err().to_string().contains("two instances"));
 }
+
+/// Integer, Boolean and String variables go through their own FMI calls
+/// and come back as set; with loggingOn the FMU's event messages reach the
+/// master's log, formatted.
+#[test]
+fn typed_values_round_trip_and_logging_on_reaches_the_log() {
+    let fmu = Fmu::load(quadrotor_fmu()).unwrap();
+    let mut s = Slave::instantiate(&fmu, "typed", InstantiateOptions { logging_on: true }).unwrap();
+    let events = s.log();
+    assert!(
+        events
+            .iter()
+            .any(|m| m.status == 0 && m.message.contains("instantiated Quadrotor (GUID")),
+        "the FMU's instantiation event, through the variadic logger: {events:?}"
+    );
+    s.setup_experiment(0.0, None, None).unwrap();
+    s.enter_initialization_mode().unwrap();
+    for (name, value) in [
+        ("rotor_model", Value::Integer(1)),
+        ("six_component_loads", Value::Boolean(true)),
+        ("loadmap_file", Value::String("maps/ü 15x4.json".into())),
+        ("mass", Value::Real(6.25)),
+    ] {
+        s.set(name, &value).unwrap();
+        assert_eq!(s.get(name).unwrap(), value, "{name}");
+    }
+    assert_eq!(s.phase(), quadrotor_fmu::cosim::slave::Phase::Initializing);
+}
