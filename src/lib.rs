@@ -13,6 +13,12 @@
 //! * [`plant`] — the 6-DOF quadrotor (paper eqs. 1–4): parameters, per-rotor
 //!   inflow, rotor models, airframe loads, rigid-body derivative, motors and the
 //!   RK4 integrator, and the FMU model that binds them to the variable table.
+//! * [`aero`] — the rotor aerodynamics of the paper's section 2: airfoil polars,
+//!   the blade-element model with Glauert inflow, its calibration against
+//!   measured propellers, and the load maps the plant interpolates.
+//! * [`autopilot`] — the flight control system (paper section 3, eqs. 5–14):
+//!   velocity, flight-level and attitude control, control signal formation,
+//!   the two enhancements, and the FMU model with its variable table.
 //! * [`cosim`] — a co-simulation master that imports FMI 2.0 Co-Simulation
 //!   FMUs through their C ABI (unzip, dlopen, the standard call sequence),
 //!   connects them by name and steps them at a fixed communication step;
@@ -22,6 +28,8 @@
 //! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
 #![warn(missing_docs)]
 
+pub mod aero;
+pub mod autopilot;
 pub mod cosim;
 pub mod export;
 pub mod plant;
