@@ -1,6 +1,6 @@
 """Helpers of the co-simulation tests (test_master_agreement.py,
-test_examples_cosim.py): the project's master through `cargo xtask`, the
-example scripts as modules, CSV reading, and the Autopilot.fmu lookup."""
+test_examples_cosim.py, test_master_flights.py): the project's master through
+`cargo xtask`, the example scripts as modules, CSV reading."""
 from __future__ import annotations
 
 import csv
@@ -17,23 +17,6 @@ REPO = Path(__file__).resolve().parent.parent
 EXAMPLES = REPO / "examples"
 SCENARIOS = EXAMPLES / "scenarios"
 TEST_SCENARIOS = Path(__file__).resolve().parent / "scenarios"
-
-
-class AutopilotMissing(FileNotFoundError):
-    """Autopilot.fmu is not built (issue #4). Tests that need it are marked
-    xfail(strict=True, raises=AutopilotMissing): they run, fail for exactly
-    this reason, and turn into failures (XPASS strict) the day the FMU
-    exists, so that the marker is removed then."""
-
-
-def autopilot_fmu() -> Path:
-    path = Path(os.environ.get("AUTOPILOT_FMU") or REPO / "target" / "fmu" / "Autopilot.fmu")
-    if not path.is_file():
-        raise AutopilotMissing(f"{path} does not exist: Autopilot.fmu arrives with issue #4")
-    return path
-
-
-NEEDS_AUTOPILOT = dict(strict=True, raises=AutopilotMissing, reason="needs Autopilot.fmu (issue #4)")
 
 
 def fmu_dir_with(tmp: Path, *fmus: Path) -> Path:
@@ -55,8 +38,10 @@ def xtask(*args: str, timeout: float = 600) -> str:
 
 
 def master_run(scenario: Path, fmu_dir: Path, csv_path: Path, *sets: str):
-    """The project's master on a scenario: (names, times, rows) incl. t0."""
-    args = ["cosim", str(scenario), "--fmu-dir", str(fmu_dir), "--csv", str(csv_path)]
+    """The project's master on a scenario: (names, times, rows) at every
+    communication point, t0 included (whatever the file's csv_interval)."""
+    step = load_scenario(scenario)["step"]
+    args = ["cosim", str(scenario), "--fmu-dir", str(fmu_dir), "--csv", str(csv_path), "--csv-interval", repr(step)]
     for s in sets:
         args += ["--set", s]
     xtask(*args)

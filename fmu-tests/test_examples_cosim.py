@@ -3,11 +3,8 @@ examples/fmpy_cosim.py, examples/libcosim_cosim.py, examples/ecos_cosim.py,
 examples/c_host/cosim_hover.c, and `cargo xtask demo` (whose table is
 checked against a second run through fmpy).
 
-Each example runs now on what exists (the plant, with a scenario file or an
-SSP built from one). The runs that need Autopilot.fmu are
-xfail(strict=True, raises=AutopilotMissing): they execute, fail for exactly
-that reason, and become failures the day the FMU exists (then the marker
-goes).
+Each example runs on the plant alone (a scenario file, or an SSP built from
+one) and on the two FMUs (the evaluation manoeuvre, the C host's hover).
 """
 import json
 import math
@@ -19,8 +16,7 @@ from pathlib import Path
 import fmpy
 import pytest
 
-from cosim_helpers import (EXAMPLES, NEEDS_AUTOPILOT, REPO, SCENARIOS, autopilot_fmu, example, fmu_dir_with,
-                           load_scenario, read_csv, xtask)
+from cosim_helpers import EXAMPLES, REPO, SCENARIOS, example, fmu_dir_with, load_scenario, read_csv, xtask
 
 FMI_HEADERS = Path(fmpy.__file__).resolve().parent / "c-code"
 
@@ -80,8 +76,7 @@ def test_ssp_examples_fly_an_ssp_archive(script, rotor_step_ssp, tmp_path):
 
 @pytest.fixture(scope="module")
 def cosim_hover_binary(tmp_path_factory):
-    """examples/c_host/cosim_hover.c compiled against the official headers
-    (now: the program must build; running it needs both FMUs)."""
+    """examples/c_host/cosim_hover.c compiled against the official headers."""
     gcc = shutil.which("gcc")
     assert gcc, "gcc is needed to build the C host"
     exe = tmp_path_factory.mktemp("c_host") / "cosim_hover"
@@ -101,10 +96,9 @@ def test_c_host_cosim_refuses_a_missing_fmu_clearly(cosim_hover_binary, fmu_path
     assert "cannot open" in proc.stderr and "nothing/modelDescription.xml" in proc.stderr, proc.stderr
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_c_host_cosim_hovers_with_both_fmus(cosim_hover_binary, fmu_path, tmp_path):
+def test_c_host_cosim_hovers_with_both_fmus(cosim_hover_binary, fmu_path, ap_fmu_path, tmp_path):
     dirs = []
-    for f in (fmu_path, autopilot_fmu()):
+    for f in (fmu_path, ap_fmu_path):
         d = tmp_path / "with space" / f.stem
         fmpy.extract(str(f), str(d))
         dirs.append(str(d))
@@ -114,9 +108,8 @@ def test_c_host_cosim_hovers_with_both_fmus(cosim_hover_binary, fmu_path, tmp_pa
     assert proc.stdout.rstrip().endswith("COSIM HOVER PASS")
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_fmpy_cosim_example_evaluation_writes_the_figures(fmu_path, tmp_path):
-    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu())
+def test_fmpy_cosim_example_evaluation_writes_the_figures(fmu_path, ap_fmu_path, tmp_path):
+    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
     out = tmp_path / "out"
     text = run_example(EXAMPLES / "fmpy_cosim.py", "--fmu-dir", fmus, "--out", out, timeout=900)
     assert "ise_altitude" in text and "ise_azimuth" in text
@@ -125,10 +118,9 @@ def test_fmpy_cosim_example_evaluation_writes_the_figures(fmu_path, tmp_path):
         assert (out / f"{stem}.png").stat().st_size > 10_000
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
 @pytest.mark.parametrize("script", ["libcosim_cosim.py", "ecos_cosim.py"])
-def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, tmp_path):
-    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu())
+def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, ap_fmu_path, tmp_path):
+    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
     ssp = tmp_path / "QuadrotorSystem.ssp"
     xtask("ssp", "--fmu-dir", str(fmus), "--out", str(ssp))
     out = tmp_path / "run.csv"
@@ -139,14 +131,12 @@ def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, tmp_path):
     assert max(rows[:, names.index("plant.phi")]) > math.radians(40)
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_demo_table_matches_a_second_run_through_fmpy(fmu_path, tmp_path):
+def test_demo_table_matches_a_second_run_through_fmpy(tmp_path):
     """`cargo xtask demo`'s numbers (target/demo/table.json) against the
     same manoeuvre flown by examples/fmpy_cosim.py in the master's call
     order: the trajectories are identical to the bit, so the metrics differ
     only by summation order (numpy's pairwise vs a running sum): 1e-12
     relative."""
-    autopilot_fmu()
     xtask("demo", timeout=900)
     table = json.loads((REPO / "target" / "demo" / "table.json").read_text())
     fmpy_cosim = example("fmpy_cosim")

@@ -20,16 +20,14 @@ rotors start at the commands it receives from the first then.
 No importer reads outputs one step behind: the comparison shifted by one
 step, printed for the record, differs at the 1e-4..1e-2 level.
 
-Until Autopilot.fmu exists, the systems compared are the plant alone with
-input series (plant_rotor_step) and two plants wired rotor speed -> rotor
-command (fmu-tests/scenarios/two_plants.toml); the evaluation manoeuvre
-test is xfail(strict) on the missing FMU.
+The systems compared: the evaluation manoeuvre (plant + autopilot), the
+plant alone with input series (plant_rotor_step), and two plants wired
+rotor speed -> rotor command (fmu-tests/scenarios/two_plants.toml).
 """
 import numpy as np
 import pytest
 
-from cosim_helpers import (NEEDS_AUTOPILOT, SCENARIOS, TEST_SCENARIOS, autopilot_fmu, example,
-                           fmu_dir_with, load_scenario, master_run, xtask)
+from cosim_helpers import SCENARIOS, TEST_SCENARIOS, example, fmu_dir_with, load_scenario, master_run, xtask
 
 # libcosim and Ecos run native code in this process: a crash fails only its test
 ISOLATED = pytest.mark.isolated
@@ -94,9 +92,9 @@ def test_ecos_runs_the_ssp_and_agrees_to_the_bit(scenario, fmu_dir, ssps, tmp_pa
     _compare("ecos", names, e_rows, rows[1:], 0)
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_evaluation_manoeuvre_agrees_across_importers(fmu_path, tmp_path):
-    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu())
+@ISOLATED
+def test_evaluation_manoeuvre_agrees_across_importers(fmu_path, ap_fmu_path, tmp_path):
+    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
     scenario = SCENARIOS / "evaluation.toml"
     names, _, rows = master_run(scenario, fmus, tmp_path / "master.csv")
     keep = [names.index("plant.altitude"), names.index("plant.psi")]

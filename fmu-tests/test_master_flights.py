@@ -1,18 +1,17 @@
 """The flights of examples/scenarios/ through the project's master (`cargo
-xtask cosim`), checked against what the operator demanded. They need
-Autopilot.fmu: xfail(strict=True, raises=AutopilotMissing) until it exists,
-then they fly for real.
+xtask cosim`) with Quadrotor.fmu and Autopilot.fmu, checked against what the
+operator demanded.
 
-The bounds are requirements on a working autopilot, not measurements of
-one (none exists yet): a demand held within a few per cent after a settling
-time of several seconds; each says why.
+The bounds are requirements on a working autopilot (written before it
+existed), not measurements of it: a demand held within a few per cent after
+a settling time of several seconds; each says why.
 """
 import math
 
 import numpy as np
 import pytest
 
-from cosim_helpers import NEEDS_AUTOPILOT, SCENARIOS, autopilot_fmu, example, fmu_dir_with, master_run
+from cosim_helpers import SCENARIOS, example, fmu_dir_with, master_run
 
 
 def fly(name, fmus, tmp_path, *sets):
@@ -24,9 +23,8 @@ def at(t, series, when):
     return series[int(np.argmin(np.abs(t - when)))]
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_hover_is_held(tmp_path, fmu_path):
-    t, c = fly("hover", fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu()), tmp_path)
+def test_hover_is_held(tmp_path, fmu_path, ap_fmu_path):
+    t, c = fly("hover", fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path), tmp_path)
     # the vehicle starts trimmed at rest: an altitude/position hold that lets
     # it wander by more than 5 cm in 20 s of still air is not holding
     assert np.max(np.abs(c["plant.altitude"] - 50.0)) < 0.05
@@ -34,9 +32,8 @@ def test_hover_is_held(tmp_path, fmu_path):
     assert np.max(np.abs(c["plant.psi"])) < math.radians(0.1)
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_velocity_flight_accelerates_turns_and_stops(tmp_path, fmu_path):
-    t, c = fly("velocity_flight", fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu()), tmp_path)
+def test_velocity_flight_accelerates_turns_and_stops(tmp_path, fmu_path, ap_fmu_path):
+    t, c = fly("velocity_flight", fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path), tmp_path)
     speed = np.hypot(c["plant.v_n"], c["plant.v_e"])
     # 6 s after the end of the 0 -> 10 m/s ramp: within 5 % of the demand, northbound
     assert abs(at(t, speed, 12.0) - 10.0) < 0.5
@@ -50,9 +47,8 @@ def test_velocity_flight_accelerates_turns_and_stops(tmp_path, fmu_path):
     assert np.max(np.abs(c["plant.altitude"] - 50.0)) < 1.0
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_climb_then_hold_the_new_altitude(tmp_path, fmu_path):
-    t, c = fly("climb_and_hold", fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu()), tmp_path)
+def test_climb_then_hold_the_new_altitude(tmp_path, fmu_path, ap_fmu_path):
+    t, c = fly("climb_and_hold", fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path), tmp_path)
     climb = -c["plant.v_d"]
     # mid-climb, 5 s after the ramp to 2 m/s: within 10 % of it
     assert abs(at(t, climb, 8.0) - 2.0) < 0.2
@@ -62,11 +58,10 @@ def test_climb_then_hold_the_new_altitude(tmp_path, fmu_path):
     assert abs(at(t, c["plant.altitude"], 30.0) - hold) < 0.1
 
 
-@pytest.mark.xfail(**NEEDS_AUTOPILOT)
-def test_enhanced_autopilot_lowers_both_ises(tmp_path, fmu_path):
+def test_enhanced_autopilot_lowers_both_ises(tmp_path, fmu_path, ap_fmu_path):
     """The paper's finding (Table 1): ISE of altitude and azimuth much lower
     with the enhancements."""
-    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, autopilot_fmu())
+    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
     fmpy_cosim = example("fmpy_cosim")
     results = {}
     for label, on in (("basic", "false"), ("enhanced", "true")):

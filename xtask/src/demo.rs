@@ -464,7 +464,7 @@ pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Ve
     Ok(())
 }
 
-/// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]… [--overhead]`:
+/// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]… [--csv-interval S] [--overhead]`:
 /// run one scenario through the master and write its recording. With
 /// `--overhead`, the same FMUs are then stepped bare (doStep only: no
 /// transfer, no inputs, no recording) for as many steps, and the master's
@@ -472,8 +472,9 @@ pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Ve
 /// to the master; the FMUs are release builds).
 pub fn cosim(args: &[String]) -> Result<(), String> {
     let usage =
-        "usage: cargo xtask cosim SCENARIO.toml [--fmu-dir DIR] [--csv FILE] [--set instance.variable=VALUE]... [--overhead]";
+        "usage: cargo xtask cosim SCENARIO.toml [--fmu-dir DIR] [--csv FILE] [--set instance.variable=VALUE]... [--csv-interval S] [--overhead]";
     let mut overhead = false;
+    let mut csv_interval = None;
     let mut scenario_path = None;
     let mut fmu_dir = repo_root().join("target/fmu");
     let mut csv = None;
@@ -485,6 +486,10 @@ pub fn cosim(args: &[String]) -> Result<(), String> {
             "--csv" => csv = Some(PathBuf::from(it.next().ok_or(usage)?)),
             "--set" => sets.push(it.next().ok_or(usage)?.clone()),
             "--overhead" => overhead = true,
+            "--csv-interval" => {
+                let v = it.next().ok_or(usage)?;
+                csv_interval = Some(v.parse::<f64>().map_err(|e| format!("--csv-interval {v}: {e}"))?);
+            }
             s if !s.starts_with("--") && scenario_path.is_none() => scenario_path = Some(PathBuf::from(s)),
             _ => return Err(usage.into()),
         }
@@ -501,6 +506,9 @@ pub fn cosim(args: &[String]) -> Result<(), String> {
         scenario
             .set_start(instance, variable, value)
             .map_err(|e| e.to_string())?;
+    }
+    if csv_interval.is_some() {
+        scenario.output.csv_interval = csv_interval;
     }
     let t = Instant::now();
     let sim = Simulation::new(&scenario, &fmu_dir).map_err(|e| e.to_string())?;
