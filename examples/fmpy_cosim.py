@@ -104,6 +104,8 @@ def run(scenario: dict, fmu_dir: Path, workdir: Path | None = None):
 
 
 def _run(scenario: dict, fmu_dir: Path, workdir: Path):
+    if scenario.get("algorithm", "jacobi") != "jacobi":
+        raise NotImplementedError(f"algorithm = {scenario['algorithm']!r}: this example steps Jacobi only")
     t0 = float(scenario.get("start_time", 0.0))
     h = float(scenario["step"])
     n = round(scenario["duration"] / h)

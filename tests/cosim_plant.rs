@@ -306,3 +306,43 @@ fn typed_values_round_trip_and_logging_on_reaches_the_log() {
     }
     assert_eq!(s.phase(), quadrotor_fmu::cosim::slave::Phase::Initializing);
 }
+
+/// Gauss-Seidel goes slave by slave in the file's order: with `a` first, `b`
+/// receives `a`'s rotor speeds of the end of the same step (no delay); with
+/// `b` first, the values of the start of the step (the Jacobi delay).
+#[test]
+fn gauss_seidel_follows_the_order_of_the_instances() {
+    let a = r#"
+        [[fmu]]
+        instance = "a"
+        file = "Quadrotor.fmu"
+        [fmu.start]
+        z0 = -50.0
+        [[input]]
+        variable = "a.omega_cmd_1"
+        points = [[0.0, 600.0], [0.1005, 600.0], [0.1005, 650.0]]
+    "#;
+    let b = r#"
+        [[fmu]]
+        instance = "b"
+        file = "Quadrotor.fmu"
+        [fmu.start]
+        z0 = -80.0
+        motor_time_constant = 0.0
+    "#;
+    let tail = r#"
+        [connections]
+        explicit = [{ from = "a.omega_1", to = "b.omega_cmd_1" }]
+        [output]
+        variables = ["a.omega_1", "b.omega_1"]
+    "#;
+    let head = "name = \"gs\"\nduration = 0.3\nstep = 0.001\nalgorithm = \"gauss-seidel\"\n";
+    for (first, second, delay) in [(a, b, 0usize), (b, a, 1usize)] {
+        let rec = run(&format!("{head}{first}{second}{tail}"));
+        let (oa, ob) = (col(&rec, "a.omega_1"), col(&rec, "b.omega_1"));
+        assert!(oa[150] > 640.0, "a spins up after 0.1005 s");
+        for k in 1..rec.time.len() {
+            assert_eq!(ob[k], oa[k - delay], "step {k}, delay {delay}");
+        }
+    }
+}

@@ -36,4 +36,4 @@ pub use fmu_archive::{Causality, FmuArchive, ModelDescription, ScalarVariable, V
 pub use recorder::{Recorder, Recording};
 pub use scenario::{Scenario, Simulation};
 pub use slave::{Fmu, InstantiateOptions, LogRecord, Slave, Value};
-pub use system::{Connection, Endpoint, System};
+pub use system::{Algorithm, Connection, Endpoint, System};

@@ -12,6 +12,7 @@
 //! duration = 10.0        # [s]
 //! step = 0.001           # communication step [s]
 //! # start_time = 0.0     # [s], default 0
+//! # algorithm = "jacobi" # or "gauss-seidel" in the [[fmu]] order (system.rs)
 //!
 //! [[fmu]]
 //! instance = "plant"
@@ -51,7 +52,7 @@ use super::error::{Error, Result};
 use super::fmu_archive::{ScalarVariable, VarType};
 use super::recorder::{Recorder, Recording};
 use super::slave::{Fmu, InstantiateOptions, Slave, Value};
-use super::system::{Endpoint, System};
+use super::system::{Algorithm, Endpoint, System};
 
 /// One FMU instance of a scenario.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
@@ -125,6 +126,9 @@ pub struct Scenario {
     pub duration: f64,
     /// Communication step [s].
     pub step: f64,
+    /// Stepping scheme (default Jacobi; Gauss-Seidel goes in `fmu` order).
+    #[serde(default)]
+    pub algorithm: Algorithm,
     /// The instances.
     #[serde(rename = "fmu")]
     pub fmus: Vec<FmuEntry>,
@@ -312,6 +316,7 @@ impl Simulation {
         let origin = scenario.source.clone();
         let mut loaded: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
         let mut system = System::new(scenario.start_time, scenario.step)?;
+        system.set_algorithm(scenario.algorithm);
         let mut start_values = HashMap::new();
         for entry in &scenario.fmus {
             let file = if entry.file.is_absolute() {

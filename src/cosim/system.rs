@@ -28,11 +28,21 @@
 //!    per slave);
 //! 4. `fmi2DoStep(t_k, h)` on every slave, in the order added.
 //!
-//! This is the Jacobi (parallel) scheme: within a step no slave sees
-//! another's output of the same step, so what crosses a connection is
-//! always the value at the start of the step, one communication step behind
-//! the receiver's own state at the end of it. The order of the slaves does
-//! not change the result.
+//! This is the Jacobi (parallel) scheme ([`Algorithm::Jacobi`], the
+//! default, and what fmpy-style loops, libcosim and Ecos do): within a step
+//! no slave sees another's output of the same step, so what crosses a
+//! connection is always the value at the start of the step, one
+//! communication step behind the receiver's own state at the end of it. The
+//! order of the slaves does not change the result.
+//!
+//! [`Algorithm::GaussSeidel`] instead goes slave by slave in the order
+//! added: write that slave's connected inputs from the outputs as they are
+//! now, then `fmi2DoStep(t_k, h)` on it, then the next slave. A slave later
+//! in the order so sees the outputs of earlier ones at t_{k+1}: with the
+//! autopilot before the plant, the plant flies this step on the commands the
+//! autopilot computed from the measurements at t_k, as an in-process loop
+//! that calls the controller and then the plant does
+//! (`quadrotor_fmu::autopilot::evaluation::ClosedLoop`).
 
 use std::collections::{HashMap, HashSet};
 
@@ -65,6 +75,18 @@ impl std::fmt::Display for Endpoint {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}.{}", self.instance, self.variable)
     }
+}
+
+/// How a communication step orders the transfers and the doSteps (module
+/// docs).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// All outputs at t_k to all inputs, then every doStep.
+    #[default]
+    Jacobi,
+    /// Slave by slave in order: its inputs from the current outputs, its doStep.
+    GaussSeidel,
 }
 
 /// A resolved connection.
@@ -101,6 +123,7 @@ pub struct System {
     connections: Vec<Connection>,
     driven: HashSet<(usize, u32, VarType)>,
     transfer: Option<RealTransfer>,
+    algorithm: Algorithm,
     start_time: f64,
     step_size: f64,
     steps_done: u64,
@@ -121,6 +144,7 @@ impl System {
             connections: Vec::new(),
             driven: HashSet::new(),
             transfer: None,
+            algorithm: Algorithm::Jacobi,
             start_time,
             step_size,
             steps_done: 0,
@@ -298,6 +322,16 @@ impl System {
         Ok(())
     }
 
+    /// Choose the stepping scheme (module docs); Jacobi by default.
+    pub fn set_algorithm(&mut self, algorithm: Algorithm) {
+        self.algorithm = algorithm;
+    }
+
+    /// The stepping scheme.
+    pub fn algorithm(&self) -> Algorithm {
+        self.algorithm
+    }
+
     /// The communication step [s].
     pub fn step_size(&self) -> f64 {
         self.step_size
@@ -383,13 +417,53 @@ impl System {
         result
     }
 
-    /// One communication step (transfer, then doStep on every slave).
+    /// Write the connected inputs of slave `s` from the current outputs.
+    fn transfer_into(&mut self, s: usize) -> Result<()> {
+        for i in 0..self.connections.len() {
+            let c = &self.connections[i];
+            if c.to_slave != s {
+                continue;
+            }
+            let (from, from_vr, to_vr) = (c.from_slave, c.from_vr, c.to_vr);
+            match c.kind {
+                VarType::Real => {
+                    let mut x = [0.0];
+                    self.slaves[from].get_reals(&[from_vr], &mut x)?;
+                    self.slaves[s].set_reals(&[to_vr], &x)?;
+                }
+                VarType::Boolean => {
+                    let mut x = [false];
+                    self.slaves[from].get_booleans(&[from_vr], &mut x)?;
+                    self.slaves[s].set_booleans(&[to_vr], &x)?;
+                }
+                _ => {
+                    let mut x = [0];
+                    self.slaves[from].get_integers(&[from_vr], &mut x)?;
+                    self.slaves[s].set_integers(&[to_vr], &x)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One communication step from t_k to t_{k+1}, by the system's
+    /// [`Algorithm`].
     pub fn step(&mut self) -> Result<()> {
-        self.transfer()?;
         let t = self.time();
         let h = self.step_size;
-        for slave in &mut self.slaves {
-            slave.do_step(t, h)?;
+        match self.algorithm {
+            Algorithm::Jacobi => {
+                self.transfer()?;
+                for slave in &mut self.slaves {
+                    slave.do_step(t, h)?;
+                }
+            }
+            Algorithm::GaussSeidel => {
+                for s in 0..self.slaves.len() {
+                    self.transfer_into(s)?;
+                    self.slaves[s].do_step(t, h)?;
+                }
+            }
         }
         self.steps_done += 1;
         Ok(())

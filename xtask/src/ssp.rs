@@ -33,6 +33,13 @@ fn xml_escape(s: &str) -> String {
 
 /// The SystemStructure.ssd of `scenario` whose FMUs are in `fmu_dir`.
 pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, String> {
+    if scenario.algorithm != quadrotor_fmu::cosim::Algorithm::Jacobi {
+        return Err(format!(
+            "{}: algorithm = {:?}, but an SSP 1.0 file carries no stepping scheme (libcosim and Ecos step Jacobi)",
+            scenario.source.display(),
+            scenario.algorithm
+        ));
+    }
     let mut archives = Vec::new();
     for f in &scenario.fmus {
         let path = fmu_dir.join(&f.file);
