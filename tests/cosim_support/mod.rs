@@ -65,3 +65,24 @@ pub fn rewrite_fmu(src: &Path, dst: &Path, mut edit: impl FnMut(&str, Vec<u8>) -
     }
     zout.finish().unwrap();
 }
+
+/// The packaged Autopilot.fmu, checked to be of this source tree.
+pub fn autopilot_fmu() -> PathBuf {
+    use quadrotor_fmu::autopilot::Autopilot;
+    let path = std::env::var_os("AUTOPILOT_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo().join("target/fmu/Autopilot.fmu"));
+    assert!(
+        path.is_file(),
+        "\n\n*** {} not found: run `cargo xtask package` (cargo xtask test does) or set AUTOPILOT_FMU ***\n",
+        path.display()
+    );
+    let archive = quadrotor_fmu::cosim::FmuArchive::open(&path).expect("the packaged FMU opens");
+    assert_eq!(
+        archive.model.guid,
+        Autopilot::interface().guid,
+        "\n\n*** {} is stale (its GUID is not this source tree's): run `cargo xtask package` ***\n",
+        path.display()
+    );
+    path
+}
