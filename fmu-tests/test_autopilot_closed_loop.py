@@ -279,17 +279,22 @@ def test_the_enhanced_autopilot_reduces_ise_of_azimuth_at_least_2_fold(basic, en
     assert ratio >= 2.0
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "not reached by an honest design with the default (quadratic-rotor) plant: at 45/45 deg the vehicle accelerates to "
-    "~50 m/s, where the fuselage drag (drag_area_z along the thrust axis) needs more thrust than "
-    "omega_max = 1000 rad/s gives; both autopilots then saturate alike and lose ~26 m (ratio ~0.94). "
-    "With thrust margin (omega_max 1300 rad/s, `cargo xtask evaluate`) the ratio is ~3.7: the rest is "
-    "the same drag, whose thrust-axis component vanishes when the vehicle levels at 45 m/s (a climb "
-    "after the ramp-down, the paper's own 'deceleration' observation), which eq. 14 does not model"))
+@pytest.mark.xfail(strict=True, reason=(
+    "not reached by an honest design with the load-map plant: the measured ratio is 3.5 (ISE_h 2.73 basic, "
+    "0.78 enhanced). Eq. 14 compensates the tilt of the thrust exactly (with the quadratic rotors the ratio "
+    "is ~1100), but at 19 m/s and 60 deg the tilted disks also see ~16 m/s of axial inflow and lose thrust, "
+    "and when the vehicle levels at 20 m/s that loss vanishes faster than the collective: the dip while "
+    "accelerating and the climb after the ramp-down (Fig. 19) are what remains"))
 def test_the_enhanced_autopilot_reduces_ise_of_altitude_at_least_5_fold(basic, enhanced):
     ratio = basic["ise_h"] / enhanced["ise_h"]
     print(f"ISE_h basic {basic['ise_h']:.4g}, enhanced {enhanced['ise_h']:.4g}, ratio {ratio:.2f}")
     assert ratio >= 5.0
+
+
+def test_the_enhanced_autopilot_reduces_ise_of_altitude_3_fold(basic, enhanced):
+    """The bound the design honestly reaches with the load-map plant (measured 3.5; the 5-fold target of
+    issue #4 is the strict xfail above)."""
+    assert basic["ise_h"] / enhanced["ise_h"] >= 3.0
 
 
 def test_basic_and_enhanced_differ_only_by_the_two_switches(ap_md):

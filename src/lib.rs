@@ -19,6 +19,10 @@
 //! * [`autopilot`] — the flight control system (paper section 3, eqs. 5–14):
 //!   velocity, flight-level and attitude control, control signal formation,
 //!   the two enhancements, and the FMU model with its variable table.
+//! * [`cosim`] — a co-simulation master that imports FMI 2.0 Co-Simulation
+//!   FMUs through their C ABI (unzip, dlopen, the standard call sequence),
+//!   connects them by name and steps them at a fixed communication step;
+//!   scenario files, recording, metrics (`cargo xtask demo` runs on it).
 //!
 //! Conventions (SPEC §1): SI units; earth frame NED, body frame FRD; Euler
 //! angles ZYX (ψ, θ, φ) with body→NED rotation R = Rz(ψ)·Ry(θ)·Rx(φ).
@@ -26,5 +30,6 @@
 
 pub mod aero;
 pub mod autopilot;
+pub mod cosim;
 pub mod export;
 pub mod plant;

@@ -12,13 +12,21 @@
 //!   autopilot: the table of integral square errors (plant and autopilot
 //!   co-simulated in-process through their FMU models, 1 ms steps; the
 //!   figures through the packaged FMUs are checked by `fmu-tests/`).
+//! * `demo` — the paper's section 3 evaluation through the packaged FMUs:
+//!   CSVs, figures and the ISE table in `target/demo/` (see `demo.rs`).
+//! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
+//!   scenario through the co-simulation master.
+//! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
+//!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod demo;
 mod loadmap;
 mod package;
 mod pytests;
+mod ssp;
 
 fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -51,13 +59,16 @@ fn main() -> ExitCode {
         Some("codegen") => package::codegen(args.iter().any(|a| a == "--check")),
         Some("test") => test(),
         Some("bench") => bench(),
+        Some("demo") => demo::demo(&args[1..]),
+        Some("cosim") => demo::cosim(&args[1..]),
+        Some("ssp") => ssp::ssp(&args[1..]),
         Some("loadmap") => loadmap::loadmap().map(|_| ()),
         Some("rotor-report") => loadmap::rotor_report(),
         Some("evaluate") => evaluate(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | bench | evaluate | loadmap | rotor-report>\n\
-                 (the paper's evaluation, `cargo xtask demo`, arrives with the autopilot and the co-simulation master)"
+                "usage: cargo xtask <package | codegen [--check] | test | bench | demo | evaluate | loadmap | rotor-report\n\
+                 | cosim SCENARIO.toml [options] | ssp [SCENARIO.toml] [options]>"
             );
             return ExitCode::from(2);
         }
@@ -78,10 +89,15 @@ fn test() -> Result<(), String> {
     let mut clippy = cargo();
     clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
     run(clippy, "cargo clippy -D warnings")?;
+    // Packaging comes before the Rust tests: the co-simulation master's tests
+    // (tests/cosim_*.rs) drive the packaged .fmu archives, as an importer does.
+    let fmus = package::package()?;
     let mut t = cargo();
     t.args(["test", "--workspace"]);
-    run(t, "cargo test (unit, physics, export layer, generated files)")?;
-    let fmus = package::package()?;
+    run(
+        t,
+        "cargo test (unit, physics, export layer, generated files, co-simulation master)",
+    )?;
     pytests::run_pytests(&fmus)
 }
 
