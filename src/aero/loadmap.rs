@@ -466,29 +466,75 @@ impl LoadMapFile {
 /// A validated map, ready for lookups.
 #[derive(Debug, Clone)]
 pub struct LoadMap {
-    omega: Vec<f64>,
-    v_inplane: Vec<f64>,
-    v_axial: Vec<f64>,
-    /// Loads per node: T, H, Y, Q, M_r, M_p.
-    nodes: Vec<[f64; 6]>,
+    omega: Axis,
+    v_inplane: Axis,
+    v_axial: Axis,
+    /// The paper's four loads per node: T, H, Q, M_r (32 bytes: two
+    /// neighbours along V_ax share a cache line).
+    main: Vec<[f64; 4]>,
+    /// The two small ones per node: Y, M_p (read only for six components).
+    minor: Vec<[f64; 2]>,
     /// Reference density [kg/m³].
     pub reference_density: f64,
     /// The file it came from (for messages).
     pub source: String,
 }
 
-/// Find the cell of `x` on `axis` and the weight in it; clamps.
-#[inline]
-fn locate(axis: &[f64], x: f64) -> (usize, f64, bool) {
-    let n = axis.len();
-    if x.is_nan() || x <= axis[0] {
-        return (0, 0.0, x.is_nan() || x < axis[0]);
+/// One axis of a map with a uniform-bin index, so that finding the cell of
+/// a coordinate is one multiplication and at most one comparison (no
+/// branchy binary search in the plant's inner loop).
+#[derive(Debug, Clone)]
+struct Axis {
+    values: Vec<f64>,
+    /// Cell index at the start of each bin.
+    bins: Vec<u32>,
+    /// 1 / bin width.
+    inv_bin: f64,
+}
+
+impl Axis {
+    /// From validated (strictly increasing, ≥ 2) values. Bins are half the
+    /// smallest spacing wide, so a bin spans at most one node.
+    fn new(values: Vec<f64>) -> Axis {
+        let (lo, hi) = (values[0], values[values.len() - 1]);
+        let min_spacing = values.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+        let n_bins = (((hi - lo) / (0.5 * min_spacing)).ceil() as usize).clamp(1, 1 << 20);
+        let inv_bin = n_bins as f64 / (hi - lo);
+        let bins = (0..n_bins)
+            .map(|b| {
+                let x = lo + b as f64 / inv_bin;
+                (values.partition_point(|&v| v <= x).saturating_sub(1)).min(values.len() - 2) as u32
+            })
+            .collect();
+        Axis { values, bins, inv_bin }
     }
-    if x >= axis[n - 1] {
-        return (n - 2, 1.0, x > axis[n - 1]);
+
+    fn range(&self) -> (f64, f64) {
+        (self.values[0], self.values[self.values.len() - 1])
     }
-    let i = axis.partition_point(|&a| a <= x) - 1;
-    (i, (x - axis[i]) / (axis[i + 1] - axis[i]), false)
+
+    fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// The cell of `x` and the weight in it; clamps (and says so).
+    #[inline]
+    fn locate(&self, x: f64) -> (usize, f64, bool) {
+        let v = &self.values;
+        let n = v.len();
+        if x.is_nan() || x <= v[0] {
+            return (0, 0.0, x.is_nan() || x < v[0]);
+        }
+        if x >= v[n - 1] {
+            return (n - 2, 1.0, x > v[n - 1]);
+        }
+        let b = (((x - v[0]) * self.inv_bin) as usize).min(self.bins.len() - 1);
+        let mut i = self.bins[b] as usize;
+        while i + 2 < n && v[i + 1] <= x {
+            i += 1;
+        }
+        (i, (x - v[i]) / (v[i + 1] - v[i]), false)
+    }
 }
 
 impl LoadMap {
@@ -534,23 +580,16 @@ impl LoadMap {
                 return fail(format!("loads.{name}[{k}] is not a finite number"));
             }
         }
-        let nodes = (0..n)
-            .map(|k| {
-                [
-                    l.thrust[k],
-                    l.h_force[k],
-                    l.side_force[k],
-                    l.torque[k],
-                    l.roll_moment[k],
-                    l.pitch_moment[k],
-                ]
-            })
+        let main = (0..n)
+            .map(|k| [l.thrust[k], l.h_force[k], l.torque[k], l.roll_moment[k]])
             .collect();
+        let minor = (0..n).map(|k| [l.side_force[k], l.pitch_moment[k]]).collect();
         Ok(LoadMap {
-            omega: file.axes.omega,
-            v_inplane: file.axes.v_inplane,
-            v_axial: file.axes.v_axial,
-            nodes,
+            omega: Axis::new(file.axes.omega),
+            v_inplane: Axis::new(file.axes.v_inplane),
+            v_axial: Axis::new(file.axes.v_axial),
+            main,
+            minor,
             reference_density: file.reference_density,
             source: source.to_owned(),
         })
@@ -572,29 +611,52 @@ impl LoadMap {
 
     /// The envelope: (Ω, V_ip, V_ax) ranges.
     pub fn envelope(&self) -> [(f64, f64); 3] {
-        let r = |a: &[f64]| (a[0], a[a.len() - 1]);
-        [r(&self.omega), r(&self.v_inplane), r(&self.v_axial)]
+        [self.omega.range(), self.v_inplane.range(), self.v_axial.range()]
     }
 
-    /// Trilinear lookup at (Ω, V_ip, V_ax) for density `rho`; the flag is
-    /// true when a coordinate was clamped to the envelope.
+    /// Trilinear lookup of all six loads at (Ω, V_ip, V_ax) for density
+    /// `rho`; the flag is true when a coordinate was clamped to the envelope.
     #[inline]
     pub fn lookup(&self, omega: f64, v_inplane: f64, v_axial: f64, rho: f64) -> (RotorLoads, bool) {
-        let (i, ti, ci) = locate(&self.omega, omega);
-        let (j, tj, cj) = locate(&self.v_inplane, v_inplane);
-        let (k, tk, ck) = locate(&self.v_axial, v_axial);
+        self.lookup_with(omega, v_inplane, v_axial, rho, true)
+    }
+
+    /// [`Self::lookup`], with the side force and pitching moment left at 0
+    /// unless `six_components` (the paper's four loads are then all the
+    /// plant uses, and the lookup is a third cheaper).
+    #[inline]
+    pub fn lookup_with(
+        &self,
+        omega: f64,
+        v_inplane: f64,
+        v_axial: f64,
+        rho: f64,
+        six_components: bool,
+    ) -> (RotorLoads, bool) {
+        let (i, ti, ci) = self.omega.locate(omega);
+        let (j, tj, cj) = self.v_inplane.locate(v_inplane);
+        let (k, tk, ck) = self.v_axial.locate(v_axial);
         let nj = self.v_inplane.len();
         let nk = self.v_axial.len();
-        let idx = |a: usize, b: usize| (a * nj + b) * nk + k;
-        let mut acc = [0.0f64; 6];
-        for (a, wa) in [(i, 1.0 - ti), (i + 1, ti)] {
-            for (b, wb) in [(j, 1.0 - tj), (j + 1, tj)] {
-                let base = idx(a, b);
-                let n0 = &self.nodes[base];
-                let n1 = &self.nodes[base + 1];
-                let w = wa * wb;
-                for c in 0..6 {
-                    acc[c] += w * (n0[c] + tk * (n1[c] - n0[c]));
+        let corners = [
+            ((i * nj + j) * nk + k, (1.0 - ti) * (1.0 - tj)),
+            ((i * nj + j + 1) * nk + k, (1.0 - ti) * tj),
+            (((i + 1) * nj + j) * nk + k, ti * (1.0 - tj)),
+            (((i + 1) * nj + j + 1) * nk + k, ti * tj),
+        ];
+        let mut acc = [0.0f64; 4];
+        for &(base, w) in &corners {
+            let (n0, n1) = (&self.main[base], &self.main[base + 1]);
+            for c in 0..4 {
+                acc[c] += w * (n0[c] + tk * (n1[c] - n0[c]));
+            }
+        }
+        let mut minor = [0.0f64; 2];
+        if six_components {
+            for &(base, w) in &corners {
+                let (n0, n1) = (&self.minor[base], &self.minor[base + 1]);
+                for c in 0..2 {
+                    minor[c] += w * (n0[c] + tk * (n1[c] - n0[c]));
                 }
             }
         }
@@ -603,10 +665,10 @@ impl LoadMap {
             RotorLoads {
                 thrust: s * acc[0],
                 h_force: s * acc[1],
-                side_force: s * acc[2],
-                torque: s * acc[3],
-                roll_moment: s * acc[4],
-                pitch_moment: s * acc[5],
+                side_force: s * minor[0],
+                torque: s * acc[2],
+                roll_moment: s * acc[3],
+                pitch_moment: s * minor[1],
             },
             ci || cj || ck,
         )
@@ -617,7 +679,7 @@ impl LoadMap {
     /// map's static range).
     pub fn hover_speed(&self, thrust: f64, rho: f64) -> Option<f64> {
         let t = |o: f64| self.lookup(o, 0.0, 0.0, rho).0.thrust;
-        let (mut lo, mut hi) = (self.omega[0], self.omega[self.omega.len() - 1]);
+        let (mut lo, mut hi) = self.omega.range();
         if !(t(lo) <= thrust && t(hi) >= thrust) {
             return None;
         }
@@ -630,5 +692,34 @@ impl LoadMap {
             }
         }
         Some(0.5 * (lo + hi))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_binned_locate_agrees_with_a_search_on_a_nonuniform_axis() {
+        let mut values = Axes::uniform(-15.0, -4.0, 23);
+        values.extend(Axes::uniform(-3.0, 20.0, 24));
+        let axis = Axis::new(values.clone());
+        for k in 0..=7000 {
+            let x = -15.5 + 36.0 * k as f64 / 7000.0;
+            let (i, t, clamped) = axis.locate(x);
+            assert_eq!(clamped, !(-15.0..=20.0).contains(&x), "{x}");
+            let xc = x.clamp(-15.0, 20.0);
+            assert!(values[i] <= xc && xc <= values[i + 1], "{x}: cell {i}");
+            assert!((values[i] + t * (values[i + 1] - values[i]) - xc).abs() < 1e-12);
+        }
+        // Every node is found exactly.
+        for (n, &v) in values.iter().enumerate() {
+            let (i, t, _) = axis.locate(v);
+            assert!(
+                (values[i] + t * (values[i + 1] - values[i]) - v).abs() < 1e-15,
+                "node {n}"
+            );
+        }
+        assert_eq!(axis.len(), 47);
     }
 }

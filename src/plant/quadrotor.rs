@@ -235,7 +235,9 @@ impl Quadrotor {
             let rotor = match (self.rotor_model, &self.aero) {
                 (RotorModelKind::Quadratic, _) => quadratic_loads(omega[i], p.k_thrust, p.k_torque),
                 (RotorModelKind::LoadMap, Some(a)) => {
-                    let (l, clamped) = a.map.lookup(omega[i], inflow.in_plane, inflow.axial, p.rho);
+                    let (l, clamped) =
+                        a.map
+                            .lookup_with(omega[i], inflow.in_plane, inflow.axial, p.rho, self.six_component_loads);
                     if clamped && self.excursion.get().is_none() {
                         self.excursion.set(Some((i, omega[i], inflow.in_plane, inflow.axial)));
                     }
