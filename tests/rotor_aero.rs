@@ -295,3 +295,12 @@ fn the_map_file_round_trips_and_bad_files_are_refused_with_their_fault() {
         "{e}"
     );
 }
+
+#[test]
+fn the_map_cache_key_is_deterministic() {
+    // `cargo xtask package` reuses target/loadmap/ when this key is unchanged.
+    let a = quadrotor_fmu::aero::default_loadmap_fingerprint();
+    assert_eq!(a, quadrotor_fmu::aero::default_loadmap_fingerprint());
+    assert_eq!(a.len(), 16);
+    assert!(a.chars().all(|c| c.is_ascii_hexdigit()));
+}

@@ -41,3 +41,43 @@ pub fn default_loadmap(progress: &(dyn Fn(usize, usize) + Sync)) -> Result<loadm
         progress,
     )
 }
+
+/// A fingerprint of everything the default load map is computed from: the
+/// source of the aerodynamics (every module of `src/aero/` and the rotor
+/// load convention), the propeller, airfoil tables and calibration it
+/// builds, the envelope and the reference density. Tools cache a generated
+/// map under it (`cargo xtask package` regenerates only when it changes).
+pub fn default_loadmap_fingerprint() -> String {
+    let sources = [
+        include_str!("bem.rs"),
+        include_str!("calibration.rs"),
+        include_str!("geometry.rs"),
+        include_str!("induced.rs"),
+        include_str!("loadmap.rs"),
+        include_str!("measurements.rs"),
+        include_str!("mod.rs"),
+        include_str!("polar.rs"),
+        include_str!("propellers.rs"),
+        include_str!("validation.rs"),
+        include_str!("../plant/rotor.rs"),
+    ];
+    let rotor = propellers::paper_15x4();
+    let inputs = format!(
+        "{:?}|{:?}|{:?}|{:?}|{:?}|{REFERENCE_DENSITY:?}|{}",
+        rotor.geometry,
+        rotor.calibration,
+        rotor.discretization,
+        rotor.airfoils.iter().map(|a| (&a.name, &a.tables)).collect::<Vec<_>>(),
+        loadmap::Axes::default_envelope(),
+        env!("CARGO_PKG_VERSION")
+    );
+    // FNV-1a, 64 bit: a cache key, not a security property.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for part in sources.iter().chain(std::iter::once(&inputs.as_str())) {
+        for b in part.bytes().chain(std::iter::once(0xff)) {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    format!("{h:016x}")
+}

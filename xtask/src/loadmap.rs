@@ -8,6 +8,25 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::repo_root;
 
+/// `target/loadmap/loadmap_15x4.json`, regenerated when its inputs changed
+/// (the fingerprint of [`quadrotor_fmu::aero::default_loadmap_fingerprint`]
+/// is kept beside it), and its path.
+pub fn loadmap_cached() -> Result<PathBuf, String> {
+    let dir = repo_root().join("target/loadmap");
+    let path = dir.join(quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE);
+    let key_path = path.with_extension("fingerprint");
+    let key = quadrotor_fmu::aero::default_loadmap_fingerprint();
+    let cached = std::fs::read_to_string(&key_path).ok();
+    if path.is_file() && cached.as_deref() == Some(key.as_str()) {
+        eprintln!("xtask: {} is current (fingerprint {key})", path.display());
+        return Ok(path);
+    }
+    let _ = std::fs::remove_file(&key_path);
+    let path = loadmap()?;
+    std::fs::write(&key_path, &key).map_err(|e| format!("{}: {e}", key_path.display()))?;
+    Ok(path)
+}
+
 /// Generate `target/loadmap/loadmap_15x4.json` and return its path.
 pub fn loadmap() -> Result<PathBuf, String> {
     let bar = ProgressBar::new(0);

@@ -127,7 +127,7 @@ pub fn codegen(check: bool) -> Result<(), String> {
 /// `cargo xtask package`: release-build every FMU and write the archives.
 pub fn package() -> Result<Vec<PathBuf>, String> {
     let root = repo_root();
-    let map = crate::loadmap::loadmap()?;
+    let map = crate::loadmap::loadmap_cached()?;
     let specs = specs(Some(&map))?;
     let mut build = cargo();
     build.args(["build", "--release"]);
