@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{bb551c9b-8d56-571d-84d8-45477777ce46}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{165b61ca-c983-5567-852c-c2fe7df14d54}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -214,7 +214,7 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="mass" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Vehicle mass">
-      <Real unit="kg" min="0.0" start="7.686717"/>
+      <Real unit="kg" min="0.0" start="7.711171"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="Ixx" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body x">
@@ -274,11 +274,11 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="k_thrust" valueReference="215" causality="parameter" variability="fixed" initial="exact" description="Quadratic thrust coefficient (rotor_model = 1)">
-      <Real unit="N.s2/rad2" min="0.0" start="5.234787726947916e-5"/>
+      <Real unit="N.s2/rad2" min="0.0" start="5.251441325496528e-5"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="k_torque" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Quadratic torque coefficient (rotor_model = 1)">
-      <Real unit="N.m.s2/rad2" min="0.0" start="9.652958333333334e-7"/>
+      <Real unit="N.m.s2/rad2" min="0.0" start="9.640108333333333e-7"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3)">

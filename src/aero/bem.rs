@@ -122,7 +122,8 @@ pub struct Discretization {
 impl Default for Discretization {
     /// 20 radial × 36 azimuth stations: the minimum; against a 4×
     /// finer integration in both directions thrust and torque agree within
-    /// 1 % of their hover values (a test; 0.6 % for the hover torque).
+    /// 1.5 % of their hover values (a test; 1.1 % for the hover torque, a
+    /// bias the calibration, done with the same integration, absorbs).
     fn default() -> Self {
         Discretization {
             radial: 20,

@@ -3,15 +3,16 @@
 //! measurements not used in the fit.
 //!
 //! **What is fitted.** One lift scale factor k_L and one drag scale factor
-//! k_D, the same on all four sections, plus one zero-lift angle shift Δα₀
-//! (added to every section's blade angle), by Levenberg–Marquardt on the
-//! relative errors of C_T and C_P at every static point. Static data vary
-//! only the Reynolds number, which does not separate the sections, so
+//! k_D, the same on all four sections, by Levenberg–Marquardt on the
+//! relative errors of C_T and C_P at every static point used. Static data
+//! vary only the Reynolds number, which does not separate the sections, so
 //! per-section factors would not be identifiable from them: the factors are
 //! stored per section (the load-map format carries them so) but fitted as
-//! one. Δα₀ stands for what a scanned or measured blade angle and an XFOIL
-//! zero-lift angle get wrong together; it is what lets C_T and C_P be
-//! matched at once.
+//! one. A zero-lift angle shift per section is applied too, but it is not
+//! fitted: it comes from each airfoil's polars alone
+//! ([`super::polar::Airfoil::zero_lift_shift_deg`]). Fitting it as a third
+//! parameter is ill-posed on static data (it trades off against k_L; the
+//! free fit runs to k_L ≈ 3, Δα₀ ≈ −3°).
 //!
 //! **What is not fitted.** The J-sweeps (wind-tunnel runs at forward
 //! speed) are only predicted, never used here.
@@ -23,8 +24,8 @@ use super::measurements::{StaticPoint, SweepPoint};
 /// coefficients are density-free; ρ only enters the Reynolds number).
 pub const TEST_DENSITY: f64 = 1.225;
 
-/// Number of fitted parameters: ln k_L, ln k_D, Δα₀, flex.
-const N: usize = 4;
+/// Number of fitted parameters: ln k_L, ln k_D.
+const N: usize = 2;
 
 /// Model C_T and C_P at rotor speed `rpm` and advance ratio `j`.
 pub fn coefficients(rotor: &BladeElementRotor, rpm: f64, j: f64) -> Result<(f64, f64), String> {
@@ -57,20 +58,22 @@ pub struct CalibrationResult {
     pub cp_max: f64,
 }
 
-fn with(rotor: &BladeElementRotor, x: &[f64; N], fitted_to: &str) -> Result<BladeElementRotor, String> {
+fn with(rotor: &BladeElementRotor, x: &[f64; N], shifts: &[f64], fitted_to: &str) -> Result<BladeElementRotor, String> {
     let ns = rotor.geometry.sections.len();
-    BladeElementRotor::new(
-        rotor.geometry.clone(),
-        rotor.airfoils.clone(),
-        Calibration::uniform(ns, x[0].exp(), x[1].exp(), x[2], x[3], fitted_to),
-        rotor.discretization,
-    )
+    let mut c = Calibration::uniform(ns, x[0].exp(), x[1].exp(), 0.0, 0.0, fitted_to);
+    c.alpha_shift_deg = shifts.to_vec();
+    BladeElementRotor::new(rotor.geometry.clone(), rotor.airfoils.clone(), c, rotor.discretization)
 }
 
-fn residuals(sets: &[(&BladeElementRotor, &[StaticPoint])], x: &[f64; N], fitted_to: &str) -> Result<Vec<f64>, String> {
+fn residuals(
+    sets: &[(&BladeElementRotor, &[StaticPoint])],
+    x: &[f64; N],
+    shifts: &[f64],
+    fitted_to: &str,
+) -> Result<Vec<f64>, String> {
     let mut r = Vec::new();
     for (rotor, data) in sets {
-        let rotor = with(rotor, x, fitted_to)?;
+        let rotor = with(rotor, x, shifts, fitted_to)?;
         for p in data.iter() {
             let (ct, cp) = coefficients(&rotor, p.rpm, 0.0)?;
             r.push(ct / p.ct - 1.0);
@@ -83,27 +86,26 @@ fn residuals(sets: &[(&BladeElementRotor, &[StaticPoint])], x: &[f64; N], fitted
 /// Fit k_L, k_D and Δα₀ to the static data (see the module documentation).
 pub fn calibrate(
     sets: &[(&BladeElementRotor, &[StaticPoint])],
-    shift: Option<f64>,
-    fit_flex: bool,
+    shifts: &[f64],
     fitted_to: &str,
 ) -> Result<CalibrationResult, String> {
-    // Parameters: ln k_L, ln k_D, Δα₀ [deg] (fixed when `shift` is given).
-    let mut x = [0.0f64, 0.0, shift.unwrap_or(0.0), 0.0];
-    let free = [true, true, shift.is_none(), fit_flex];
+    // Parameters: ln k_L, ln k_D (the zero-lift shifts are given).
+    let mut x = [0.0f64; N];
+    let free = [true; N];
     let cost = |r: &[f64]| r.iter().map(|e| e * e).sum::<f64>();
-    let mut r = residuals(sets, &x, fitted_to)?;
+    let mut r = residuals(sets, &x, shifts, fitted_to)?;
     let mut c = cost(&r);
     let mut lambda = 1e-3;
     for _ in 0..50 {
         // Jacobian by central differences.
-        let h = [1e-4, 1e-4, 1e-3, 1e-3];
+        let h = [1e-4, 1e-4];
         let mut jac = vec![[0.0f64; N]; r.len()];
         for k in (0..N).filter(|&k| free[k]) {
             let (mut xp, mut xm) = (x, x);
             xp[k] += h[k];
             xm[k] -= h[k];
-            let rp = residuals(sets, &xp, fitted_to)?;
-            let rm = residuals(sets, &xm, fitted_to)?;
+            let rp = residuals(sets, &xp, shifts, fitted_to)?;
+            let rm = residuals(sets, &xm, shifts, fitted_to)?;
             for i in 0..r.len() {
                 jac[i][k] = (rp[i] - rm[i]) / (2.0 * h[k]);
             }
@@ -126,7 +128,7 @@ pub fn calibrate(
             }
             let Some(delta) = solve(a, g) else { break };
             let xn: [f64; N] = std::array::from_fn(|k| x[k] + delta[k]);
-            let rn = residuals(sets, &xn, fitted_to)?;
+            let rn = residuals(sets, &xn, shifts, fitted_to)?;
             let cn = cost(&rn);
             if cn < c {
                 let done = (c - cn) < 1e-12 * c.max(1e-30);
@@ -143,7 +145,7 @@ pub fn calibrate(
             break;
         }
     }
-    let fitted = with(sets[0].0, &x, fitted_to)?;
+    let fitted = with(sets[0].0, &x, shifts, fitted_to)?;
     let ct: Vec<f64> = r.iter().step_by(2).map(|e| e.abs()).collect();
     let cp: Vec<f64> = r.iter().skip(1).step_by(2).map(|e| e.abs()).collect();
     let rms = |v: &[f64]| (v.iter().map(|e| e * e).sum::<f64>() / v.len() as f64).sqrt();
@@ -235,14 +237,9 @@ mod tests {
 
     #[test]
     fn the_linear_solver_solves() {
-        let a = [
-            [4.0, 1.0, 0.0, 0.0],
-            [1.0, 3.0, 1.0, 0.0],
-            [0.0, 1.0, 2.0, 0.5],
-            [0.0, 0.0, 0.5, 1.0],
-        ];
-        let x = solve(a, [1.0, 2.0, 3.0, 4.0]).unwrap();
-        for (row, b) in a.iter().zip([1.0, 2.0, 3.0, 4.0]) {
+        let a = [[4.0, 1.0], [1.0, 3.0]];
+        let x = solve(a, [1.0, 2.0]).unwrap();
+        for (row, b) in a.iter().zip([1.0, 2.0]) {
             let s: f64 = row.iter().zip(&x).map(|(p, q)| p * q).sum();
             assert!((s - b).abs() < 1e-12);
         }

@@ -269,6 +269,48 @@ impl Airfoil {
         })
     }
 
+    /// How far the table's zero-lift angle lies above the attached-flow one
+    /// [deg], averaged over the tables with Re in [`re_min`, `re_max`]: per
+    /// table, the lift line fitted over α = 2°…6° (attached flow above the
+    /// laminar-bubble region) extrapolated to C_L = 0, against the angle
+    /// where the tabulated C_L itself crosses zero. At low Reynolds numbers
+    /// XFOIL's laminar separation collapses the lift of thin cambered
+    /// sections at small and negative α, so the table crosses zero later
+    /// than the camber implies; a rotating blade in its own turbulent wake
+    /// behaves closer to the attached-flow line. Computed from the polars
+    /// alone (no propeller data). `None` if no table qualifies.
+    pub fn zero_lift_shift_deg(&self, re_min: f64, re_max: f64) -> Option<f64> {
+        let shifts: Vec<f64> = self
+            .tables
+            .iter()
+            .filter(|t| (re_min..=re_max).contains(&t.reynolds))
+            .filter_map(|t| {
+                let pts: Vec<(f64, f64)> = t
+                    .alpha_deg
+                    .iter()
+                    .zip(&t.cl)
+                    .filter(|(a, _)| (2.0..=6.0).contains(*a))
+                    .map(|(a, c)| (*a, *c))
+                    .collect();
+                if pts.len() < 3 {
+                    return None;
+                }
+                let n = pts.len() as f64;
+                let (sx, sy) = pts.iter().fold((0.0, 0.0), |(x, y), p| (x + p.0, y + p.1));
+                let (mx, my) = (sx / n, sy / n);
+                let sxx: f64 = pts.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum();
+                let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+                let slope = sxy / sxx;
+                let a0_line = mx - my / slope;
+                let k = t.cl.windows(2).position(|w| w[0] < 0.0 && w[1] >= 0.0)?;
+                let (a, b) = (t.alpha_deg[k], t.alpha_deg[k + 1]);
+                let a0_table = a - t.cl[k] * (b - a) / (t.cl[k + 1] - t.cl[k]);
+                Some(a0_table - a0_line)
+            })
+            .collect();
+        (!shifts.is_empty()).then(|| shifts.iter().sum::<f64>() / shifts.len() as f64)
+    }
+
     /// Coefficients at angle of attack `alpha` [rad, any value: wrapped to
     /// (−π, π]] and Reynolds number `reynolds`.
     #[inline]

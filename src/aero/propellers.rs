@@ -137,13 +137,25 @@ pub fn paper_15x4_geometry() -> PropellerGeometry {
     )
 }
 
-/// Zero-lift angle correction Δα₀ [deg] applied to every section (a fixed
-/// modelling choice, not fitted): XFOIL's low-Reynolds polars of the thin,
-/// cambered E63 and Clark Y put the zero-lift angle at about −2.5°, where the
-/// laminar separation bubble collapses the lift on the pressure side, while
-/// the attached-flow (camber-line) value of these sections is about −4.5°;
-/// the blade, rotating in its own turbulent wake, behaves like the latter.
-pub const ZERO_LIFT_SHIFT_DEG: f64 = 2.0;
+/// Reynolds-number band of the zero-lift correction: where the 11″ blades
+/// and the 15×4″ work (0.75 R at 4000–6500 rpm, and the 15×4″ in hover).
+pub const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
+
+/// Zero-lift angle correction Δα₀ [deg] of each section, from its airfoil's
+/// polars alone ([`Airfoil::zero_lift_shift_deg`] over
+/// [`ZERO_LIFT_RE_BAND`]): ≈ 3.0° for the E63, ≈ 1.3° for the Clark Y. A
+/// modelling correction, not a fit to any propeller measurement.
+pub fn zero_lift_shifts(geometry: &PropellerGeometry, airfoils: &[Airfoil]) -> Vec<f64> {
+    geometry
+        .sections
+        .iter()
+        .map(|s| {
+            airfoils[s.airfoil]
+                .zero_lift_shift_deg(ZERO_LIFT_RE_BAND.0, ZERO_LIFT_RE_BAND.1)
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
 
 /// Lowest rotor speed of the static points used for calibration [rpm]: the
 /// J-sweeps to be predicted were measured at 3000–6000 rpm and the paper's
@@ -164,15 +176,15 @@ pub fn calibrated(
         .copied()
         .filter(|p| p.rpm >= CALIBRATION_MIN_RPM)
         .collect();
+    let shifts = zero_lift_shifts(&geometry, &raw.airfoils);
     let fitted_to = format!(
-        "{} static thrust and power, {} points at {:.0}-{:.0} rpm (UIUC); zero-lift shift fixed at {} deg",
+        "{} static thrust and power, {} points at {:.0}-{:.0} rpm (UIUC); zero-lift shifts from the polars",
         measured.name,
         data.len(),
         data.first().map_or(0.0, |p| p.rpm),
         data.last().map_or(0.0, |p| p.rpm),
-        ZERO_LIFT_SHIFT_DEG
     );
-    let result = calibrate(&[(&raw, &data)], Some(ZERO_LIFT_SHIFT_DEG), false, &fitted_to)?;
+    let result = calibrate(&[(&raw, &data)], &shifts, &fitted_to)?;
     Ok((rotor(geometry, result.calibration.clone()), result))
 }
 

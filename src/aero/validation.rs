@@ -127,8 +127,10 @@ pub fn report() -> String {
         let _ = writeln!(o, "== {} ==", v.measured.name);
         let _ = writeln!(
             o,
-            "calibration on static data only: k_L = {:.4}, k_D = {:.4} (all sections), zero-lift shift {:+.1} deg (fixed)",
-            c.lift_scale[0], c.drag_scale[0], c.alpha_shift_deg[0]
+            "calibration on static data only: k_L = {:.4}, k_D = {:.4} (all sections); zero-lift shifts {:?} deg (from the polars, not fitted)",
+            c.lift_scale[0],
+            c.drag_scale[0],
+            c.alpha_shift_deg.iter().map(|a| (a * 100.0).round() / 100.0).collect::<Vec<_>>()
         );
         let _ = writeln!(o, "  fitted to: {}", c.fitted_to);
         let _ = writeln!(

@@ -4,7 +4,7 @@
 //! # How the defaults were tuned
 //!
 //! The defaults are tuned for the default plant (`src/plant/params.rs`:
-//! m = 7.687 kg, I_xx = I_yy = 0.077, I_zz = 0.142 kg·m², arm l = 0.30 m,
+//! m = 7.711 kg, I_xx = I_yy = 0.077, I_zz = 0.142 kg·m², arm l = 0.30 m,
 //! motor lag τ_m = 0.03 s, hover at Ω_H = 600 rad/s with the load map) by loop shaping of the
 //! linearised loops, from the inside out, each loop's crossover well below
 //! the next inner one (bandwidth separation), then checked in the nonlinear
@@ -40,7 +40,7 @@
 //! 4.3× faster than the altitude loop. The attitude and yaw gains were
 //! first tuned on a 5.7 kg plant (roll 350/100, yaw 800/400/400) and scaled
 //! by the ratio of control effectiveness when the default vehicle became the
-//! map's 7.687 kg (×0.77 roll/pitch, ×0.75 yaw), which keeps the loops'
+//! map's 7.711 kg (×0.77 roll/pitch, ×0.75 yaw), which keeps the loops'
 //! crossovers and margins. Thrust drops with axial inflow in a climb (the
 //! map): the margins leave room for that, and `omega_hover` is a parameter.
 

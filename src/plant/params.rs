@@ -5,8 +5,8 @@
 //! is Ω_H ≈ 600 rad/s (section 2). Its mass and inertia are not published, so
 //! the defaults describe a vehicle of that class, built up from parts:
 //!
-//! * **Mass 7.686717 kg**: the mass the default 15×4″ load map lifts at
-//!   exactly 600 rad/s, 4·T(600 rad/s)/g with T = 18.845 N per rotor at
+//! * **Mass 7.711171 kg**: the mass the default 15×4″ load map lifts at
+//!   exactly 600 rad/s, 4·T(600 rad/s)/g with T = 18.905 N per rotor at
 //!   ρ = 1.225 kg/m³ (the blade-element model of `aero`, derived 15×4″ with
 //!   the APC 11×3.8SF calibration; a test recomputes it from the model).
 //!   Built up from parts: a 4.38 kg central body, four 0.25 kg motor and
@@ -24,15 +24,15 @@
 //! * **Motor time constant 0.03 s**: typical of 4–5 kg-class brushless
 //!   drives with 15″ propellers.
 //! * **Quadratic rotor coefficients** (rotor_model = 1, paper eq. 11): the
-//!   map's hover point, k_T = m g / (4 · 600²) = 5.235·10⁻⁵ N·s² and
-//!   k_Q = Q(600 rad/s)/600² = 9.653·10⁻⁷ N·m·s² (0.3475 N·m), so both
+//!   map's hover point, k_T = m g / (4 · 600²) = 5.251·10⁻⁵ N·s² and
+//!   k_Q = Q(600 rad/s)/600² = 9.640·10⁻⁷ N·m·s² (0.3470 N·m), so both
 //!   models agree exactly in hover and differ everywhere else (the paper's
 //!   point, Figs. 2 and 3).
 //! * **omega_max 1200 rad/s** (the top of the load map): the 60° inclination
 //!   manoeuvre needs twice the hover thrust. With the quadratic model that
 //!   is Ω ≈ 850 rad/s; with the map it is ≈ 1100 rad/s at the manoeuvre's
 //!   19 m/s, because the tilted disks then see ≈ 16 m/s of axial inflow
-//!   (thrust at 1000 rad/s falls from 52.9 N in hover to 27.3 N): the
+//!   (thrust at 1000 rad/s falls from about 53 N in hover to about 27 N): the
 //!   paper's case for the comprehensive rotor model.
 //! * **Drag areas** C_D·A = 0.5 m² on every axis: the vehicle's projected
 //!   area with its four rotor disks (4 × 0.114 m²) as porous plates, C_D ≈ 1,
@@ -48,9 +48,9 @@ pub const SEA_LEVEL_DENSITY: f64 = 1.225;
 /// The paper's design hover speed [rad/s].
 pub const DESIGN_HOVER_OMEGA: f64 = 600.0;
 /// Default mass [kg]: 4·T_map(600 rad/s)/g (see the module documentation).
-pub const DEFAULT_MASS: f64 = 7.686717;
+pub const DEFAULT_MASS: f64 = 7.711171;
 /// Shaft torque of the default map at 600 rad/s in hover [N·m].
-pub const DEFAULT_HOVER_TORQUE: f64 = 0.3475065;
+pub const DEFAULT_HOVER_TORQUE: f64 = 0.3470439;
 
 /// The physical parameters of the vehicle.
 #[derive(Debug, Clone, PartialEq)]
