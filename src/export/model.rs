@@ -30,8 +30,11 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     /// initial state from them.
     fn exit_initialization(&mut self, log: &mut dyn ModelLog) -> Result<(), String>;
 
-    /// Advance from `time` by `h` > 0 seconds. On `Err` the export layer
-    /// restores the model as it was before the call.
+    /// Advance from `time` by `h` > 0 seconds. On `Err` the model must be
+    /// left exactly as it was before the call (the models integrate into
+    /// temporaries and commit only on success); the export layer then moves
+    /// the instance to the Error state, from which Reset or SetFMUstate
+    /// recovers it.
     fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String>;
 
     /// Write everything that defines the model's future (parameters, inputs,
