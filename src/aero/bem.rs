@@ -69,12 +69,6 @@ pub struct Calibration {
     pub drag_scale: Vec<f64>,
     /// Zero-lift angle shift Δα₀ [deg] per section (added to β).
     pub alpha_shift_deg: Vec<f64>,
-    /// Blade-angle increase under load [deg] at a tip speed ΩR = 100 m/s,
-    /// scaled with (ΩR/100 m/s)²: the elastic twist of a flexible blade
-    /// (APC "slow-flyer" blades measurably gain pitch with rpm: their
-    /// static C_T and C_P both rise by ~20 % from 2000 to 6500 rpm, which
-    /// Reynolds-number effects alone do not produce).
-    pub flex_deg: f64,
     /// What the factors were fitted to.
     pub fitted_to: String,
 }
@@ -86,26 +80,7 @@ impl Calibration {
             lift_scale: vec![1.0; sections],
             drag_scale: vec![1.0; sections],
             alpha_shift_deg: vec![0.0; sections],
-            flex_deg: 0.0,
             fitted_to: "uncalibrated".to_owned(),
-        }
-    }
-
-    /// The same factors on every section.
-    pub fn uniform(
-        sections: usize,
-        lift: f64,
-        drag: f64,
-        shift_deg: f64,
-        flex_deg: f64,
-        fitted_to: &str,
-    ) -> Calibration {
-        Calibration {
-            lift_scale: vec![lift; sections],
-            drag_scale: vec![drag; sections],
-            alpha_shift_deg: vec![shift_deg; sections],
-            flex_deg,
-            fitted_to: fitted_to.to_owned(),
         }
     }
 }
@@ -220,7 +195,6 @@ impl BladeElementRotor {
         let factors = calibration.lift_scale.iter().chain(&calibration.drag_scale);
         if factors.clone().any(|k| !(*k > 0.0 && k.is_finite()))
             || calibration.alpha_shift_deg.iter().any(|a| !a.is_finite())
-            || !calibration.flex_deg.is_finite()
         {
             return Err(format!(
                 "propeller {name}: calibration factors must be positive and finite"
@@ -285,8 +259,6 @@ impl BladeElementRotor {
         let azimuth: &[(f64, f64)] = if axisymmetric { &[(0.0, 1.0)] } else { &self.azimuth };
         let weight = self.geometry.blades as f64 / azimuth.len() as f64;
         let ut0 = c.omega * st.r;
-        let tip_speed = c.omega * self.geometry.radius / 100.0;
-        let beta = st.beta + self.calibration.flex_deg.to_radians() * tip_speed * tip_speed;
         let sin_phi_mean = y.abs().atan2(ut0).sin();
         let tip = if sin_phi_mean > 1e-12 {
             let f = st.tip_exponent / sin_phi_mean;
@@ -308,7 +280,7 @@ impl BladeElementRotor {
             }
             let w = w2.sqrt();
             let phi = up.atan2(ut);
-            let alpha = wrap_pi(beta - phi);
+            let alpha = wrap_pi(st.beta - phi);
             let co = airfoil.coefficients(alpha, re_factor * w);
             let cl = st.lift_scale * co.cl;
             let cd = st.drag_scale * co.cd;

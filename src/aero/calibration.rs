@@ -60,8 +60,12 @@ pub struct CalibrationResult {
 
 fn with(rotor: &BladeElementRotor, x: &[f64; N], shifts: &[f64], fitted_to: &str) -> Result<BladeElementRotor, String> {
     let ns = rotor.geometry.sections.len();
-    let mut c = Calibration::uniform(ns, x[0].exp(), x[1].exp(), 0.0, 0.0, fitted_to);
-    c.alpha_shift_deg = shifts.to_vec();
+    let c = Calibration {
+        lift_scale: vec![x[0].exp(); ns],
+        drag_scale: vec![x[1].exp(); ns],
+        alpha_shift_deg: shifts.to_vec(),
+        fitted_to: fitted_to.to_owned(),
+    };
     BladeElementRotor::new(rotor.geometry.clone(), rotor.airfoils.clone(), c, rotor.discretization)
 }
 
@@ -91,7 +95,6 @@ pub fn calibrate(
 ) -> Result<CalibrationResult, String> {
     // Parameters: ln k_L, ln k_D (the zero-lift shifts are given).
     let mut x = [0.0f64; N];
-    let free = [true; N];
     let cost = |r: &[f64]| r.iter().map(|e| e * e).sum::<f64>();
     let mut r = residuals(sets, &x, shifts, fitted_to)?;
     let mut c = cost(&r);
@@ -100,7 +103,7 @@ pub fn calibrate(
         // Jacobian by central differences.
         let h = [1e-4, 1e-4];
         let mut jac = vec![[0.0f64; N]; r.len()];
-        for k in (0..N).filter(|&k| free[k]) {
+        for k in 0..N {
             let (mut xp, mut xm) = (x, x);
             xp[k] += h[k];
             xm[k] -= h[k];
@@ -124,7 +127,7 @@ pub fn calibrate(
                 }
             }
             for (p, row) in a.iter_mut().enumerate() {
-                row[p] = if free[p] { row[p] * (1.0 + lambda) } else { 1.0 };
+                row[p] *= 1.0 + lambda;
             }
             let Some(delta) = solve(a, g) else { break };
             let xn: [f64; N] = std::array::from_fn(|k| x[k] + delta[k]);

@@ -99,8 +99,6 @@ pub struct CalibrationRecord {
     pub drag_scale: Vec<f64>,
     /// Zero-lift angle shift per section [deg].
     pub alpha_shift_deg: Vec<f64>,
-    /// Elastic twist at ΩR = 100 m/s [deg].
-    pub flex_deg: f64,
     /// What it was fitted to.
     pub fitted_to: String,
 }
@@ -247,7 +245,6 @@ fn record_rotor(rotor: &BladeElementRotor) -> (PropellerRecord, Vec<AirfoilRecor
         lift_scale: c.lift_scale.clone(),
         drag_scale: c.drag_scale.clone(),
         alpha_shift_deg: c.alpha_shift_deg.clone(),
-        flex_deg: c.flex_deg,
         fitted_to: c.fitted_to.clone(),
     };
     (propeller, airfoils, calibration)
@@ -453,7 +450,6 @@ impl LoadMapFile {
                 lift_scale: c.lift_scale.clone(),
                 drag_scale: c.drag_scale.clone(),
                 alpha_shift_deg: c.alpha_shift_deg.clone(),
-                flex_deg: c.flex_deg,
                 fitted_to: c.fitted_to.clone(),
             },
             Discretization {

@@ -20,48 +20,7 @@ use crate::export::Interface;
 type A = Autopilot;
 type Setter = fn(&mut A, f64) -> Result<(), String>;
 
-fn input(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&A) -> f64,
-    set: Setter,
-) -> Variable<A> {
-    row::real(
-        name,
-        vr,
-        Causality::Input,
-        Variability::Continuous,
-        unit,
-        description,
-        get,
-        Some(set),
-    )
-}
-
-fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&A) -> f64,
-    deps: &'static [&'static str],
-) -> Variable<A> {
-    Variable {
-        initial_dependencies: deps,
-        ..row::real(
-            name,
-            vr,
-            Causality::Output,
-            Variability::Continuous,
-            unit,
-            description,
-            get,
-            None,
-        )
-    }
-}
+use crate::export::variables::row::{input, output, rpm};
 
 #[allow(clippy::too_many_arguments)]
 fn param(
@@ -92,11 +51,6 @@ fn param(
     if unit == "1" {
         v.display_unit = None;
     }
-    v
-}
-
-fn rpm(mut v: Variable<A>) -> Variable<A> {
-    v.display_unit = Some("rpm");
     v
 }
 
@@ -148,7 +102,7 @@ fn variables() -> Vec<Variable<A>> {
     // ----- measured inputs (the plant's outputs of the same names) -----
     macro_rules! meas {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
-            v.push(input($name, $vr, $unit, $desc, |m| m.measured.$($field)+, |m, x| {
+            v.push(input::<A>($name, $vr, $unit, $desc, |m| m.measured.$($field)+, |m, x| {
                 m.measured.$($field)+ = x;
                 Ok(())
             }))
@@ -188,7 +142,7 @@ fn variables() -> Vec<Variable<A>> {
     });
     macro_rules! opin {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident) => {
-            v.push(input(
+            v.push(input::<A>(
                 $name,
                 $vr,
                 $unit,
@@ -241,7 +195,7 @@ fn variables() -> Vec<Variable<A>> {
     // ----- outputs -----
     macro_rules! cmd {
         ($name:literal, $vr:literal, $i:literal) => {
-            v.push(rpm(output(
+            v.push(rpm::<A>(output::<A>(
                 $name,
                 $vr,
                 "rad/s",
@@ -259,7 +213,7 @@ fn variables() -> Vec<Variable<A>> {
     cmd!("omega_cmd_2", 101, 2);
     cmd!("omega_cmd_3", 102, 3);
     cmd!("omega_cmd_4", 103, 4);
-    v.push(output(
+    v.push(output::<A>(
         "phi_demand",
         104,
         "rad",
@@ -267,7 +221,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.phi_demand,
         &[],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "theta_demand",
         105,
         "rad",
@@ -275,7 +229,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.theta_demand,
         &[],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "altitude_hold",
         106,
         "m",
@@ -283,7 +237,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.altitude_hold,
         &["altitude"],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "u_phi",
         107,
         "rad/s",
@@ -291,7 +245,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_phi,
         &[],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "u_theta",
         108,
         "rad/s",
@@ -299,7 +253,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_theta,
         &[],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "u_psi",
         109,
         "rad/s",
@@ -307,7 +261,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_psi,
         &[],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "u_w",
         110,
         "rad/s",
@@ -315,7 +269,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_w,
         &[],
     ));
-    v.push(output(
+    v.push(output::<A>(
         "delta_omega_gamma",
         111,
         "rad/s",
@@ -341,7 +295,7 @@ fn variables() -> Vec<Variable<A>> {
             }))
         };
     }
-    v.push(rpm(param(
+    v.push(rpm::<A>(param(
         "omega_hover",
         200,
         "rad/s",
@@ -379,7 +333,7 @@ fn variables() -> Vec<Variable<A>> {
             Ok(())
         },
     ));
-    v.push(rpm(param(
+    v.push(rpm::<A>(param(
         "omega_min",
         202,
         "rad/s",
@@ -399,7 +353,7 @@ fn variables() -> Vec<Variable<A>> {
             Ok(())
         },
     )));
-    v.push(rpm(param(
+    v.push(rpm::<A>(param(
         "omega_max",
         203,
         "rad/s",

@@ -264,4 +264,55 @@ pub mod row {
             initial_dependencies: &[],
         }
     }
+
+    /// A continuous Real input with a setter.
+    pub fn input<M>(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        set: Setter<M, f64>,
+    ) -> Variable<M> {
+        real(
+            name,
+            vr,
+            Causality::Input,
+            Variability::Continuous,
+            unit,
+            description,
+            get,
+            Some(set),
+        )
+    }
+
+    /// A continuous Real output whose initial value depends on `deps`.
+    pub fn output<M>(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        deps: &'static [&'static str],
+    ) -> Variable<M> {
+        Variable {
+            initial_dependencies: deps,
+            ..real(
+                name,
+                vr,
+                Causality::Output,
+                Variability::Continuous,
+                unit,
+                description,
+                get,
+                None,
+            )
+        }
+    }
+
+    /// A rotor speed: shown in rpm by tools that honour display units.
+    pub fn rpm<M>(mut v: Variable<M>) -> Variable<M> {
+        v.display_unit = Some("rpm");
+        v
+    }
 }

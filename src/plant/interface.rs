@@ -14,48 +14,7 @@ use crate::export::Interface;
 type Q = Quadrotor;
 type Setter = fn(&mut Q, f64) -> Result<(), String>;
 
-fn input(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&Q) -> f64,
-    set: Setter,
-) -> Variable<Q> {
-    row::real(
-        name,
-        vr,
-        Causality::Input,
-        Variability::Continuous,
-        unit,
-        description,
-        get,
-        Some(set),
-    )
-}
-
-fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-    get: fn(&Q) -> f64,
-    deps: &'static [&'static str],
-) -> Variable<Q> {
-    Variable {
-        initial_dependencies: deps,
-        ..row::real(
-            name,
-            vr,
-            Causality::Output,
-            Variability::Continuous,
-            unit,
-            description,
-            get,
-            None,
-        )
-    }
-}
+use crate::export::variables::row::{input, output, rpm};
 
 fn param(
     name: &'static str,
@@ -80,11 +39,6 @@ fn param(
             Some(set),
         )
     }
-}
-
-fn rpm(mut v: Variable<Q>) -> Variable<Q> {
-    v.display_unit = Some("rpm");
-    v
 }
 
 const DEPS_ACC: &[&str] = &[
@@ -121,7 +75,7 @@ const DEPS_VNED: &[&str] = &["u0", "v0", "w0", "phi0", "theta0", "psi0"];
 
 macro_rules! rotor_rows {
     ($v:ident, $i:literal, $cmd:literal, $om:literal, $th:literal, $tq:literal, $vr_cmd:literal, $vr_om:literal, $vr_th:literal, $vr_tq:literal) => {{
-        $v.push(rpm(input(
+        $v.push(rpm::<Q>(input::<Q>(
             $cmd,
             $vr_cmd,
             "rad/s",
@@ -132,7 +86,7 @@ macro_rules! rotor_rows {
                 Ok(())
             },
         )));
-        $v.push(rpm(output(
+        $v.push(rpm::<Q>(output::<Q>(
             $om,
             $vr_om,
             "rad/s",
@@ -140,7 +94,7 @@ macro_rules! rotor_rows {
             |m| m.omega[$i - 1],
             &[$cmd, "omega_max"],
         )));
-        $v.push(output(
+        $v.push(output::<Q>(
             $th,
             $vr_th,
             "N",
@@ -168,7 +122,7 @@ macro_rules! rotor_rows {
                 "r0",
             ],
         ));
-        $v.push(output(
+        $v.push(output::<Q>(
             $tq,
             $vr_tq,
             "N.m",
@@ -206,7 +160,7 @@ fn variables() -> Vec<Variable<Q>> {
     rotor_rows!(v, 2, "omega_cmd_2", "omega_2", "thrust_2", "torque_2", 2, 117, 121, 125);
     rotor_rows!(v, 3, "omega_cmd_3", "omega_3", "thrust_3", "torque_3", 3, 118, 122, 126);
     rotor_rows!(v, 4, "omega_cmd_4", "omega_4", "thrust_4", "torque_4", 4, 119, 123, 127);
-    v.push(input(
+    v.push(input::<Q>(
         "wind_n",
         5,
         "m/s",
@@ -217,7 +171,7 @@ fn variables() -> Vec<Variable<Q>> {
             Ok(())
         },
     ));
-    v.push(input(
+    v.push(input::<Q>(
         "wind_e",
         6,
         "m/s",
@@ -228,7 +182,7 @@ fn variables() -> Vec<Variable<Q>> {
             Ok(())
         },
     ));
-    v.push(input(
+    v.push(input::<Q>(
         "wind_d",
         7,
         "m/s",
@@ -240,7 +194,7 @@ fn variables() -> Vec<Variable<Q>> {
         },
     ));
 
-    v.push(output(
+    v.push(output::<Q>(
         "x",
         100,
         "m",
@@ -248,7 +202,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.position.x,
         &["x0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "y",
         101,
         "m",
@@ -256,7 +210,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.position.y,
         &["y0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "z",
         102,
         "m",
@@ -264,7 +218,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.position.z,
         &["z0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "altitude",
         103,
         "m",
@@ -272,7 +226,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| -m.body.position.z,
         &["z0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "u",
         104,
         "m/s",
@@ -280,7 +234,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.velocity.x,
         &["u0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "v",
         105,
         "m/s",
@@ -288,7 +242,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.velocity.y,
         &["v0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "w",
         106,
         "m/s",
@@ -296,7 +250,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.velocity.z,
         &["w0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "p",
         107,
         "rad/s",
@@ -304,7 +258,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.rates.x,
         &["p0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "q",
         108,
         "rad/s",
@@ -312,7 +266,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.rates.y,
         &["q0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "r",
         109,
         "rad/s",
@@ -320,7 +274,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.body.rates.z,
         &["r0"],
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "phi",
         110,
         "rad",
@@ -328,7 +282,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.euler[0],
         DEPS_EULER,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "theta",
         111,
         "rad",
@@ -336,7 +290,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.euler[1],
         DEPS_EULER,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "psi",
         112,
         "rad",
@@ -344,7 +298,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.euler[2],
         DEPS_EULER,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "v_n",
         113,
         "m/s",
@@ -352,7 +306,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.velocity_ned[0],
         DEPS_VNED,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "v_e",
         114,
         "m/s",
@@ -360,7 +314,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.velocity_ned[1],
         DEPS_VNED,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "v_d",
         115,
         "m/s",
@@ -368,7 +322,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.velocity_ned[2],
         DEPS_VNED,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "acc_x",
         128,
         "m/s2",
@@ -376,7 +330,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.specific_force[0],
         DEPS_ACC,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "acc_y",
         129,
         "m/s2",
@@ -384,7 +338,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.specific_force[1],
         DEPS_ACC,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "acc_z",
         130,
         "m/s2",
@@ -392,7 +346,7 @@ fn variables() -> Vec<Variable<Q>> {
         |m| m.out.specific_force[2],
         DEPS_ACC,
     ));
-    v.push(output(
+    v.push(output::<Q>(
         "inclination",
         131,
         "rad",
@@ -453,7 +407,7 @@ fn variables() -> Vec<Variable<Q>> {
         "First-order motor lag time constant (0 = ideal motor)",
         params.motor_time_constant
     ));
-    v.push(rpm(param!(
+    v.push(rpm::<Q>(param!(
         "omega_max",
         207,
         "rad/s",
