@@ -12,7 +12,7 @@ scenario's operator inputs itself: before every step each input is set
 (`set_real`) to its value at the step's start t_k. `--set` values are set
 right after initialization, so they can be inputs and tunable parameters
 only (FMI 2.0 forbids changing a fixed parameter then); the autopilot's
-switches are tunable (SPEC section 5), so the enhanced autopilot is
+switches are tunable (docs/ARCHITECTURE.md §5), so the enhanced autopilot is
 --set autopilot.enhanced_altitude=true --set autopilot.enhanced_azimuth=true.
 
 Ecos steps like the project's master (Jacobi, inputs at t_k), with t_k

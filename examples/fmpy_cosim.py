@@ -2,7 +2,7 @@
 
     cargo xtask package
     target/venv/bin/python examples/fmpy_cosim.py
-        # the evaluation manoeuvre (SPEC section 6), basic and enhanced
+        # the evaluation manoeuvre (docs/ARCHITECTURE.md §6), basic and enhanced
         # autopilot: table on stdout, figures in target/fmpy_cosim/
     target/venv/bin/python examples/fmpy_cosim.py SCENARIO.toml [--fmu-dir DIR]
         [--csv FILE] [--set instance.variable=VALUE ...]

@@ -6,7 +6,7 @@
 Prints altitude and attitude at a few instants: the vehicle hovers at 50 m on
 the default 600 rad/s, then rotor 1 (front-right) is sped up by 5 rad/s at
 t = 1 s, which rolls the vehicle left (phi < 0) and pitches it nose up
-(theta > 0), as SPEC section 1 says.
+(theta > 0), as docs/ARCHITECTURE.md §1 says.
 """
 import sys
 from pathlib import Path

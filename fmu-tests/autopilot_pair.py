@@ -1,5 +1,5 @@
 """A hand-written Gauss–Seidel master for Quadrotor.fmu + Autopilot.fmu
-through fmpy's FMU2Slave, exchanging the SPEC §5 names at every step.
+through fmpy's FMU2Slave, exchanging the docs/ARCHITECTURE.md §5 names at every step.
 
 At each communication point t = k*h: the plant's outputs
 `v_n v_e v_d p q r phi theta psi altitude` go to the autopilot's inputs of the

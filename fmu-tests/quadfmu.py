@@ -87,7 +87,7 @@ def real_outputs(md):
     return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
 
 
-# The rigid-body and rotor states as seen through the outputs (SPEC §5).
+# The rigid-body and rotor states as seen through the outputs (docs/ARCHITECTURE.md §5).
 STATE_OUTPUTS = [
     "x", "y", "z", "u", "v", "w", "p", "q", "r", "phi", "theta", "psi",
     "omega_1", "omega_2", "omega_3", "omega_4",
@@ -219,7 +219,7 @@ def manoeuvre(variant: int = 0, omega_hover: float = 600.0):
 
 
 def hover_speed(md) -> float:
-    """The omega_cmd_1 start value (SPEC §5: the hover speed)."""
+    """The omega_cmd_1 start value (docs/ARCHITECTURE.md §5: the hover speed)."""
     return float(variable_map(md)["omega_cmd_1"].start)
 
 

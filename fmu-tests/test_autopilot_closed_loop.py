@@ -137,7 +137,7 @@ def test_velocity_step_settles_fast_without_overshoot_at_held_altitude(request, 
 def test_forward_flight_is_nose_down(forward_step):
     t, rec, _ = forward_step
     accel = (t > 1.05) & (t < 1.5)
-    assert rec[accel, col("theta")].max() < 0, "to fly forward the nose goes down (SPEC §4)"
+    assert rec[accel, col("theta")].max() < 0, "to fly forward the nose goes down (docs/ARCHITECTURE.md §4)"
 
 
 # ---------------------------------------------------------- azimuth ----
@@ -189,7 +189,7 @@ def test_climb_at_2_m_s_then_hold(climb):
 # ---------------------------------------------- the evaluation manoeuvre ----
 
 def manoeuvre_reference(t):
-    """SPEC §6: phi_ref = theta_ref, a 1 s ramp to 45° at t = 2 s, held 10 s,
+    """docs/ARCHITECTURE.md §6: phi_ref = theta_ref, a 1 s ramp to 45° at t = 2 s, held 10 s,
     a 1 s ramp back."""
     peak = math.pi / 4
     if t <= 2.0:
@@ -268,7 +268,7 @@ def test_the_manoeuvre_flies_through_without_saturation_induced_instability(requ
 
 
 def test_the_comparison_is_reported(basic, enhanced):
-    print("\nSPEC §6 manoeuvre through the packaged FMUs (1 ms, Gauss-Seidel):\n" + report(basic, enhanced))
+    print("\ndocs/ARCHITECTURE.md §6 manoeuvre through the packaged FMUs (1 ms, Gauss-Seidel):\n" + report(basic, enhanced))
     for run in (basic, enhanced):
         assert math.isfinite(run["ise_h"]) and math.isfinite(run["ise_psi"]) and run["ise_h"] > 0
 

@@ -1,5 +1,5 @@
 """Autopilot.fmu on its own and with the plant through other importers:
-fmpy's validation, the SPEC §5 contract, misuse, FMU states, Reset,
+fmpy's validation, the docs/ARCHITECTURE.md §5 contract, misuse, FMU states, Reset,
 determinism, tuning during a run, and libcosim / Ecos running the pair
 connected by variable name."""
 import math

@@ -42,7 +42,7 @@ def test_fmpy_cosim_example_flies_a_scenario_file(fmu_dir, tmp_path):
     alt = rows[:, names.index("plant.altitude")]
     assert alt[0] == 60.0, "--set overrides the scenario's z0"
     phi, theta = rows[-1, names.index("plant.phi")], rows[-1, names.index("plant.theta")]
-    assert phi < 0 < theta, "rotor 1 faster: roll left, pitch up (SPEC section 1)"
+    assert phi < 0 < theta, "rotor 1 faster: roll left, pitch up (docs/ARCHITECTURE.md §1)"
 
 
 @pytest.fixture(scope="module")

@@ -144,7 +144,7 @@ def test_setting_an_output_during_initialization_is_error(unzipdir, md, fmu_log)
 
 def test_setting_a_fixed_parameter_after_initialization_is_error(running, md, fmu_log):
     v = quadfmu.variable_map(md)["mass"]
-    assert v.variability == "fixed", "SPEC §5: physical parameters are fixed"
+    assert v.variability == "fixed", "docs/ARCHITECTURE.md §5: physical parameters are fixed"
     with pytest.raises(FMICallException) as excinfo:
         running.set({"mass": 2.0})
     assert_error_status(excinfo, "fmi2SetReal")

@@ -1,12 +1,12 @@
 """The archive and its modelDescription.xml against the interface contract
-(SPEC §5) and the FMI 2.0 standard, as fmpy reads them."""
+(docs/ARCHITECTURE.md §5) and the FMI 2.0 standard, as fmpy reads them."""
 import math
 import zipfile
 
 import pytest
 from fmpy.validation import validate_fmu
 
-# ---- SPEC §5: the Quadrotor interface (name -> unit as the SPEC gives it) ----
+# ---- docs/ARCHITECTURE.md §5: the Quadrotor interface (name -> unit) ----
 INPUTS = {
     **{f"omega_cmd_{i}": "rad/s" for i in range(1, 5)},
     "wind_n": "m/s", "wind_e": "m/s", "wind_d": "m/s",
@@ -23,7 +23,7 @@ OUTPUTS = {
     "acc_x": "m/s2", "acc_y": "m/s2", "acc_z": "m/s2",
     "inclination": "rad",
 }
-# parameters: name -> type (SPEC gives no units for these; a unit is still
+# parameters: name -> type (docs/ARCHITECTURE.md §5 gives no units for these; a unit is still
 # required on every Real, see test_every_real_has_a_unit)
 PARAMETERS = {
     **{name: "Real" for name in [
@@ -154,7 +154,7 @@ def test_units_are_defined(md):
 
 
 def test_no_independent_time_variable(md):
-    # SPEC §5: none (libcosim's FMI Library logs a spurious error for it)
+    # docs/ARCHITECTURE.md §5: none (libcosim's FMI Library logs a spurious error for it)
     assert [v.name for v in md.modelVariables if v.causality == "independent"] == []
 
 

@@ -155,7 +155,7 @@ static void check(fmi2Status s, const char *what, const Fmu *fmu) {
     }
 }
 
-/* plant outputs -> autopilot inputs, by name (SPEC section 5) */
+/* plant outputs -> autopilot inputs, by name (docs/ARCHITECTURE.md §5) */
 static const char *measured[] = {"v_n", "v_e", "v_d", "p", "q", "r", "phi", "theta", "psi", "altitude"};
 #define N_MEASURED (sizeof measured / sizeof measured[0])
 static const char *commands[] = {"omega_cmd_1", "omega_cmd_2", "omega_cmd_3", "omega_cmd_4"};

@@ -20,15 +20,15 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use quadrotor_fmu::cosim::metrics::{ise_trapezoid, peak_abs, peak_norm, wrap_angle};
-use quadrotor_fmu::cosim::{Recording, Scenario, Simulation};
+use cosim::metrics::{ise_trapezoid, peak_abs, peak_norm, wrap_angle};
+use cosim::{Recording, Scenario, Simulation};
 
 use crate::{package, repo_root};
 
 /// One flight of the evaluation manoeuvre.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Variant {
-    /// Both enhancements on (SPEC §4) or both off.
+    /// Both enhancements on (docs/ARCHITECTURE.md §4) or both off.
     pub enhanced: bool,
     /// `rotor_model` of the plant: 2 load map, 1 quadratic.
     pub rotor_model: i64,
@@ -92,7 +92,7 @@ impl Variant {
     }
 }
 
-/// The figures of merit of one flight (SPEC §6).
+/// The figures of merit of one flight (docs/ARCHITECTURE.md §6).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Metrics {
     /// max √(v_n² + v_e²) [m/s].
@@ -224,7 +224,9 @@ pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
             .map(|(_, m, ..)| *m)
     };
     let mut s = String::new();
-    s.push_str("## Evaluation manoeuvre (SPEC §6): 45°/45° roll and pitch, altitude and azimuth held\n\n");
+    s.push_str(
+        "## Evaluation manoeuvre (docs/ARCHITECTURE.md §6): 45°/45° roll and pitch, altitude and azimuth held\n\n",
+    );
     s.push_str(
         "Load-map rotors (rotor_model = 2), 1 ms communication step, through Quadrotor.fmu and Autopilot.fmu.\n\n",
     );

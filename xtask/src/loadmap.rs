@@ -1,4 +1,4 @@
-//! `cargo xtask loadmap`: generate the default load map (SPEC §3) with a
+//! `cargo xtask loadmap`: generate the default load map (docs/ARCHITECTURE.md §3) with a
 //! progress bar, and `cargo xtask rotor-report`: the validation report.
 
 use std::path::PathBuf;
@@ -9,13 +9,13 @@ use indicatif::{ProgressBar, ProgressStyle};
 use crate::repo_root;
 
 /// `target/loadmap/loadmap_15x4.json`, regenerated when its inputs changed
-/// (the fingerprint of [`quadrotor_fmu::aero::default_loadmap_fingerprint`]
+/// (the fingerprint of [`rotor_aero::default_loadmap_fingerprint`]
 /// is kept beside it), and its path.
 pub fn loadmap_cached() -> Result<PathBuf, String> {
     let dir = repo_root().join("target/loadmap");
-    let path = dir.join(quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE);
+    let path = dir.join(rotor_aero::DEFAULT_LOADMAP_FILE);
     let key_path = path.with_extension("fingerprint");
-    let key = quadrotor_fmu::aero::default_loadmap_fingerprint();
+    let key = rotor_aero::default_loadmap_fingerprint();
     let cached = std::fs::read_to_string(&key_path).ok();
     if path.is_file() && cached.as_deref() == Some(key.as_str()) {
         eprintln!("xtask: {} is current (fingerprint {key})", path.display());
@@ -35,7 +35,7 @@ pub fn loadmap() -> Result<PathBuf, String> {
             .map_err(|e| e.to_string())?,
     );
     let start = Instant::now();
-    let map = quadrotor_fmu::aero::default_loadmap(&|done, total| {
+    let map = rotor_aero::default_loadmap(&|done, total| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     })?;
@@ -43,7 +43,7 @@ pub fn loadmap() -> Result<PathBuf, String> {
     let elapsed = start.elapsed();
     let dir = repo_root().join("target/loadmap");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let path = dir.join(quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE);
+    let path = dir.join(rotor_aero::DEFAULT_LOADMAP_FILE);
     let json = map.to_json();
     std::fs::write(&path, &json).map_err(|e| format!("{}: {e}", path.display()))?;
     eprintln!(
@@ -58,6 +58,6 @@ pub fn loadmap() -> Result<PathBuf, String> {
 
 /// Print the validation report.
 pub fn rotor_report() -> Result<(), String> {
-    print!("{}", quadrotor_fmu::aero::validation::report());
+    print!("{}", rotor_aero::validation::report());
     Ok(())
 }

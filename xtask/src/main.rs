@@ -3,15 +3,12 @@
 //! * `package` — release build of every FMU and `target/fmu/<Model>.fmu`.
 //! * `codegen [--check]` — write (or check) the committed generated files:
 //!   `modelDescription/<Model>.xml` and `include/quadrotor_fmu_fmi2.h`.
-//! * `test` — every test: formatting, clippy, Rust tests, packaging, and the
+//! * `check` — the crate graph obeys the crate map (docs/ARCHITECTURE.md §7).
+//! * `test` — every test: the crate graph, the generated files, formatting, clippy, Rust tests, packaging, and the
 //!   importer tests of `fmu-tests/` in a virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
 //! * `loadmap` — generate the default load map into `target/loadmap/`.
 //! * `rotor-report` — the rotor model's validation against measurements.
-//! * `evaluate` — the evaluation manoeuvre of SPEC §6, basic vs enhanced
-//!   autopilot: the table of integral square errors (plant and autopilot
-//!   co-simulated in-process through their FMU models, 1 ms steps; the
-//!   figures through the packaged FMUs are checked by `fmu-tests/`).
 //! * `demo` — the paper's section 3 evaluation through the packaged FMUs:
 //!   CSVs, figures and the ISE table in `target/demo/` (see `demo.rs`).
 //! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
@@ -19,7 +16,6 @@
 //! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
 //!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
 
-use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
 mod demo;
@@ -28,12 +24,7 @@ mod package;
 mod pytests;
 mod ssp;
 
-fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives in the repository")
-        .to_path_buf()
-}
+pub(crate) use xtask::repo_root;
 
 fn cargo() -> Command {
     let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
@@ -56,7 +47,8 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("package") => package::package().map(|_| ()),
-        Some("codegen") => package::codegen(args.iter().any(|a| a == "--check")),
+        Some("codegen") => xtask::codegen::codegen(args.iter().any(|a| a == "--check")),
+        Some("check") => xtask::crate_graph::check(),
         Some("test") => test(),
         Some("bench") => bench(),
         Some("demo") => demo::demo(&args[1..]),
@@ -64,10 +56,9 @@ fn main() -> ExitCode {
         Some("ssp") => ssp::ssp(&args[1..]),
         Some("loadmap") => loadmap::loadmap().map(|_| ()),
         Some("rotor-report") => loadmap::rotor_report(),
-        Some("evaluate") => evaluate(),
         _ => {
             eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | bench | demo | evaluate | loadmap | rotor-report\n\
+                "usage: cargo xtask <package | codegen [--check] | test | check | bench | demo | loadmap | rotor-report\n\
                  | cosim SCENARIO.toml [options] | ssp [SCENARIO.toml] [options]>"
             );
             return ExitCode::from(2);
@@ -83,6 +74,8 @@ fn main() -> ExitCode {
 }
 
 fn test() -> Result<(), String> {
+    xtask::crate_graph::check()?;
+    xtask::codegen::codegen(true)?;
     let mut fmt = cargo();
     fmt.args(["fmt", "--all", "--", "--check"]);
     run(fmt, "cargo fmt --check")?;
@@ -104,11 +97,19 @@ fn test() -> Result<(), String> {
 fn bench() -> Result<(), String> {
     package::package()?;
     let mut b = cargo();
-    b.args(["bench", "--bench", "do_step", "--", "--noplot"]);
+    b.args(["bench", "--package", "cosim", "--bench", "do_step", "--", "--noplot"]);
     b.env("QUADROTOR_SO", repo_root().join("target/release/libQuadrotor.so"));
     run(b, "cargo bench (target: one 1 ms Quadrotor doStep <= 1 us)")?;
     let mut b = cargo();
-    b.args(["bench", "--bench", "autopilot_do_step", "--", "--noplot"]);
+    b.args([
+        "bench",
+        "--package",
+        "cosim",
+        "--bench",
+        "autopilot_do_step",
+        "--",
+        "--noplot",
+    ]);
     b.env("AUTOPILOT_SO", repo_root().join("target/release/libAutopilot.so"));
     run(b, "cargo bench (target: one Autopilot doStep <= 0.3 us)")?;
     print_ratios()
@@ -142,51 +143,6 @@ fn print_ratios() -> Result<(), String> {
         "  direct blade element  {bem:10.0} ns   {:.0}x the load map (the paper's reason for the maps); real time x{:.1}",
         bem / map,
         1e6 / bem
-    );
-    Ok(())
-}
-
-/// `cargo xtask evaluate`: SPEC §6, basic vs enhanced, default plant and
-/// autopilot (every gain shared; only the two switches differ), then the
-/// same comparison with thrust margin (rotor limit 1300 rad/s on both
-/// models, for both runs) to show the enhancements apart from the rotors'
-/// limit. In-process co-simulation of the two FMU models.
-fn evaluate() -> Result<(), String> {
-    use quadrotor_fmu::autopilot::evaluation::{report, run_manoeuvre, ManoeuvreResult};
-    let h = 1e-3;
-    let aero = std::sync::Arc::new(quadrotor_fmu::plant::quadrotor::RotorAero::from_file(
-        quadrotor_fmu::aero::default_loadmap(&|_, _| {})?,
-        quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE,
-    )?);
-    let plant = || quadrotor_fmu::plant::Quadrotor::with_aero(aero.clone());
-    let verdict = |b: &ManoeuvreResult, e: &ManoeuvreResult| {
-        let (rh, rpsi) = (b.ise_altitude / e.ise_altitude, b.ise_azimuth / e.ise_azimuth);
-        let word = |ok: bool| if ok { "met" } else { "NOT met" };
-        format!(
-            "issue #4 targets: ISE_h ratio >= 5: {rh:.2} ({}); ISE_psi ratio >= 2: {rpsi:.2} ({})\n",
-            word(rh >= 5.0),
-            word(rpsi >= 2.0)
-        )
-    };
-    let basic = run_manoeuvre(plant(), false, h, |_, _| {})?;
-    let enhanced = run_manoeuvre(plant(), true, h, |_, _| {})?;
-    println!("{}{}", report(&basic, &enhanced), verdict(&basic, &enhanced));
-    if basic.saturated_fraction > 0.0 || enhanced.saturated_fraction > 0.0 {
-        println!(
-            "The rotor commands reach their limits in both runs: at 45/45 deg the vehicle accelerates until the\n\
-             fuselage drag needs more thrust than omega_max gives, and both autopilots lose altitude alike.\n"
-        );
-    }
-    let margin = |q: &mut quadrotor_fmu::plant::Quadrotor, a: &mut quadrotor_fmu::autopilot::Autopilot| {
-        q.params.omega_max = 1300.0;
-        a.params.omega_max = 1300.0;
-    };
-    let basic = run_manoeuvre(plant(), false, h, margin)?;
-    let enhanced = run_manoeuvre(plant(), true, h, margin)?;
-    println!(
-        "Sensitivity (not the SPEC run): plant and autopilot omega_max = 1300 rad/s, same for both runs\n\n{}{}",
-        report(&basic, &enhanced),
-        verdict(&basic, &enhanced)
     );
     Ok(())
 }

@@ -3,11 +3,12 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use quadrotor_fmu::autopilot::{self, Autopilot};
-use quadrotor_fmu::export::{documentation, FmuModel};
-use quadrotor_fmu::plant::{self, Quadrotor};
+use fmi_export::{documentation, FmuModel};
+use quadrotor_autopilot::Autopilot;
+use quadrotor_plant::Quadrotor;
 
-use crate::{cargo, repo_root, run};
+use crate::{cargo, run};
+use xtask::repo_root;
 
 /// One FMU the project ships.
 struct FmuSpec {
@@ -31,7 +32,7 @@ fn specs(loadmap: Option<&Path>) -> Result<Vec<FmuSpec>, String> {
     )];
     if let Some(p) = loadmap {
         let bytes = std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
-        resources.push((quadrotor_fmu::aero::DEFAULT_LOADMAP_FILE.to_owned(), bytes));
+        resources.push((rotor_aero::DEFAULT_LOADMAP_FILE.to_owned(), bytes));
     }
     let a = Autopilot::default();
     Ok(vec![
@@ -39,89 +40,20 @@ fn specs(loadmap: Option<&Path>) -> Result<Vec<FmuSpec>, String> {
             id: Quadrotor::MODEL_IDENTIFIER,
             crate_name: "quadrotor-fmu-plant",
             model_description: Quadrotor::interface().model_description.clone(),
-            documentation: documentation::html::<Quadrotor>(plant::interface::DOCUMENTATION_HTML, &q),
+            documentation: documentation::html::<Quadrotor>(quadrotor_plant::interface::DOCUMENTATION_HTML, &q),
             resources,
         },
         FmuSpec {
             id: Autopilot::MODEL_IDENTIFIER,
             crate_name: "quadrotor-fmu-autopilot",
             model_description: Autopilot::interface().model_description.clone(),
-            documentation: documentation::html::<Autopilot>(autopilot::interface::DOCUMENTATION_HTML, &a),
+            documentation: documentation::html::<Autopilot>(quadrotor_autopilot::interface::DOCUMENTATION_HTML, &a),
             resources: vec![(
                 "README.txt".into(),
                 b"Resources of Autopilot.fmu (none are needed: the controller has no data files).\n".to_vec(),
             )],
         },
     ])
-}
-
-/// The committed copies of generated files and their current content.
-fn generated_files() -> Vec<(PathBuf, String)> {
-    let root = repo_root();
-    let mut files: Vec<(PathBuf, String)> = specs(None)
-        .expect("specs without resources")
-        .into_iter()
-        .map(|s| {
-            (
-                root.join("modelDescription").join(format!("{}.xml", s.id)),
-                s.model_description,
-            )
-        })
-        .collect();
-    let header = std::fs::read_dir(root.join("target"))
-        .ok()
-        .and_then(|_| find_generated_header(&root));
-    if let Some(h) = header {
-        files.push((root.join("include/quadrotor_fmu_fmi2.h"), h));
-    }
-    files
-}
-
-/// The header cbindgen wrote in the last build of the library.
-fn find_generated_header(root: &Path) -> Option<String> {
-    let mut newest: Option<(std::time::SystemTime, PathBuf)> = None;
-    for profile in ["debug", "release"] {
-        let Ok(dirs) = std::fs::read_dir(root.join("target").join(profile).join("build")) else {
-            continue;
-        };
-        for d in dirs.flatten() {
-            let p = d.path().join("out/quadrotor_fmu_fmi2.h");
-            if let Ok(m) = p.metadata().and_then(|m| m.modified()) {
-                if newest.as_ref().is_none_or(|(t, _)| m > *t) {
-                    newest = Some((m, p));
-                }
-            }
-        }
-    }
-    newest.and_then(|(_, p)| std::fs::read_to_string(p).ok())
-}
-
-/// `cargo xtask codegen [--check]`.
-pub fn codegen(check: bool) -> Result<(), String> {
-    let mut build = cargo();
-    build.args(["build", "--package", "quadrotor-fmu"]);
-    run(build, "cargo build (cbindgen header)")?;
-    let mut stale = Vec::new();
-    for (path, content) in generated_files() {
-        let current = std::fs::read_to_string(&path).unwrap_or_default();
-        if current != content {
-            if check {
-                stale.push(path.display().to_string());
-            } else {
-                std::fs::create_dir_all(path.parent().expect("has a parent")).map_err(|e| e.to_string())?;
-                std::fs::write(&path, content).map_err(|e| format!("{}: {e}", path.display()))?;
-                eprintln!("xtask: wrote {}", path.display());
-            }
-        }
-    }
-    if stale.is_empty() {
-        Ok(())
-    } else {
-        Err(format!(
-            "generated files are stale (run `cargo xtask codegen`): {}",
-            stale.join(", ")
-        ))
-    }
 }
 
 /// `cargo xtask package`: release-build every FMU and write the archives.

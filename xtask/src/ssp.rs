@@ -18,9 +18,9 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use quadrotor_fmu::cosim::fmu_archive::{Causality, FmuArchive, VarType};
-use quadrotor_fmu::cosim::scenario::evaluate;
-use quadrotor_fmu::cosim::{Endpoint, Scenario};
+use cosim::fmu_archive::{Causality, FmuArchive, VarType};
+use cosim::scenario::evaluate;
+use cosim::{Endpoint, Scenario};
 
 use crate::repo_root;
 
@@ -33,7 +33,7 @@ fn xml_escape(s: &str) -> String {
 
 /// The SystemStructure.ssd of `scenario` whose FMUs are in `fmu_dir`.
 pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, String> {
-    if scenario.algorithm != quadrotor_fmu::cosim::Algorithm::Jacobi {
+    if scenario.algorithm != cosim::Algorithm::Jacobi {
         return Err(format!(
             "{}: algorithm = {:?}, but an SSP 1.0 file carries no stepping scheme (libcosim and Ecos step Jacobi)",
             scenario.source.display(),

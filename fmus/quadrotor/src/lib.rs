@@ -1,9 +1,8 @@
-//! Quadrotor.fmu: the FMI 2.0 Co-Simulation entry points for the plant.
+//! Quadrotor.fmu: the FMI 2.0 Co-Simulation entry points of the plant.
 //!
-//! This crate only names its model; everything else is the shared export
-//! layer of `quadrotor_fmu::export`.
-#![allow(non_snake_case)]
+//! This crate only names its model; everything else is the generic export
+//! layer of `fmi_export` (docs/ARCHITECTURE.md §7).
 
-type ExportedModel = quadrotor_fmu::plant::Quadrotor;
+#![allow(non_snake_case)] // the library names are the FMI modelIdentifiers
 
-include!("../../../src/export/entry_points.rs");
+fmi_export::export_fmi2_cosimulation!(quadrotor_plant::Quadrotor);

@@ -1,0 +1,85 @@
+//! Rotor aerodynamics (paper section 2, docs/ARCHITECTURE.md §3): airfoil polars, blade
+//! geometry, the blade-element model with Glauert inflow, its calibration
+//! against measured propeller data, and the load maps interpolated by the
+//! plant in real time.
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`polar`] | airfoil tables, post-stall extension to ±180°, lookup in α and Re |
+//! | [`geometry`] | chord/twist stations, hub cut-out, the four airfoil sections |
+//! | [`induced`] | the momentum side: Glauert with the vortex-ring/windmill extension |
+//! | [`bem`] | the blade-element solution: six loads for (Ω, V_ip, V_ax, ρ) |
+//! | [`measurements`] | UIUC static and J-sweep data, the 14×4.8 bench test |
+//! | [`propellers`] | the built-in APC propellers, the derived 15×4″, their airfoils |
+//! | [`calibration`] | the fit of lift/drag factors on static data, sweep predictions |
+//! | [`validation`] | the figures against measurements and momentum theory, the printed report |
+//! | [`loadmap`] | the map file format, its generator, validation and trilinear lookup |
+#![warn(missing_docs)]
+
+pub mod bem;
+pub mod calibration;
+pub mod geometry;
+pub mod induced;
+pub mod loadmap;
+pub mod loads;
+pub mod measurements;
+pub mod polar;
+pub mod propellers;
+pub mod validation;
+
+/// File name of the default load map in Quadrotor.fmu's resources.
+pub const DEFAULT_LOADMAP_FILE: &str = "loadmap_15x4.json";
+/// Reference density of the default map [kg/m³] (ISA sea level).
+pub const REFERENCE_DENSITY: f64 = 1.225;
+
+/// Generate the default load map: the paper's 15×4″ rotor over the default
+/// envelope at ρ_ref = 1.225 kg/m³. Deterministic (the same bits on every
+/// run and any number of threads).
+pub fn default_loadmap(progress: &(dyn Fn(usize, usize) + Sync)) -> Result<loadmap::LoadMapFile, String> {
+    loadmap::generate(
+        &propellers::paper_15x4(),
+        &loadmap::Axes::default_envelope(),
+        REFERENCE_DENSITY,
+        progress,
+    )
+}
+
+/// A fingerprint of everything the default load map is computed from: the
+/// source of the aerodynamics (every module of `src/aero/` and the rotor
+/// load convention), the propeller, airfoil tables and calibration it
+/// builds, the envelope and the reference density. Tools cache a generated
+/// map under it (`cargo xtask package` regenerates only when it changes).
+pub fn default_loadmap_fingerprint() -> String {
+    let sources = [
+        include_str!("bem.rs"),
+        include_str!("calibration.rs"),
+        include_str!("geometry.rs"),
+        include_str!("induced.rs"),
+        include_str!("loadmap.rs"),
+        include_str!("measurements.rs"),
+        include_str!("lib.rs"),
+        include_str!("polar.rs"),
+        include_str!("propellers.rs"),
+        include_str!("validation.rs"),
+        include_str!("loads.rs"),
+    ];
+    let rotor = propellers::paper_15x4();
+    let inputs = format!(
+        "{:?}|{:?}|{:?}|{:?}|{:?}|{REFERENCE_DENSITY:?}|{}",
+        rotor.geometry,
+        rotor.calibration,
+        rotor.discretization,
+        rotor.airfoils.iter().map(|a| (&a.name, &a.tables)).collect::<Vec<_>>(),
+        loadmap::Axes::default_envelope(),
+        env!("CARGO_PKG_VERSION")
+    );
+    // FNV-1a, 64 bit: a cache key, not a security property.
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for part in sources.iter().chain(std::iter::once(&inputs.as_str())) {
+        for b in part.bytes().chain(std::iter::once(0xff)) {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    format!("{h:016x}")
+}

@@ -1,0 +1,655 @@
+//! The autopilot as an FMU model: parameters, the sampled inputs, the
+//! controller state and the held outputs.
+//!
+//! **Discrete time, no direct feedthrough.** The autopilot is a sampled
+//! controller whose sample time is the communication step. At
+//! fmi2DoStep(t, h) it reads the inputs as set for the instant t, runs every
+//! law once with the sample time h (integrals advance by k_i·e·h, filters by
+//! their exact discretisation for h) and sets the outputs, which the master
+//! then holds over the next step. Setting an input therefore changes no
+//! output until the next fmi2DoStep: ModelStructure declares no output
+//! dependencies (`dependencies=""`), and a loop plant → autopilot → plant
+//! has no algebraic loop. With a Gauss–Seidel master (autopilot first, then
+//! the plant) the commands computed from the measurements at t drive the
+//! plant over [t, t + h]; with a Jacobi master (libcosim, Ecos) they arrive
+//! one step later (1 ms of delay, 0.5° of phase at the attitude crossover).
+//!
+//! **Initialization.** fmi2ExitInitializationMode resets the controller to
+//! rest (integrals and filters empty) and sets the outputs to the hover
+//! trim: every rotor command = `omega_hover` clamped to
+//! [`omega_min`, `omega_max`], the diagnostics 0 except `altitude_hold`,
+//! which reports the measured `altitude` input. The first fmi2DoStep latches
+//! the altitude hold from the altitude measured then (when `climb_rate_ref`
+//! is 0) and primes the filters with the first samples, so a master that
+//! passes the plant's initial outputs before that step starts in trim.
+//!
+//! **Modes** (`mode`): 0 velocity — Γ_D from the velocity controllers; 1
+//! attitude — Γ_D = (`phi_ref`, `theta_ref`), limited to ±80° (short of the
+//! Euler singularity at 90° of pitch); the velocity integrals are frozen and
+//! start from zero when velocity mode is entered again. The flight-level
+//! loop (`climb_rate_ref`, altitude hold) and the yaw loop (`psi_ref`) are
+//! active in both modes: in the paper's evaluation manoeuvre (mode 1,
+//! climb_rate_ref = 0, psi_ref = 0) they hold altitude and azimuth.
+//!
+//! **Errors.** Non-finite inputs are refused by the export layer; parameter
+//! setters refuse out-of-range values with the variable's name; a step whose
+//! results are not finite is refused (fmi2Error) and leaves the state as it
+//! was.
+
+use std::path::Path;
+
+use super::attitude_control::{pd, YawControl};
+use super::enhancements::{delta_omega_gamma, AzimuthCoupling};
+use super::flight_level::FlightLevel;
+use super::mixer::{Mixer, PITCH, ROLL, YAW};
+use super::params::AutopilotParams;
+use super::pid::{Pid, PidGains};
+use super::velocity_control::{heading_frame, VelocityControl, VelocityInputs};
+use super::washout::{FilteredDerivative, Washout};
+use fmi_export::fmu_state::{StateReader, StateWriter};
+use fmi_export::logging::ModelLog;
+use fmi_export::FmuModel;
+
+/// Limit of the attitude-mode references `phi_ref`, `theta_ref` [rad] (80°).
+pub const ATTITUDE_REFERENCE_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
+
+/// Flight mode (`mode` input).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Mode {
+    /// 0: the operator sets velocities, climb rate and azimuth.
+    #[default]
+    Velocity = 0,
+    /// 1: the operator sets roll and pitch; altitude and azimuth held.
+    Attitude = 1,
+}
+
+impl Mode {
+    /// From the Integer input, or why not.
+    pub fn from_code(code: i32) -> Result<Self, String> {
+        match code {
+            0 => Ok(Mode::Velocity),
+            1 => Ok(Mode::Attitude),
+            _ => Err(format!("mode = {code} is not a mode (0 velocity, 1 attitude)")),
+        }
+    }
+}
+
+/// The measured inputs (the plant's outputs of the same names).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Measurements {
+    /// Velocity north, east, down (NED) [m/s].
+    pub v_ned: [f64; 3],
+    /// Body rates p, q, r (FRD) [rad/s].
+    pub rates: [f64; 3],
+    /// Roll Φ, pitch Θ, yaw Ψ (ZYX Euler) [rad].
+    pub euler: [f64; 3],
+    /// Altitude h = −z [m].
+    pub altitude: f64,
+}
+
+/// The operator's inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct OperatorInputs {
+    /// Flight mode.
+    pub mode: Mode,
+    /// Demanded forward velocity, heading frame [m/s] (mode 0).
+    pub u_ref: f64,
+    /// Demanded right velocity, heading frame [m/s] (mode 0).
+    pub v_ref: f64,
+    /// Demanded climb rate, up positive [m/s]; 0 holds the altitude.
+    pub climb_rate_ref: f64,
+    /// Demanded azimuth [rad].
+    pub psi_ref: f64,
+    /// Demanded roll [rad] (mode 1).
+    pub phi_ref: f64,
+    /// Demanded pitch [rad] (mode 1).
+    pub theta_ref: f64,
+}
+
+/// The controller's memory.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ControllerState {
+    /// Horizontal velocity controllers.
+    pub velocity: VelocityControl,
+    /// Flight-level controller.
+    pub flight_level: FlightLevel,
+    /// Yaw controller.
+    pub yaw: YawControl,
+    /// Enhanced-azimuth washout.
+    pub azimuth: AzimuthCoupling,
+    /// Mode of the previous sample.
+    pub last_mode: Mode,
+}
+
+/// The outputs, held between steps.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    /// Rotor speed commands [rad/s].
+    pub omega_cmd: [f64; 4],
+    /// Φ_D [rad].
+    pub phi_demand: f64,
+    /// Θ_D [rad].
+    pub theta_demand: f64,
+    /// The held altitude (while climbing: the measured altitude) [m].
+    pub altitude_hold: f64,
+    /// Roll control signal u_Φ [rad/s].
+    pub u_phi: f64,
+    /// Pitch control signal u_Θ [rad/s].
+    pub u_theta: f64,
+    /// Yaw control signal u_Ψ (coupling included, limited) [rad/s].
+    pub u_psi: f64,
+    /// Vertical-speed law output u_W [rad/s].
+    pub u_w: f64,
+    /// ΔΩ of eq. 14 [rad/s] (added, times k_γ, only when enhanced).
+    pub delta_omega_gamma: f64,
+}
+
+/// The autopilot.
+#[derive(Debug, Clone, Default)]
+pub struct Autopilot {
+    /// Parameters.
+    pub params: AutopilotParams,
+    /// Measured inputs.
+    pub measured: Measurements,
+    /// Operator inputs.
+    pub operator: OperatorInputs,
+    /// Controller state.
+    pub state: ControllerState,
+    /// Outputs of the last step.
+    pub out: Outputs,
+}
+
+impl Autopilot {
+    /// Reset the controller and set the trim outputs (initialization).
+    pub fn initialize(&mut self) -> Result<(), String> {
+        self.params.validate()?;
+        self.state = ControllerState {
+            last_mode: self.operator.mode,
+            ..Default::default()
+        };
+        let p = &self.params;
+        self.out = Outputs {
+            omega_cmd: [p.omega_hover.clamp(p.omega_min, p.omega_max); 4],
+            altitude_hold: self.measured.altitude,
+            ..Default::default()
+        };
+        Ok(())
+    }
+
+    /// One sample of the controller with sample time `h` [s]: the new state
+    /// and outputs, not committed.
+    pub fn compute(&self, h: f64) -> (ControllerState, Outputs) {
+        let p = &self.params;
+        let m = &self.measured;
+        let op = &self.operator;
+        let mut s = self.state;
+        let [phi, theta, psi] = m.euler;
+        let [rp, rq, rr] = m.rates;
+        let tau_d = p.derivative_time_constant;
+
+        // Velocity Control: Γ_D.
+        if op.mode == Mode::Velocity && s.last_mode != Mode::Velocity {
+            s.velocity.longitudinal = Pid::default();
+            s.velocity.lateral = Pid::default();
+        }
+        let (u_h, v_h) = heading_frame(m.v_ned[0], m.v_ned[1], psi);
+        let vin = VelocityInputs {
+            u_h,
+            v_h,
+            u_ref: op.u_ref,
+            v_ref: op.v_ref,
+        };
+        let vel = s.velocity.evaluate(
+            &vin,
+            &p.velocity_u,
+            &p.velocity_v,
+            p.ki_velocity_error_scale,
+            tau_d,
+            p.max_tilt,
+            h,
+        );
+        let (phi_d, theta_d) = match op.mode {
+            Mode::Velocity => (vel.phi, vel.theta),
+            Mode::Attitude => (
+                op.phi_ref.clamp(-ATTITUDE_REFERENCE_LIMIT, ATTITUDE_REFERENCE_LIMIT),
+                op.theta_ref.clamp(-ATTITUDE_REFERENCE_LIMIT, ATTITUDE_REFERENCE_LIMIT),
+            ),
+        };
+
+        // Flight level: u_W.
+        let climb = -m.v_ned[2];
+        let fl = s.flight_level.evaluate(
+            m.altitude,
+            climb,
+            op.climb_rate_ref,
+            p.kp_h,
+            p.max_climb_rate,
+            &p.vertical_speed,
+            tau_d,
+            h,
+        );
+
+        // Enhancements.
+        let d_omega = delta_omega_gamma(phi, theta, p.omega_hover);
+        let wof = s.azimuth.washout_output(phi, theta);
+        let coupling = if p.enhanced_azimuth { p.k_wf * wof } else { 0.0 };
+        let collective = fl.pid.u + if p.enhanced_altitude { p.k_gamma * d_omega } else { 0.0 };
+
+        // Attitude Control.
+        let u_phi = pd(&p.roll, phi_d, phi, rp);
+        let u_theta = pd(&p.pitch, theta_d, theta, rq);
+        let yaw = s.yaw.evaluate(
+            &p.yaw,
+            op.psi_ref,
+            psi,
+            rr,
+            coupling,
+            p.max_yaw_command,
+            p.ki_psi_error_scale,
+            h,
+        );
+
+        // Control Signal Formation.
+        let mix = Mixer::form(
+            p.omega_hover,
+            p.w_omega,
+            collective,
+            u_phi,
+            u_theta,
+            yaw.u,
+            p.omega_min,
+            p.omega_max,
+        );
+
+        // Anti-windup and the state update.
+        let cyc = 1.0 - p.w_omega;
+        let sens_collective = [p.w_omega; 4];
+        let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * YAW[i]);
+        // I_u raises a_u, lowers Θ_D, lowers u_Θ; I_v raises Φ_D and u_Φ.
+        let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * PITCH[i]);
+        let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * ROLL[i]);
+        let allow_w = mix.allows(&sens_collective, fl.pid.integral_increment);
+        let allow_psi = mix.allows(&sens_yaw, yaw.unlimited.integral_increment);
+        let velocity_mode = op.mode == Mode::Velocity;
+        let allow_u = velocity_mode && mix.allows(&sens_u, vel.longitudinal.integral_increment);
+        let allow_v = velocity_mode && mix.allows(&sens_v, vel.lateral.integral_increment);
+        s.velocity.advance(&vin, &vel, p.max_tilt, tau_d, h, (allow_u, allow_v));
+        s.flight_level.advance(&fl, climb, tau_d, h, allow_w);
+        s.yaw.advance(&yaw, p.max_yaw_command, allow_psi);
+        s.azimuth.advance(phi, theta, h, p.washout_time_constant);
+        s.last_mode = op.mode;
+
+        let out = Outputs {
+            omega_cmd: mix.command,
+            phi_demand: phi_d,
+            theta_demand: theta_d,
+            altitude_hold: if s.flight_level.holding {
+                s.flight_level.altitude_hold
+            } else {
+                m.altitude
+            },
+            u_phi,
+            u_theta,
+            u_psi: yaw.u,
+            u_w: fl.pid.u,
+            delta_omega_gamma: d_omega,
+        };
+        (s, out)
+    }
+}
+
+fn outputs_finite(o: &Outputs) -> bool {
+    o.omega_cmd.iter().all(|x| x.is_finite())
+        && [
+            o.phi_demand,
+            o.theta_demand,
+            o.altitude_hold,
+            o.u_phi,
+            o.u_theta,
+            o.u_psi,
+            o.u_w,
+            o.delta_omega_gamma,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+}
+
+fn state_finite(s: &ControllerState) -> bool {
+    [
+        s.velocity.longitudinal.integral,
+        s.velocity.lateral.integral,
+        s.velocity.du.washout.lowpass,
+        s.velocity.dv.washout.lowpass,
+        s.flight_level.altitude_hold,
+        s.flight_level.vertical_speed.integral,
+        s.flight_level.dc.washout.lowpass,
+        s.yaw.pid.integral,
+        s.azimuth.washout.lowpass,
+    ]
+    .iter()
+    .all(|x| x.is_finite())
+}
+
+impl FmuModel for Autopilot {
+    const MODEL_IDENTIFIER: &'static str = "Autopilot";
+    const DESCRIPTION: &'static str = "Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements";
+
+    fn interface() -> &'static fmi_export::Interface<Self> {
+        super::interface::interface()
+    }
+
+    fn instantiate(_resources: Option<&Path>, _log: &mut dyn ModelLog) -> Result<Self, String> {
+        Ok(Autopilot::default())
+    }
+
+    fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+        self.initialize()
+    }
+
+    fn do_step(&mut self, time: f64, h: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
+        // Tunable parameters may have been changed one by one: check them
+        // as a whole before they are used.
+        self.params.validate()?;
+        let (state, out) = self.compute(h);
+        if !outputs_finite(&out) || !state_finite(&state) {
+            return Err(format!(
+                "the controller's outputs or state became non-finite at t = {time} s; the step was not taken"
+            ));
+        }
+        self.state = state;
+        self.out = out;
+        Ok(())
+    }
+
+    fn write_state(&self, w: &mut StateWriter) {
+        write_params(&self.params, w);
+        let m = &self.measured;
+        w.f64s(&m.v_ned);
+        w.f64s(&m.rates);
+        w.f64s(&m.euler);
+        w.f64(m.altitude);
+        let o = &self.operator;
+        w.i32(o.mode as i32);
+        w.f64s(&[o.u_ref, o.v_ref, o.climb_rate_ref, o.psi_ref, o.phi_ref, o.theta_ref]);
+        let s = &self.state;
+        let v = &s.velocity;
+        w.f64(v.longitudinal.integral);
+        w.f64(v.lateral.integral);
+        write_washout(&v.du.washout, w);
+        write_washout(&v.dv.washout, w);
+        let f = &s.flight_level;
+        w.f64(f.altitude_hold);
+        w.bool(f.holding);
+        w.f64(f.vertical_speed.integral);
+        write_washout(&f.dc.washout, w);
+        w.f64(s.yaw.pid.integral);
+        write_washout(&s.azimuth.washout, w);
+        w.i32(s.last_mode as i32);
+        let out = &self.out;
+        w.f64s(&out.omega_cmd);
+        w.f64s(&[
+            out.phi_demand,
+            out.theta_demand,
+            out.altitude_hold,
+            out.u_phi,
+            out.u_theta,
+            out.u_psi,
+            out.u_w,
+            out.delta_omega_gamma,
+        ]);
+    }
+
+    fn read_state(&mut self, r: &mut StateReader) -> Result<(), String> {
+        self.params = read_params(r)?;
+        let m = &mut self.measured;
+        r.f64s_into(&mut m.v_ned)?;
+        r.f64s_into(&mut m.rates)?;
+        r.f64s_into(&mut m.euler)?;
+        m.altitude = r.f64()?;
+        let o = &mut self.operator;
+        o.mode = Mode::from_code(r.i32()?)?;
+        let mut refs = [0.0; 6];
+        r.f64s_into(&mut refs)?;
+        [o.u_ref, o.v_ref, o.climb_rate_ref, o.psi_ref, o.phi_ref, o.theta_ref] = refs;
+        let s = &mut self.state;
+        s.velocity.longitudinal.integral = r.f64()?;
+        s.velocity.lateral.integral = r.f64()?;
+        s.velocity.du = FilteredDerivative {
+            washout: read_washout(r)?,
+        };
+        s.velocity.dv = FilteredDerivative {
+            washout: read_washout(r)?,
+        };
+        let f = &mut s.flight_level;
+        f.altitude_hold = r.f64()?;
+        f.holding = r.bool()?;
+        f.vertical_speed.integral = r.f64()?;
+        f.dc = FilteredDerivative {
+            washout: read_washout(r)?,
+        };
+        s.yaw.pid.integral = r.f64()?;
+        s.azimuth.washout = read_washout(r)?;
+        s.last_mode = Mode::from_code(r.i32()?)?;
+        let out = &mut self.out;
+        r.f64s_into(&mut out.omega_cmd)?;
+        let mut d = [0.0; 8];
+        r.f64s_into(&mut d)?;
+        [
+            out.phi_demand,
+            out.theta_demand,
+            out.altitude_hold,
+            out.u_phi,
+            out.u_theta,
+            out.u_psi,
+            out.u_w,
+            out.delta_omega_gamma,
+        ] = d;
+        self.params.validate()
+    }
+}
+
+fn write_washout(f: &Washout, w: &mut StateWriter) {
+    w.f64(f.lowpass);
+    w.bool(f.primed);
+}
+
+fn read_washout(r: &mut StateReader) -> Result<Washout, String> {
+    Ok(Washout {
+        lowpass: r.f64()?,
+        primed: r.bool()?,
+    })
+}
+
+fn write_gains(g: &PidGains, w: &mut StateWriter) {
+    w.f64s(&[g.kp, g.ki, g.kd]);
+}
+
+fn read_gains(r: &mut StateReader) -> Result<PidGains, String> {
+    let mut k = [0.0; 3];
+    r.f64s_into(&mut k)?;
+    Ok(PidGains {
+        kp: k[0],
+        ki: k[1],
+        kd: k[2],
+    })
+}
+
+fn write_params(p: &AutopilotParams, w: &mut StateWriter) {
+    w.f64s(&[p.omega_hover, p.w_omega, p.omega_min, p.omega_max, p.max_tilt]);
+    write_gains(&p.velocity_u, w);
+    write_gains(&p.velocity_v, w);
+    w.f64s(&[
+        p.ki_velocity_error_scale,
+        p.derivative_time_constant,
+        p.kp_h,
+        p.max_climb_rate,
+    ]);
+    write_gains(&p.vertical_speed, w);
+    write_gains(&p.roll, w);
+    write_gains(&p.pitch, w);
+    write_gains(&p.yaw, w);
+    w.f64(p.max_yaw_command);
+    w.f64(p.ki_psi_error_scale);
+    w.bool(p.enhanced_altitude);
+    w.f64(p.k_gamma);
+    w.bool(p.enhanced_azimuth);
+    w.f64(p.k_wf);
+    w.f64(p.washout_time_constant);
+}
+
+fn read_params(r: &mut StateReader) -> Result<AutopilotParams, String> {
+    let mut a = [0.0; 5];
+    r.f64s_into(&mut a)?;
+    let velocity_u = read_gains(r)?;
+    let velocity_v = read_gains(r)?;
+    let mut b = [0.0; 4];
+    r.f64s_into(&mut b)?;
+    Ok(AutopilotParams {
+        omega_hover: a[0],
+        w_omega: a[1],
+        omega_min: a[2],
+        omega_max: a[3],
+        max_tilt: a[4],
+        velocity_u,
+        velocity_v,
+        ki_velocity_error_scale: b[0],
+        derivative_time_constant: b[1],
+        kp_h: b[2],
+        max_climb_rate: b[3],
+        vertical_speed: read_gains(r)?,
+        roll: read_gains(r)?,
+        pitch: read_gains(r)?,
+        yaw: read_gains(r)?,
+        max_yaw_command: r.f64()?,
+        ki_psi_error_scale: r.f64()?,
+        enhanced_altitude: r.bool()?,
+        k_gamma: r.f64()?,
+        enhanced_azimuth: r.bool()?,
+        k_wf: r.f64()?,
+        washout_time_constant: r.f64()?,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi_export::logging::MemoryLog;
+
+    fn initialized(setup: impl FnOnce(&mut Autopilot)) -> Autopilot {
+        let mut a = Autopilot::default();
+        a.measured.altitude = 50.0;
+        setup(&mut a);
+        a.exit_initialization(&mut MemoryLog::default()).unwrap();
+        a
+    }
+
+    fn step(a: &mut Autopilot) {
+        a.do_step(0.0, 1e-3, &mut MemoryLog::default()).unwrap();
+    }
+
+    /// With the default k_γ = 1/w_Ω the enhanced flight level puts exactly
+    /// ΔΩ of eq. 14 on every rotor: the same sample with the switch off and
+    /// on differs by ΔΩ on each command (to round-off, 1e-12 rad/s).
+    #[test]
+    fn the_inclination_compensation_reaches_the_rotors_as_delta_omega() {
+        let tilt = |a: &mut Autopilot| {
+            a.measured.euler = [0.3, -0.2, 0.0];
+            a.operator.mode = Mode::Attitude;
+            a.operator.phi_ref = 0.3;
+            a.operator.theta_ref = -0.2;
+        };
+        let mut basic = initialized(tilt);
+        let mut enhanced = initialized(|a| {
+            tilt(a);
+            a.params.enhanced_altitude = true;
+        });
+        step(&mut basic);
+        step(&mut enhanced);
+        let d = delta_omega_gamma(0.3, -0.2, 600.0);
+        assert!(d > 10.0, "a real increment: {d}");
+        for i in 0..4 {
+            let inc = enhanced.out.omega_cmd[i] - basic.out.omega_cmd[i];
+            assert!((inc - d).abs() < 1e-12, "rotor {}: {inc} vs {d}", i + 1);
+        }
+        assert_eq!(basic.out.delta_omega_gamma, d, "reported in both");
+    }
+
+    /// Velocity mode: a forward demand gives θ_D < 0 (nose down), a right
+    /// demand φ_D > 0, both within max_tilt; a heading of 90° turns a north
+    /// velocity into a leftward one.
+    #[test]
+    fn velocity_mode_demands_the_right_attitude() {
+        let mut a = initialized(|a| {
+            a.operator.u_ref = 5.0;
+            a.operator.v_ref = 0.5;
+        });
+        step(&mut a);
+        assert_eq!(a.out.theta_demand, -a.params.max_tilt, "kp·5 m/s is beyond the limit");
+        assert!(a.out.phi_demand > 0.0 && a.out.phi_demand < a.params.max_tilt);
+        // heading east, moving north = moving left: roll left to stop it
+        let mut b = initialized(|a| {
+            a.measured.euler[2] = std::f64::consts::FRAC_PI_2;
+            a.measured.v_ned = [1.0, 0.0, 0.0];
+        });
+        step(&mut b);
+        assert!(b.out.phi_demand > 0.0, "{}", b.out.phi_demand);
+        assert!(b.out.theta_demand.abs() < 1e-12);
+    }
+
+    /// Leaving velocity mode freezes its integrals; entering it again starts
+    /// them from zero.
+    #[test]
+    fn mode_switch_resets_the_velocity_integrals() {
+        let mut a = initialized(|a| a.operator.u_ref = 0.5);
+        for _ in 0..100 {
+            step(&mut a);
+        }
+        let i = a.state.velocity.longitudinal.integral;
+        assert!(i > 0.0);
+        a.operator.mode = Mode::Attitude;
+        step(&mut a);
+        assert_eq!(a.state.velocity.longitudinal.integral, i, "frozen in attitude mode");
+        a.operator.mode = Mode::Velocity;
+        step(&mut a);
+        let expected = adaptive_increment(&a, 0.5);
+        assert_eq!(a.state.velocity.longitudinal.integral, expected, "restarted from zero");
+    }
+
+    fn adaptive_increment(a: &Autopilot, e: f64) -> f64 {
+        let g = &a.params.velocity_u;
+        super::super::velocity_control::adaptive_ki(g.ki, e, a.params.ki_velocity_error_scale) * e * 1e-3
+    }
+
+    /// A step whose result would not be finite is refused and changes
+    /// nothing (here an input so large that the heading-frame rotation
+    /// overflows).
+    #[test]
+    fn a_non_finite_result_is_an_error_and_leaves_the_state() {
+        let mut a = initialized(|_| {});
+        step(&mut a);
+        let before = (a.state, a.out);
+        a.measured.v_ned = [f64::MAX, f64::MAX, 0.0];
+        a.measured.euler[2] = 0.7;
+        let e = a.do_step(1e-3, 1e-3, &mut MemoryLog::default()).unwrap_err();
+        assert!(e.contains("non-finite"), "{e}");
+        assert_eq!((a.state, a.out), before);
+    }
+
+    /// Parameters changed one by one into an inconsistent set are caught
+    /// by the step (the setters check each against the others too).
+    #[test]
+    fn inconsistent_parameters_are_refused_at_the_step() {
+        let mut a = initialized(|_| {});
+        a.params.omega_min = 2000.0;
+        let e = a.do_step(0.0, 1e-3, &mut MemoryLog::default()).unwrap_err();
+        assert!(e.contains("omega_min") && e.contains("omega_max"), "{e}");
+    }
+
+    /// The initial outputs are the hover trim.
+    #[test]
+    fn initialization_gives_the_trim() {
+        let a = initialized(|a| a.params.omega_hover = 610.0);
+        assert_eq!(a.out.omega_cmd, [610.0; 4]);
+        assert_eq!(a.out.altitude_hold, 50.0);
+    }
+}

@@ -1,0 +1,137 @@
+//! The two enhancements of the paper's section 3.
+//!
+//! # Enhanced flight level (eqs. 9–14, Fig. 12)
+//!
+//! A rotor inclined by γ from the vertical lifts T cos γ; holding altitude
+//! needs T_F cos γ = T_H (eq. 9) with cos γ = cos Φ cos Θ (eq. 10). With
+//! T = C_T Ω² (eq. 11) and Ω_F = Ω_H + ΔΩ (eq. 12) the condition is
+//! (Ω_H + ΔΩ)² cos γ = Ω_H² (the paper's eq. 13 drops the square; docs/ARCHITECTURE.md §4),
+//! so
+//!
+//! ΔΩ = (1/√cos γ − 1)·Ω_H  (eq. 14, √cos γ / cos γ = 1/√cos γ).
+//!
+//! k_γ·ΔΩ is added to the collective u_W, which reaches the rotors through
+//! w_Ω (eq. 6): k_γ = 1/w_Ω puts exactly ΔΩ on every rotor. For the
+//! quadratic rotor this cancels the lift loss of the inclination exactly
+//! (the altitude loop is left with the rest: motor lag, attitude
+//! differentials); with the load-map rotors it is the paper's
+//! approximation. cos γ is floored at [`COS_GAMMA_FLOOR`] = 0.25
+//! (γ ≈ 75.5°, ΔΩ ≤ Ω_H): beyond that the compensation would demand more
+//! than the rotors have, and for an inverted vehicle (cos γ ≤ 0) it has no
+//! meaning.
+//!
+//! # Enhanced azimuth (Fig. 14)
+//!
+//! Rolling and pitching together turns the Euler azimuth without any body
+//! yaw rate: ψ̇ = (q sin Φ + r cos Φ)/cos Θ. Holding ψ needs
+//! r ≈ −q tan Φ ≈ −Φ·Θ̇, which is −½·d(Φ·Θ)/dt for equal angles (the
+//! paper's manoeuvre). The product of pitch and roll has a second effect of
+//! the same sign: with T, Q ∝ Ω², simultaneous roll and pitch commands leave
+//! a yaw torque ∝ u_Φ·u_Θ on the body (the squares of the four differential
+//! speeds do not cancel), the "asymmetric variations of thrust of rotors"
+//! of the paper.
+//!
+//! The yaw law u_Ψ = k_p,ψ e_ψ + I_ψ − k_d,ψ r makes r follow a rate r* if
+//! k_d,ψ·r* is added to it (then the rate feedback reads −k_d,ψ (r − r*)).
+//! The washout τs/(τs + 1) of Φ·Θ is τ·d(Φ·Θ)/dt below 1/τ, so
+//! k_wf·WoF(Φ·Θ) = k_d,ψ·r* = −½ k_d,ψ·d(Φ·Θ)/dt gives
+//!
+//! k_wf = −k_d,ψ / (2τ).
+//!
+//! The sign: negative (a positive Φ·Θ rate turns ψ positive, the yaw signal
+//! must turn it back). The size of τ: short against the manoeuvre's 1 s
+//! ramps, so that the filtered derivative follows d(Φ·Θ)/dt with little lag
+//! and vanishes soon after the ramp, and long against the 1 ms sample and
+//! the motor lag: τ = 0.1 s, hence k_wf = −300/0.2 = −1500 (rad/s)/rad²
+//! with the default k_d,ψ = 400.
+
+use super::washout::Washout;
+
+/// Lowest cos γ the inclination compensation uses (γ ≈ 75.5°: ΔΩ ≤ Ω_H).
+pub const COS_GAMMA_FLOOR: f64 = 0.25;
+
+/// cos γ = cos Φ cos Θ (eq. 10).
+pub fn cos_inclination(phi: f64, theta: f64) -> f64 {
+    phi.cos() * theta.cos()
+}
+
+/// ΔΩ = (1/√cos γ − 1)·Ω_H (eq. 14) [rad/s], cos γ floored at
+/// [`COS_GAMMA_FLOOR`].
+pub fn delta_omega_gamma(phi: f64, theta: f64, omega_hover: f64) -> f64 {
+    let c = cos_inclination(phi, theta).max(COS_GAMMA_FLOOR);
+    (1.0 / c.sqrt() - 1.0) * omega_hover
+}
+
+/// The azimuth enhancement: k_wf·WoF(Φ·Θ) [rad/s of u_Ψ].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AzimuthCoupling {
+    /// The washout filter of Φ·Θ [rad²].
+    pub washout: Washout,
+}
+
+impl AzimuthCoupling {
+    /// WoF(Φ·Θ) at this sample [rad²].
+    pub fn washout_output(&mut self, phi: f64, theta: f64) -> f64 {
+        self.washout.output(phi * theta)
+    }
+
+    /// Advance the filter over a step of `h` s.
+    pub fn advance(&mut self, phi: f64, theta: f64, h: f64, tau: f64) {
+        self.washout.advance(phi * theta, h, tau);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_4;
+
+    /// Eq. 14 satisfies the intended eq. 13, (Ω_H + ΔΩ)² cos γ = Ω_H², to
+    /// round-off (1e-12 relative), over a range of attitudes.
+    #[test]
+    fn delta_omega_restores_the_vertical_thrust() {
+        let oh = 600.0;
+        for (phi, theta) in [(0.0, 0.0), (0.1, -0.2), (FRAC_PI_4, FRAC_PI_4), (-0.6, 0.3), (1.0, 0.0)] {
+            let d = delta_omega_gamma(phi, theta, oh);
+            let lhs = (oh + d).powi(2) * cos_inclination(phi, theta);
+            assert!((lhs - oh * oh).abs() < 1e-12 * oh * oh, "{phi} {theta}: {lhs}");
+        }
+    }
+
+    /// The paper's manoeuvre: Φ = Θ = 45° → cos γ = ½ (γ = 60°), thrust
+    /// doubles: Ω_F = √2·Ω_H.
+    #[test]
+    fn forty_five_forty_five_doubles_the_thrust() {
+        let d = delta_omega_gamma(FRAC_PI_4, FRAC_PI_4, 600.0);
+        assert!((cos_inclination(FRAC_PI_4, FRAC_PI_4) - 0.5).abs() < 1e-15);
+        assert!((600.0 + d - 600.0 * 2f64.sqrt()).abs() < 1e-9, "{d}");
+        assert_eq!(delta_omega_gamma(0.0, 0.0, 600.0), 0.0);
+    }
+
+    #[test]
+    fn the_compensation_is_bounded() {
+        assert_eq!(delta_omega_gamma(1.5, 1.5, 600.0), 600.0);
+        assert_eq!(delta_omega_gamma(3.0, 0.0, 600.0), 600.0, "inverted: floored");
+    }
+
+    /// The washout of Φ·Θ over a ramp of both angles approaches τ·d(Φ·Θ)/dt,
+    /// so k_wf·WoF approaches −½·k_d,ψ·d(ΦΘ)/dt with the default k_wf.
+    #[test]
+    fn the_coupling_is_a_filtered_derivative_of_the_product() {
+        let (tau, h) = (0.1f64, 0.001f64);
+        let mut c = AzimuthCoupling::default();
+        // Φ = Θ = a·t: d(ΦΘ)/dt = 2a²t; sample at t = 1 s after a 1 s ramp.
+        let a = FRAC_PI_4;
+        let mut y = 0.0;
+        for k in 0..=1000 {
+            let t = k as f64 * h;
+            y = c.washout_output(a * t, a * t);
+            c.advance(a * t, a * t, h, tau);
+        }
+        // WoF of a parabola c t² (c = a²): τ·2c(t − τ) + O(e^(−t/τ)) + hold lag
+        let expected = tau * 2.0 * a * a * (1.0 - tau);
+        // tolerance: e^(−10) transient and the half-step hold lag (2c·τ·h/2)
+        assert!((y - expected).abs() < 2e-3, "{y} vs {expected}");
+        assert!(y > 0.0, "positive while Φ·Θ grows: k_wf < 0 yaws back");
+    }
+}

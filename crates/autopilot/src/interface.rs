@@ -1,0 +1,618 @@
+//! The FMI variable table of Autopilot.fmu (docs/ARCHITECTURE.md §5): the one source from
+//! which fmi2Get*/fmi2Set*, modelDescription.xml and documentation/index.html
+//! are generated.
+//!
+//! Value references: measured inputs 1–10, operator inputs 11–17, outputs
+//! 100–111, parameters 200–233. Every parameter is `tunable` (gains,
+//! limits and switches can be changed during a run; the next fmi2DoStep
+//! uses them). Setters refuse a value that is out of range on its own
+//! (bounds in the table, checked by the export layer, and the setters'
+//! checks) or inconsistent with the others (omega_min < omega_hover <
+//! omega_max), naming the variable.
+
+use std::sync::OnceLock;
+
+use super::autopilot::{Autopilot, Mode};
+use fmi_export::fmi2::model_description::{DefaultExperiment, UnitDefinition};
+use fmi_export::variables::{row, Access, Causality, Initial, Variability, Variable, VariableTable};
+use fmi_export::Interface;
+
+type A = Autopilot;
+type Setter = fn(&mut A, f64) -> Result<(), String>;
+
+use fmi_export::variables::row::{input, output, rpm};
+
+#[allow(clippy::too_many_arguments)]
+fn param(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+    get: fn(&A) -> f64,
+    set: Setter,
+) -> Variable<A> {
+    let mut v = Variable {
+        initial: Some(Initial::Exact),
+        min,
+        max,
+        ..row::real(
+            name,
+            vr,
+            Causality::Parameter,
+            Variability::Tunable,
+            unit,
+            description,
+            get,
+            Some(set),
+        )
+    };
+    if unit == "1" {
+        v.display_unit = None;
+    }
+    v
+}
+
+fn boolean(
+    name: &'static str,
+    vr: u32,
+    description: &'static str,
+    get: fn(&A) -> bool,
+    set: fn(&mut A, bool) -> Result<(), String>,
+) -> Variable<A> {
+    Variable {
+        name,
+        vr,
+        causality: Causality::Parameter,
+        variability: Variability::Tunable,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description,
+        access: Access::Boolean { get, set: Some(set) },
+        initial_dependencies: &[],
+    }
+}
+
+const DEPS_OMEGA: &[&str] = &["omega_hover", "omega_min", "omega_max"];
+
+/// A finite value ≥ 0 (the table's `min = 0` says the same to the importer).
+fn non_negative(x: f64) -> Result<f64, String> {
+    if x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("value {x} must be zero or positive"))
+    }
+}
+
+/// A value > 0.
+fn positive(x: f64) -> Result<f64, String> {
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("value {x} must be positive"))
+    }
+}
+
+fn variables() -> Vec<Variable<A>> {
+    let mut v = Vec::new();
+    // ----- measured inputs (the plant's outputs of the same names) -----
+    macro_rules! meas {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
+            v.push(input::<A>($name, $vr, $unit, $desc, |m| m.measured.$($field)+, |m, x| {
+                m.measured.$($field)+ = x;
+                Ok(())
+            }))
+        };
+    }
+    meas!("v_n", 1, "m/s", "Measured velocity north (NED)", v_ned[0]);
+    meas!("v_e", 2, "m/s", "Measured velocity east (NED)", v_ned[1]);
+    meas!("v_d", 3, "m/s", "Measured velocity down (NED)", v_ned[2]);
+    meas!("p", 4, "rad/s", "Measured roll rate (body x, FRD)", rates[0]);
+    meas!("q", 5, "rad/s", "Measured pitch rate (body y, FRD)", rates[1]);
+    meas!("r", 6, "rad/s", "Measured yaw rate (body z, FRD)", rates[2]);
+    meas!("phi", 7, "rad", "Measured roll angle (ZYX Euler)", euler[0]);
+    meas!("theta", 8, "rad", "Measured pitch angle (ZYX Euler)", euler[1]);
+    meas!("psi", 9, "rad", "Measured yaw angle, azimuth (ZYX Euler)", euler[2]);
+    meas!("altitude", 10, "m", "Measured altitude h = -z", altitude);
+
+    // ----- operator inputs -----
+    v.push(Variable {
+        name: "mode",
+        vr: 11,
+        causality: Causality::Input,
+        variability: Variability::Discrete,
+        initial: None,
+        unit: None,
+        display_unit: None,
+        min: Some(0.0),
+        max: Some(1.0),
+        description: "Flight mode: 0 velocity (u_ref, v_ref, climb_rate_ref, psi_ref), 1 attitude (phi_ref, theta_ref; altitude and azimuth held)",
+        access: Access::Integer {
+            get: |m| m.operator.mode as i32,
+            set: Some(|m, x| {
+                m.operator.mode = Mode::from_code(x)?;
+                Ok(())
+            }),
+        },
+        initial_dependencies: &[],
+    });
+    macro_rules! opin {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident) => {
+            v.push(input::<A>(
+                $name,
+                $vr,
+                $unit,
+                $desc,
+                |m| m.operator.$field,
+                |m, x| {
+                    m.operator.$field = x;
+                    Ok(())
+                },
+            ))
+        };
+    }
+    opin!(
+        "u_ref",
+        12,
+        "m/s",
+        "Demanded forward velocity in the heading frame (mode 0)",
+        u_ref
+    );
+    opin!(
+        "v_ref",
+        13,
+        "m/s",
+        "Demanded rightward velocity in the heading frame (mode 0)",
+        v_ref
+    );
+    opin!(
+        "climb_rate_ref",
+        14,
+        "m/s",
+        "Demanded climb rate, up positive; 0 holds the altitude where it became 0 (both modes)",
+        climb_rate_ref
+    );
+    opin!("psi_ref", 15, "rad", "Demanded azimuth (both modes)", psi_ref);
+    opin!(
+        "phi_ref",
+        16,
+        "rad",
+        "Demanded roll angle (mode 1; limited to +-80 deg)",
+        phi_ref
+    );
+    opin!(
+        "theta_ref",
+        17,
+        "rad",
+        "Demanded pitch angle (mode 1; limited to +-80 deg)",
+        theta_ref
+    );
+
+    // ----- outputs -----
+    macro_rules! cmd {
+        ($name:literal, $vr:literal, $i:literal) => {
+            v.push(rpm::<A>(output::<A>(
+                $name,
+                $vr,
+                "rad/s",
+                concat!(
+                    "Speed command of rotor ",
+                    $i,
+                    " (eq. 5, clamped to [omega_min, omega_max]); connect to the plant's input of the same name"
+                ),
+                |m| m.out.omega_cmd[$i - 1],
+                DEPS_OMEGA,
+            )))
+        };
+    }
+    cmd!("omega_cmd_1", 100, 1);
+    cmd!("omega_cmd_2", 101, 2);
+    cmd!("omega_cmd_3", 102, 3);
+    cmd!("omega_cmd_4", 103, 4);
+    v.push(output::<A>(
+        "phi_demand",
+        104,
+        "rad",
+        "Demanded roll Phi_D (velocity controller in mode 0, phi_ref in mode 1)",
+        |m| m.out.phi_demand,
+        &[],
+    ));
+    v.push(output::<A>(
+        "theta_demand",
+        105,
+        "rad",
+        "Demanded pitch Theta_D (velocity controller in mode 0, theta_ref in mode 1; negative to fly forward)",
+        |m| m.out.theta_demand,
+        &[],
+    ));
+    v.push(output::<A>(
+        "altitude_hold",
+        106,
+        "m",
+        "Altitude held by the flight-level controller (while climbing: the measured altitude)",
+        |m| m.out.altitude_hold,
+        &["altitude"],
+    ));
+    v.push(output::<A>(
+        "u_phi",
+        107,
+        "rad/s",
+        "Roll control signal u_Phi (eq. 7)",
+        |m| m.out.u_phi,
+        &[],
+    ));
+    v.push(output::<A>(
+        "u_theta",
+        108,
+        "rad/s",
+        "Pitch control signal u_Theta (eq. 7)",
+        |m| m.out.u_theta,
+        &[],
+    ));
+    v.push(output::<A>(
+        "u_psi",
+        109,
+        "rad/s",
+        "Yaw control signal u_Psi (eq. 7; azimuth enhancement included, limited to +-max_yaw_command)",
+        |m| m.out.u_psi,
+        &[],
+    ));
+    v.push(output::<A>(
+        "u_w",
+        110,
+        "rad/s",
+        "Collective signal u_W of the vertical-speed law (eq. 8), before the inclination compensation",
+        |m| m.out.u_w,
+        &[],
+    ));
+    v.push(output::<A>(
+        "delta_omega_gamma",
+        111,
+        "rad/s",
+        "Inclination compensation Delta_Omega = (1/sqrt(cos(phi) cos(theta)) - 1) omega_hover (eq. 14); added times k_gamma to the collective when enhanced_altitude",
+        |m| m.out.delta_omega_gamma,
+        &[],
+    ));
+
+    // ----- parameters (all tunable) -----
+    macro_rules! gain {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
+            v.push(param($name, $vr, $unit, Some(0.0), None, $desc, |m| m.params.$($field)+, |m, x| {
+                m.params.$($field)+ = non_negative(x)?;
+                Ok(())
+            }))
+        };
+    }
+    macro_rules! positive_param {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
+            v.push(param($name, $vr, $unit, Some(0.0), None, $desc, |m| m.params.$($field)+, |m, x| {
+                m.params.$($field)+ = positive(x)?;
+                Ok(())
+            }))
+        };
+    }
+    v.push(rpm::<A>(param(
+        "omega_hover",
+        200,
+        "rad/s",
+        Some(0.0),
+        None,
+        "Rotor speed of hover trim Omega_H (eq. 5)",
+        |m| m.params.omega_hover,
+        |m, x| {
+            let p = &m.params;
+            if !(x > 0.0 && p.omega_min <= x && x <= p.omega_max) {
+                return Err(format!(
+                    "value {x} must be positive and within [omega_min, omega_max] = [{}, {}]",
+                    p.omega_min, p.omega_max
+                ));
+            }
+            m.params.omega_hover = x;
+            Ok(())
+        },
+    )));
+    v.push(param(
+        "w_omega",
+        201,
+        "1",
+        Some(0.0),
+        Some(1.0),
+        "Weight of the collective against the cyclic signal (eq. 6), in (0, 1)",
+        |m| m.params.w_omega,
+        |m, x| {
+            if !(x > 0.0 && x < 1.0) {
+                return Err(format!(
+                    "value {x} must lie strictly between 0 and 1 (0: no lift control, 1: no attitude control)"
+                ));
+            }
+            m.params.w_omega = x;
+            Ok(())
+        },
+    ));
+    v.push(rpm::<A>(param(
+        "omega_min",
+        202,
+        "rad/s",
+        Some(0.0),
+        None,
+        "Lower limit of the rotor speed commands",
+        |m| m.params.omega_min,
+        |m, x| {
+            let p = &m.params;
+            if !(x >= 0.0 && x < p.omega_max && x <= p.omega_hover) {
+                return Err(format!(
+                    "value {x} must be >= 0, below omega_max = {} and not above omega_hover = {}",
+                    p.omega_max, p.omega_hover
+                ));
+            }
+            m.params.omega_min = x;
+            Ok(())
+        },
+    )));
+    v.push(rpm::<A>(param(
+        "omega_max",
+        203,
+        "rad/s",
+        Some(0.0),
+        None,
+        "Upper limit of the rotor speed commands",
+        |m| m.params.omega_max,
+        |m, x| {
+            let p = &m.params;
+            if !(x > p.omega_min && x >= p.omega_hover) {
+                return Err(format!(
+                    "value {x} must be above omega_min = {} and not below omega_hover = {}",
+                    p.omega_min, p.omega_hover
+                ));
+            }
+            m.params.omega_max = x;
+            Ok(())
+        },
+    )));
+    v.push(param(
+        "max_tilt",
+        204,
+        "rad",
+        Some(0.0),
+        Some(std::f64::consts::FRAC_PI_2),
+        "Limit of the velocity controller's roll and pitch demands (each axis), below pi/2",
+        |m| m.params.max_tilt,
+        |m, x| {
+            if !(x > 0.0 && x < std::f64::consts::FRAC_PI_2) {
+                return Err(format!("value {x} must lie in (0, pi/2)"));
+            }
+            m.params.max_tilt = x;
+            Ok(())
+        },
+    ));
+    gain!(
+        "kp_u",
+        205,
+        "rad.s/m",
+        "Longitudinal velocity law: pitch demand per m/s of forward-velocity error",
+        velocity_u.kp
+    );
+    gain!(
+        "ki_u",
+        206,
+        "rad/m",
+        "Longitudinal velocity law: integral gain (before the adaptive reduction)",
+        velocity_u.ki
+    );
+    gain!(
+        "kd_u",
+        207,
+        "rad.s2/m",
+        "Longitudinal velocity law: gain on the filtered forward acceleration",
+        velocity_u.kd
+    );
+    gain!(
+        "kp_v",
+        208,
+        "rad.s/m",
+        "Lateral velocity law: roll demand per m/s of rightward-velocity error",
+        velocity_v.kp
+    );
+    gain!(
+        "ki_v",
+        209,
+        "rad/m",
+        "Lateral velocity law: integral gain (before the adaptive reduction)",
+        velocity_v.ki
+    );
+    gain!(
+        "kd_v",
+        210,
+        "rad.s2/m",
+        "Lateral velocity law: gain on the filtered rightward acceleration",
+        velocity_v.kd
+    );
+    positive_param!(
+        "ki_velocity_error_scale",
+        211,
+        "m/s",
+        "Adaptive integral law of the velocity loops: ki_eff = ki / (1 + (e / ki_velocity_error_scale)^2)",
+        ki_velocity_error_scale
+    );
+    gain!(
+        "derivative_time_constant",
+        212,
+        "s",
+        "Time constant of the filtered derivatives s/(T s + 1) of the velocity and vertical-speed laws (0: no D action)",
+        derivative_time_constant
+    );
+    gain!(
+        "kp_h",
+        213,
+        "1/s",
+        "Altitude P law: demanded climb rate per metre of altitude error",
+        kp_h
+    );
+    positive_param!(
+        "max_climb_rate",
+        214,
+        "m/s",
+        "Limit of the climb rate demanded by the altitude law",
+        max_climb_rate
+    );
+    gain!(
+        "kp_w",
+        215,
+        "rad/m",
+        "Vertical-speed law: u_W per m/s of climb-rate error",
+        vertical_speed.kp
+    );
+    gain!(
+        "ki_w",
+        216,
+        "rad/(m.s)",
+        "Vertical-speed law: integral gain",
+        vertical_speed.ki
+    );
+    gain!(
+        "kd_w",
+        217,
+        "rad.s/m",
+        "Vertical-speed law: gain on the filtered vertical acceleration",
+        vertical_speed.kd
+    );
+    gain!("kp_phi", 218, "1/s", "Roll PD: u_Phi per rad of roll error", roll.kp);
+    gain!("kd_phi", 219, "1", "Roll PD: u_Phi per rad/s of roll rate p", roll.kd);
+    gain!(
+        "kp_theta",
+        220,
+        "1/s",
+        "Pitch PD: u_Theta per rad of pitch error",
+        pitch.kp
+    );
+    gain!(
+        "kd_theta",
+        221,
+        "1",
+        "Pitch PD: u_Theta per rad/s of pitch rate q",
+        pitch.kd
+    );
+    gain!(
+        "kp_psi",
+        222,
+        "1/s",
+        "Yaw PID: u_Psi per rad of wrapped azimuth error",
+        yaw.kp
+    );
+    gain!("ki_psi", 223, "1/s2", "Yaw PID: integral gain", yaw.ki);
+    gain!("kd_psi", 224, "1", "Yaw PID: u_Psi per rad/s of yaw rate r", yaw.kd);
+    positive_param!(
+        "ki_psi_error_scale",
+        231,
+        "rad",
+        "Adaptive integral law of the yaw loop: ki_eff = ki_psi / (1 + (e / ki_psi_error_scale)^2)",
+        ki_psi_error_scale
+    );
+    positive_param!(
+        "max_yaw_command",
+        225,
+        "rad/s",
+        "Limit of the yaw control signal u_Psi",
+        max_yaw_command
+    );
+    v.push(boolean(
+        "enhanced_altitude",
+        226,
+        "Enhanced flight level: add k_gamma * delta_omega_gamma (eq. 14) to the collective",
+        |m| m.params.enhanced_altitude,
+        |m, x| {
+            m.params.enhanced_altitude = x;
+            Ok(())
+        },
+    ));
+    gain!(
+        "k_gamma",
+        227,
+        "1",
+        "Gain of the inclination compensation into the collective (default 1/w_omega: exactly Delta_Omega on every rotor)",
+        k_gamma
+    );
+    v.push(boolean(
+        "enhanced_azimuth",
+        228,
+        "Enhanced azimuth: add k_wf * WoF(phi * theta) to the yaw control signal",
+        |m| m.params.enhanced_azimuth,
+        |m, x| {
+            m.params.enhanced_azimuth = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "k_wf",
+        229,
+        "1/(rad.s)",
+        None,
+        None,
+        "Gain of the washout-filtered product phi*theta into u_Psi (negative: yaws against the azimuth the attitude change induces)",
+        |m| m.params.k_wf,
+        |m, x| {
+            m.params.k_wf = x;
+            Ok(())
+        },
+    ));
+    gain!(
+        "washout_time_constant",
+        230,
+        "s",
+        "Time constant tau of the washout filter WoF(s) = tau s / (tau s + 1)",
+        washout_time_constant
+    );
+    v
+}
+
+/// The units the table uses, with SI base-unit exponents
+/// (kg, m, s, A, K, mol, cd, rad).
+pub fn units() -> Vec<UnitDefinition> {
+    const DEG: f64 = 180.0 / std::f64::consts::PI;
+    const RPM: f64 = 30.0 / std::f64::consts::PI;
+    let u = |name, exponents, display_units| UnitDefinition {
+        name,
+        exponents,
+        display_units,
+    };
+    vec![
+        u("1", [0, 0, 0, 0, 0, 0, 0, 0], &[]),
+        u("m", [0, 1, 0, 0, 0, 0, 0, 0], &[]),
+        u("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[]),
+        u("s", [0, 0, 1, 0, 0, 0, 0, 0], &[]),
+        u("1/s", [0, 0, -1, 0, 0, 0, 0, 0], &[]),
+        u("1/s2", [0, 0, -2, 0, 0, 0, 0, 0], &[]),
+        u("rad", [0, 0, 0, 0, 0, 0, 0, 1], &[("deg", DEG)]),
+        u("rad/s", [0, 0, -1, 0, 0, 0, 0, 1], &[("deg/s", DEG), ("rpm", RPM)]),
+        u("rad/m", [0, -1, 0, 0, 0, 0, 0, 1], &[]),
+        u("rad.s/m", [0, -1, 1, 0, 0, 0, 0, 1], &[]),
+        u("rad.s2/m", [0, -1, 2, 0, 0, 0, 0, 1], &[]),
+        u("rad/(m.s)", [0, -1, -1, 0, 0, 0, 0, 1], &[]),
+        u("1/(rad.s)", [0, 0, -1, 0, 0, 0, 0, -1], &[]),
+    ]
+}
+
+/// The model's interface, built once per process (immutable afterwards).
+pub fn interface() -> &'static Interface<Autopilot> {
+    static CELL: OnceLock<Interface<Autopilot>> = OnceLock::new();
+    Interface::cached(&CELL, || {
+        Interface::build(
+            VariableTable::new(variables()),
+            units(),
+            DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                tolerance: 1e-6,
+                step_size: 1e-3,
+            },
+            &Autopilot::default(),
+        )
+    })
+}
+
+/// The model's part of documentation/index.html: laws, frames, choices.
+pub const DOCUMENTATION_HTML: &str = include_str!("autopilot_doc.html");

@@ -1,0 +1,516 @@
+//! One FMU instance: the model, its state machine, time, logger and the
+//! bookkeeping the standard asks for. Everything here is safe Rust working on
+//! slices; [`crate::fmi2::ffi`] turns the C arguments into these calls.
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use crate::fmi2::state_machine::MachineState;
+use crate::fmi2::types::fmi2Status;
+use crate::fmu_state::{StateReader, StateWriter, FORMAT_VERSION, MAGIC};
+use crate::logging::{Category, Logger};
+use crate::model::FmuModel;
+use crate::variables::{Access, SetPhase, Variable};
+
+/// A failed call: the message names the fault; the function name is added by
+/// the caller.
+pub type CallResult = Result<fmi2Status, String>;
+
+/// An FMU instance of model `M`.
+pub struct Instance<M: FmuModel> {
+    magic: u64,
+    /// The instance name given to fmi2Instantiate.
+    pub name: String,
+    /// The importer's logger.
+    pub logger: Logger,
+    logging_on_at_instantiation: bool,
+    /// Where the state machine stands.
+    pub state: MachineState,
+    /// The model.
+    pub model: M,
+    pristine: M,
+    /// The FMU's current communication time [s].
+    pub time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    initial_state_stale: bool,
+    string_cache: Vec<CString>,
+    /// The unpacked resources directory.
+    pub resources: Option<PathBuf>,
+}
+
+/// A saved FMU state (fmi2GetFMUstate).
+#[derive(Clone)]
+pub struct Snapshot<M: FmuModel> {
+    magic: u64,
+    state: MachineState,
+    time: f64,
+    stop_time: Option<f64>,
+    last_successful_time: f64,
+    initial_state_stale: bool,
+    model: M,
+}
+
+/// A per-model tag so that a pointer of another kind is recognised (best
+/// effort: FNV-1a of the model identifier, salted per kind of object).
+fn magic_of<M: FmuModel>(salt: u64) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ salt;
+    for b in M::MODEL_IDENTIFIER.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x100_0000_01b3);
+    }
+    h
+}
+
+impl<M: FmuModel> Instance<M> {
+    /// A freshly instantiated instance around `model`.
+    pub fn new(name: &str, logger: Logger, logging_on: bool, model: M, resources: Option<PathBuf>) -> Self {
+        Instance {
+            magic: magic_of::<M>(1),
+            name: name.to_owned(),
+            logger,
+            logging_on_at_instantiation: logging_on,
+            state: MachineState::Instantiated,
+            pristine: model.clone(),
+            model,
+            time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            initial_state_stale: true,
+            string_cache: Vec::new(),
+            resources,
+        }
+    }
+
+    /// Is this what we handed out (not freed memory or a foreign pointer)?
+    pub fn is_valid(&self) -> bool {
+        self.magic == magic_of::<M>(1)
+    }
+
+    /// Mark the memory as no longer an instance (just before it is freed).
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+
+    /// Log an error naming `function`.
+    pub fn log_error(&self, function: &str, message: &str) {
+        self.logger.log(Category::Error, &format!("{function}: {message}"));
+    }
+
+    /// Log an event.
+    pub fn log_event(&self, message: &str) {
+        self.logger.log(Category::Events, message);
+    }
+
+    fn variable(&self, vr: u32) -> Result<&'static Variable<M>, String> {
+        M::interface()
+            .table
+            .by_vr(vr)
+            .ok_or_else(|| format!("unknown value reference {vr}"))
+    }
+
+    /// Bring the initial state up to date with the parameters set so far
+    /// (outputs read during initialization reflect them).
+    fn refresh_initial_state(&mut self) -> Result<(), String> {
+        if self.initial_state_stale
+            && matches!(
+                self.state,
+                MachineState::Instantiated | MachineState::InitializationMode
+            )
+        {
+            self.model.exit_initialization(&mut self.logger)?;
+            self.initial_state_stale = false;
+        }
+        Ok(())
+    }
+
+    // ----- setup and initialization --------------------------------------
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
+        if !start_time.is_finite() {
+            return Err(format!("startTime = {start_time} is not finite"));
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() || stop < start_time {
+                return Err(format!(
+                    "stopTime = {stop} is not a finite time at or after startTime = {start_time}"
+                ));
+            }
+        }
+        self.time = start_time;
+        self.last_successful_time = start_time;
+        self.stop_time = stop_time;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization(&mut self) -> CallResult {
+        self.initial_state_stale = true;
+        self.state = MachineState::InitializationMode;
+        self.refresh_initial_state()?;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization(&mut self) -> CallResult {
+        self.model.exit_initialization(&mut self.logger)?;
+        self.initial_state_stale = false;
+        self.log_event(&format!("initialized at t = {} s", self.time));
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2Reset: back to the values right after fmi2Instantiate.
+    pub fn reset(&mut self) -> CallResult {
+        self.model = self.pristine.clone();
+        self.time = 0.0;
+        self.stop_time = None;
+        self.last_successful_time = 0.0;
+        self.initial_state_stale = true;
+        self.string_cache.clear();
+        self.logger.set_debug_logging(self.logging_on_at_instantiation, &[]);
+        self.log_event("reset to the instantiated state");
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    // ----- values ---------------------------------------------------------
+
+    fn prepare_get(&mut self) -> Result<(), String> {
+        self.refresh_initial_state()
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        self.prepare_get()?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.variable(*vr)?;
+            match v.access {
+                Access::Real { get, .. } => *slot = get(&self.model),
+                _ => return Err(type_mismatch(v, "Real")),
+            }
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        self.prepare_get()?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.variable(*vr)?;
+            match v.access {
+                Access::Integer { get, .. } => *slot = get(&self.model),
+                _ => return Err(type_mismatch(v, "Integer")),
+            }
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2GetBoolean.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> CallResult {
+        self.prepare_get()?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = self.variable(*vr)?;
+            match v.access {
+                Access::Boolean { get, .. } => *slot = get(&self.model) as i32,
+                _ => return Err(type_mismatch(v, "Boolean")),
+            }
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2GetString: the returned pointers stay valid until the next
+    /// fmi2GetString on this instance (or its destruction).
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const std::os::raw::c_char>, String> {
+        self.prepare_get()?;
+        let mut cache = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            let v = self.variable(*vr)?;
+            match v.access {
+                Access::String { get, .. } => cache.push(crate::logging::to_c_string(get(&self.model))),
+                _ => return Err(type_mismatch(v, "String")),
+            }
+        }
+        self.string_cache = cache;
+        Ok(self.string_cache.iter().map(|s| s.as_ptr()).collect())
+    }
+
+    fn set_phase(&self) -> SetPhase {
+        match self.state {
+            MachineState::Instantiated => SetPhase::BeforeInitialization,
+            MachineState::InitializationMode => SetPhase::Initialization,
+            _ => SetPhase::Running,
+        }
+    }
+
+    /// Validate every value first, then apply them in order; when a setter
+    /// refuses a value, the ones already applied are put back, so a rejected
+    /// call changes nothing (and no model copy is made on the hot path).
+    #[allow(clippy::too_many_arguments)]
+    fn set_values<T: Clone>(
+        &mut self,
+        type_name: &str,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Variable<M>, &T) -> Result<(), String>,
+        read: impl Fn(&Variable<M>, &M) -> Option<T>,
+        write: impl Fn(&Variable<M>, &mut M, T) -> Option<Result<(), String>>,
+    ) -> CallResult {
+        let phase = self.set_phase();
+        let mut targets = Vec::with_capacity(vrs.len());
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = self.variable(*vr)?;
+            if let Some(why) = v.set_forbidden(phase) {
+                return Err(format!("cannot set '{}' (vr {}): {why}", v.name, v.vr));
+            }
+            if read(v, &self.model).is_none() {
+                return Err(type_mismatch(v, type_name));
+            }
+            check(v, value).map_err(|e| format!("'{}' (vr {}): {e}", v.name, v.vr))?;
+            targets.push(v);
+        }
+        let mut applied: Vec<(&Variable<M>, T)> = Vec::with_capacity(targets.len());
+        for (v, value) in targets.into_iter().zip(values) {
+            let old = read(v, &self.model).expect("type checked above");
+            match write(v, &mut self.model, value.clone()).expect("type checked above") {
+                Ok(()) => applied.push((v, old)),
+                Err(e) => {
+                    for (w, old) in applied.into_iter().rev() {
+                        let _ = write(w, &mut self.model, old);
+                    }
+                    return Err(format!("'{}' (vr {}): {e}", v.name, v.vr));
+                }
+            }
+        }
+        if phase != SetPhase::Running {
+            self.initial_state_stale = true;
+        }
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2SetReal: NaN and ±∞ are refused for every variable.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.set_values(
+            "Real",
+            vrs,
+            values,
+            |v, x| {
+                if !x.is_finite() {
+                    return Err(format!("value {x} is not finite"));
+                }
+                bounds(v, *x)
+            },
+            |v, m| match v.access {
+                Access::Real { get, .. } => Some(get(m)),
+                _ => None,
+            },
+            |v, m, x| match v.access {
+                Access::Real { set: Some(set), .. } => Some(set(m, x)),
+                _ => None,
+            },
+        )
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
+        self.set_values(
+            "Integer",
+            vrs,
+            values,
+            |v, x| bounds(v, *x as f64),
+            |v, m| match v.access {
+                Access::Integer { get, .. } => Some(get(m)),
+                _ => None,
+            },
+            |v, m, x| match v.access {
+                Access::Integer { set: Some(set), .. } => Some(set(m, x)),
+                _ => None,
+            },
+        )
+    }
+
+    /// fmi2SetBoolean.
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
+        self.set_values(
+            "Boolean",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |v, m| match v.access {
+                Access::Boolean { get, .. } => Some(get(m)),
+                _ => None,
+            },
+            |v, m, x| match v.access {
+                Access::Boolean { set: Some(set), .. } => Some(set(m, x)),
+                _ => None,
+            },
+        )
+    }
+
+    /// fmi2SetString.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[String]) -> CallResult {
+        self.set_values(
+            "String",
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |v, m| match v.access {
+                Access::String { get, .. } => Some(get(m).to_owned()),
+                _ => None,
+            },
+            |v, m, x| match v.access {
+                Access::String { set: Some(set), .. } => Some(set(m, &x)),
+                _ => None,
+            },
+        )
+    }
+
+    // ----- stepping -------------------------------------------------------
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!("communicationStepSize = {h} must be a finite positive number"));
+        }
+        let tol = 1e-9 * self.time.abs().max(h).max(1.0);
+        if !current.is_finite() || (current - self.time).abs() > tol {
+            return Err(format!(
+                "currentCommunicationPoint = {current} s differs from the FMU's time {} s",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if current + h > stop + tol {
+                return Err(format!(
+                    "the step to {} s goes past the stop time {stop} s set in fmi2SetupExperiment",
+                    current + h
+                ));
+            }
+        }
+        self.model.do_step(current, h, &mut self.logger)?;
+        self.time = current + h;
+        self.last_successful_time = self.time;
+        Ok(fmi2Status::fmi2OK)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    // ----- FMU state ------------------------------------------------------
+
+    /// fmi2GetFMUstate.
+    pub fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            magic: magic_of::<M>(2),
+            state: self.state,
+            time: self.time,
+            stop_time: self.stop_time,
+            last_successful_time: self.last_successful_time,
+            initial_state_stale: self.initial_state_stale,
+            model: self.model.clone(),
+        }
+    }
+
+    /// fmi2SetFMUstate: the instance continues from the saved state, in the
+    /// state-machine state it was saved in.
+    pub fn restore(&mut self, s: &Snapshot<M>) {
+        self.state = s.state;
+        self.time = s.time;
+        self.stop_time = s.stop_time;
+        self.last_successful_time = s.last_successful_time;
+        self.initial_state_stale = s.initial_state_stale;
+        self.model = s.model.clone();
+        self.log_event(&format!("FMU state restored at t = {} s", s.time));
+    }
+
+    /// fmi2SerializeFMUstate's bytes.
+    pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
+        let mut w = StateWriter::new();
+        w.raw(MAGIC);
+        w.u32(FORMAT_VERSION);
+        w.str(&M::interface().guid);
+        w.u8(s.state.to_tag());
+        w.f64(s.time);
+        w.bool(s.stop_time.is_some());
+        w.f64(s.stop_time.unwrap_or(0.0));
+        w.f64(s.last_successful_time);
+        w.bool(s.initial_state_stale);
+        s.model.write_state(&mut w);
+        w.into_bytes()
+    }
+
+    /// fmi2DeSerializeFMUstate: bytes → a snapshot of this FMU.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
+        let mut r = StateReader::new(bytes);
+        if r.raw(MAGIC.len())? != MAGIC {
+            return Err("the bytes are not a serialized FMU state of quadrotor-fmu".into());
+        }
+        let version = r.u32()?;
+        if version != FORMAT_VERSION {
+            return Err(format!(
+                "FMU state format version {version}; this FMU reads version {FORMAT_VERSION}"
+            ));
+        }
+        let guid = r.string()?;
+        if guid != M::interface().guid {
+            return Err(format!(
+                "the FMU state belongs to GUID {guid}, this FMU is {}",
+                M::interface().guid
+            ));
+        }
+        let tag = r.u8()?;
+        let state = MachineState::from_tag(tag).ok_or_else(|| format!("corrupt FMU state: state tag {tag}"))?;
+        let time = r.f64()?;
+        let has_stop = r.bool()?;
+        let stop = r.f64()?;
+        let last_successful_time = r.f64()?;
+        let initial_state_stale = r.bool()?;
+        let mut model = self.pristine.clone();
+        model.read_state(&mut r)?;
+        r.finish()?;
+        Ok(Snapshot {
+            magic: magic_of::<M>(2),
+            state,
+            time,
+            stop_time: has_stop.then_some(stop),
+            last_successful_time,
+            initial_state_stale,
+            model,
+        })
+    }
+}
+
+impl<M: FmuModel> Snapshot<M> {
+    /// Is this a snapshot of model `M` that we handed out?
+    pub fn is_valid(&self) -> bool {
+        self.magic == magic_of::<M>(2)
+    }
+    /// Mark the memory as freed.
+    pub fn invalidate(&mut self) {
+        self.magic = 0;
+    }
+}
+
+fn type_mismatch<M>(v: &Variable<M>, requested: &str) -> String {
+    format!(
+        "'{}' (vr {}) is a {}, not a {requested}",
+        v.name,
+        v.vr,
+        v.base_type().name()
+    )
+}
+
+fn bounds<M>(v: &Variable<M>, x: f64) -> Result<(), String> {
+    if let Some(min) = v.min {
+        if x < min {
+            return Err(format!("value {x} is below the minimum {min}"));
+        }
+    }
+    if let Some(max) = v.max {
+        if x > max {
+            return Err(format!("value {x} is above the maximum {max}"));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,318 @@
+//! The variable table: one row per FMI variable, holding everything the
+//! standard needs to know about it *and* its getter and setter. Runtime access
+//! (fmi2Get*/fmi2Set*) and `modelDescription.xml` are both generated from it.
+
+use std::collections::HashMap;
+
+/// FMI causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Causality {
+    Parameter,
+    Input,
+    Output,
+    Local,
+}
+
+/// FMI variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI `initial` attribute (None in the table = the standard's default for the
+/// causality/variability pair, written out explicitly in the XML).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A setter: writes a value into the model or says why it is refused.
+pub type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
+/// A setter of a String variable.
+pub type StrSetter<M> = for<'a> fn(&mut M, &'a str) -> Result<(), String>;
+
+/// The base type of a variable, with its getter and setter. Setters validate
+/// the value (range, finiteness) and return a message naming the fault.
+pub enum Access<M> {
+    /// fmi2Real.
+    Real {
+        /// Read the value.
+        get: fn(&M) -> f64,
+        /// Write the value, or explain why not.
+        set: Option<Setter<M, f64>>,
+    },
+    /// fmi2Integer.
+    Integer {
+        /// Read the value.
+        get: fn(&M) -> i32,
+        /// Write the value, or explain why not.
+        set: Option<Setter<M, i32>>,
+    },
+    /// fmi2Boolean.
+    Boolean {
+        /// Read the value.
+        get: fn(&M) -> bool,
+        /// Write the value, or explain why not.
+        set: Option<Setter<M, bool>>,
+    },
+    /// fmi2String.
+    String {
+        /// Read the value.
+        get: fn(&M) -> &str,
+        /// Write the value, or explain why not.
+        set: Option<StrSetter<M>>,
+    },
+}
+
+/// The four FMI base types.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl BaseType {
+    /// The element name in modelDescription.xml and the suffix of fmi2Get*.
+    pub fn name(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        }
+    }
+}
+
+/// One FMI variable.
+pub struct Variable<M> {
+    /// Name (the contract of docs/ARCHITECTURE.md §5).
+    pub name: &'static str,
+    /// Value reference, unique within the model.
+    pub vr: u32,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// `initial`, when it differs from the causality's default.
+    pub initial: Option<Initial>,
+    /// Unit (a name from the model's unit table), Reals only.
+    pub unit: Option<&'static str>,
+    /// Display unit (e.g. `deg` for `rad`).
+    pub display_unit: Option<&'static str>,
+    /// Lower bound (Reals and Integers), also written to the XML.
+    pub min: Option<f64>,
+    /// Upper bound.
+    pub max: Option<f64>,
+    /// Human description (units and frame included).
+    pub description: &'static str,
+    /// Getter and setter.
+    pub access: Access<M>,
+    /// Names of the inputs and exact parameters that this output's value
+    /// after initialization depends on (ModelStructure/InitialUnknowns).
+    pub initial_dependencies: &'static [&'static str],
+}
+
+impl<M> Variable<M> {
+    /// The base type.
+    pub fn base_type(&self) -> BaseType {
+        match self.access {
+            Access::Real { .. } => BaseType::Real,
+            Access::Integer { .. } => BaseType::Integer,
+            Access::Boolean { .. } => BaseType::Boolean,
+            Access::String { .. } => BaseType::String,
+        }
+    }
+
+    /// The effective `initial` (FMI 2.0.4 Table on p. 50: parameters and
+    /// inputs are exact, outputs calculated unless stated).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        match (self.causality, self.initial) {
+            (Causality::Input, _) => None,
+            (_, Some(i)) => Some(i),
+            (Causality::Parameter, None) => Some(Initial::Exact),
+            (Causality::Output, None) | (Causality::Local, None) => Some(Initial::Calculated),
+        }
+    }
+
+    /// Does the XML carry a start value (FMI 2.0.4 §2.2.7: required for
+    /// inputs and for initial exact/approx, forbidden for calculated)?
+    pub fn has_start(&self) -> bool {
+        self.causality == Causality::Input || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx))
+    }
+
+    /// Why setting this variable in `phase` is forbidden, if it is.
+    pub fn set_forbidden(&self, phase: SetPhase) -> Option<&'static str> {
+        let writable = match self.access {
+            Access::Real { set, .. } => set.is_some(),
+            Access::Integer { set, .. } => set.is_some(),
+            Access::Boolean { set, .. } => set.is_some(),
+            Access::String { set, .. } => set.is_some(),
+        };
+        if !writable || matches!(self.causality, Causality::Output | Causality::Local) {
+            return Some("it is an output: only inputs and parameters can be set");
+        }
+        if self.variability == Variability::Constant {
+            return Some("it is a constant");
+        }
+        match phase {
+            SetPhase::BeforeInitialization | SetPhase::Initialization => None,
+            SetPhase::Running => match (self.causality, self.variability) {
+                (Causality::Input, _) => None,
+                (Causality::Parameter, Variability::Tunable) => None,
+                _ => Some("it is a fixed parameter: it can only be set before fmi2ExitInitializationMode"),
+            },
+        }
+    }
+}
+
+/// When a set happens, which decides what the standard allows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetPhase {
+    /// Instantiated state.
+    BeforeInitialization,
+    /// Initialization mode.
+    Initialization,
+    /// StepComplete.
+    Running,
+}
+
+/// A model's table with a value-reference index.
+pub struct VariableTable<M: 'static> {
+    variables: Vec<Variable<M>>,
+    by_vr: HashMap<u32, usize>,
+}
+
+impl<M> VariableTable<M> {
+    /// Build the index; panics on duplicate names or value references (a
+    /// programming error caught by every test that touches the model).
+    pub fn new(variables: Vec<Variable<M>>) -> Self {
+        let mut by_vr = HashMap::new();
+        let mut names = std::collections::HashSet::new();
+        for (i, v) in variables.iter().enumerate() {
+            assert!(by_vr.insert(v.vr, i).is_none(), "duplicate value reference {}", v.vr);
+            assert!(names.insert(v.name), "duplicate variable name {}", v.name);
+        }
+        VariableTable { variables, by_vr }
+    }
+
+    /// All variables in declaration order (the ModelVariables order).
+    pub fn all(&self) -> &[Variable<M>] {
+        &self.variables
+    }
+
+    /// Look up by value reference.
+    pub fn by_vr(&self, vr: u32) -> Option<&Variable<M>> {
+        self.by_vr.get(&vr).map(|&i| &self.variables[i])
+    }
+
+    /// Look up by name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// 1-based index in ModelVariables (what ModelStructure refers to).
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.variables.iter().position(|v| v.name == name).map(|i| i + 1)
+    }
+}
+
+/// Shorthand constructors so that a model's table reads like a table.
+pub mod row {
+    use super::*;
+
+    /// A Real variable with the common fields; refine with struct update.
+    #[allow(clippy::too_many_arguments)]
+    pub fn real<M>(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        set: Option<Setter<M, f64>>,
+    ) -> Variable<M> {
+        let display_unit = match unit {
+            "rad" => Some("deg"),
+            "rad/s" => Some("deg/s"),
+            _ => None,
+        };
+        Variable {
+            name,
+            vr,
+            causality,
+            variability,
+            initial: None,
+            unit: Some(unit),
+            display_unit,
+            min: None,
+            max: None,
+            description,
+            access: Access::Real { get, set },
+            initial_dependencies: &[],
+        }
+    }
+
+    /// A continuous Real input with a setter.
+    pub fn input<M>(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        set: Setter<M, f64>,
+    ) -> Variable<M> {
+        real(
+            name,
+            vr,
+            Causality::Input,
+            Variability::Continuous,
+            unit,
+            description,
+            get,
+            Some(set),
+        )
+    }
+
+    /// A continuous Real output whose initial value depends on `deps`.
+    pub fn output<M>(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+        get: fn(&M) -> f64,
+        deps: &'static [&'static str],
+    ) -> Variable<M> {
+        Variable {
+            initial_dependencies: deps,
+            ..real(
+                name,
+                vr,
+                Causality::Output,
+                Variability::Continuous,
+                unit,
+                description,
+                get,
+                None,
+            )
+        }
+    }
+
+    /// A rotor speed: shown in rpm by tools that honour display units.
+    pub fn rpm<M>(mut v: Variable<M>) -> Variable<M> {
+        v.display_unit = Some("rpm");
+        v
+    }
+}

@@ -1,0 +1,615 @@
+//! The FMI variable table of Quadrotor.fmu (docs/ARCHITECTURE.md §5): the one source from
+//! which fmi2Get*/fmi2Set*, modelDescription.xml and documentation/index.html
+//! are generated.
+//!
+//! Value references: inputs 1–7, outputs 100–131, parameters 200–231.
+
+use std::sync::OnceLock;
+
+use super::quadrotor::{Quadrotor, RotorModelKind};
+use fmi_export::fmi2::model_description::{DefaultExperiment, UnitDefinition};
+use fmi_export::variables::{row, Access, Causality, Initial, Variability, Variable, VariableTable};
+use fmi_export::Interface;
+
+type Q = Quadrotor;
+type Setter = fn(&mut Q, f64) -> Result<(), String>;
+
+use fmi_export::variables::row::{input, output, rpm};
+
+fn param(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    min: Option<f64>,
+    description: &'static str,
+    get: fn(&Q) -> f64,
+    set: Setter,
+) -> Variable<Q> {
+    Variable {
+        initial: Some(Initial::Exact),
+        min,
+        ..row::real(
+            name,
+            vr,
+            Causality::Parameter,
+            Variability::Fixed,
+            unit,
+            description,
+            get,
+            Some(set),
+        )
+    }
+}
+
+const DEPS_ACC: &[&str] = &[
+    "omega_cmd_1",
+    "omega_cmd_2",
+    "omega_cmd_3",
+    "omega_cmd_4",
+    "wind_n",
+    "wind_e",
+    "wind_d",
+    "mass",
+    "omega_max",
+    "rho",
+    "drag_area_x",
+    "drag_area_y",
+    "drag_area_z",
+    "rotor_model",
+    "k_thrust",
+    "arm_length",
+    "six_component_loads",
+    "loadmap_file",
+    "u0",
+    "v0",
+    "w0",
+    "phi0",
+    "theta0",
+    "psi0",
+    "p0",
+    "q0",
+    "r0",
+];
+const DEPS_EULER: &[&str] = &["phi0", "theta0", "psi0"];
+const DEPS_VNED: &[&str] = &["u0", "v0", "w0", "phi0", "theta0", "psi0"];
+
+macro_rules! rotor_rows {
+    ($v:ident, $i:literal, $cmd:literal, $om:literal, $th:literal, $tq:literal, $vr_cmd:literal, $vr_om:literal, $vr_th:literal, $vr_tq:literal) => {{
+        $v.push(rpm::<Q>(input::<Q>(
+            $cmd,
+            $vr_cmd,
+            "rad/s",
+            concat!("Commanded speed of rotor ", $i, " (clamped to [0, omega_max])"),
+            |m| m.omega_cmd[$i - 1],
+            |m, x| {
+                m.omega_cmd[$i - 1] = x;
+                Ok(())
+            },
+        )));
+        $v.push(rpm::<Q>(output::<Q>(
+            $om,
+            $vr_om,
+            "rad/s",
+            concat!("Speed of rotor ", $i, " (first-order motor lag)"),
+            |m| m.omega[$i - 1],
+            &[$cmd, "omega_max"],
+        )));
+        $v.push(output::<Q>(
+            $th,
+            $vr_th,
+            "N",
+            concat!("Thrust of rotor ", $i, " along -z_body"),
+            |m| m.out.thrust[$i - 1],
+            &[
+                $cmd,
+                "omega_max",
+                "k_thrust",
+                "rotor_model",
+                "rho",
+                "wind_n",
+                "wind_e",
+                "wind_d",
+                "arm_length",
+                "loadmap_file",
+                "u0",
+                "v0",
+                "w0",
+                "phi0",
+                "theta0",
+                "psi0",
+                "p0",
+                "q0",
+                "r0",
+            ],
+        ));
+        $v.push(output::<Q>(
+            $tq,
+            $vr_tq,
+            "N.m",
+            concat!("Shaft torque of rotor ", $i, " (its reaction yaws the body)"),
+            |m| m.out.torque[$i - 1],
+            &[
+                $cmd,
+                "omega_max",
+                "k_torque",
+                "rotor_model",
+                "rho",
+                "wind_n",
+                "wind_e",
+                "wind_d",
+                "arm_length",
+                "loadmap_file",
+                "u0",
+                "v0",
+                "w0",
+                "phi0",
+                "theta0",
+                "psi0",
+                "p0",
+                "q0",
+                "r0",
+            ],
+        ));
+    }};
+}
+
+fn variables() -> Vec<Variable<Q>> {
+    let mut v = Vec::new();
+    // Inputs and the per-rotor outputs, grouped so that the XML reads well.
+    rotor_rows!(v, 1, "omega_cmd_1", "omega_1", "thrust_1", "torque_1", 1, 116, 120, 124);
+    rotor_rows!(v, 2, "omega_cmd_2", "omega_2", "thrust_2", "torque_2", 2, 117, 121, 125);
+    rotor_rows!(v, 3, "omega_cmd_3", "omega_3", "thrust_3", "torque_3", 3, 118, 122, 126);
+    rotor_rows!(v, 4, "omega_cmd_4", "omega_4", "thrust_4", "torque_4", 4, 119, 123, 127);
+    v.push(input::<Q>(
+        "wind_n",
+        5,
+        "m/s",
+        "Wind velocity, north component (NED: where the air moves to)",
+        |m| m.wind_ned[0],
+        |m, x| {
+            m.wind_ned[0] = x;
+            Ok(())
+        },
+    ));
+    v.push(input::<Q>(
+        "wind_e",
+        6,
+        "m/s",
+        "Wind velocity, east component (NED)",
+        |m| m.wind_ned[1],
+        |m, x| {
+            m.wind_ned[1] = x;
+            Ok(())
+        },
+    ));
+    v.push(input::<Q>(
+        "wind_d",
+        7,
+        "m/s",
+        "Wind velocity, down component (NED)",
+        |m| m.wind_ned[2],
+        |m, x| {
+            m.wind_ned[2] = x;
+            Ok(())
+        },
+    ));
+
+    v.push(output::<Q>(
+        "x",
+        100,
+        "m",
+        "Position north (NED)",
+        |m| m.body.position.x,
+        &["x0"],
+    ));
+    v.push(output::<Q>(
+        "y",
+        101,
+        "m",
+        "Position east (NED)",
+        |m| m.body.position.y,
+        &["y0"],
+    ));
+    v.push(output::<Q>(
+        "z",
+        102,
+        "m",
+        "Position down (NED)",
+        |m| m.body.position.z,
+        &["z0"],
+    ));
+    v.push(output::<Q>(
+        "altitude",
+        103,
+        "m",
+        "Altitude h = -z",
+        |m| -m.body.position.z,
+        &["z0"],
+    ));
+    v.push(output::<Q>(
+        "u",
+        104,
+        "m/s",
+        "Velocity along body x (FRD, relative to NED)",
+        |m| m.body.velocity.x,
+        &["u0"],
+    ));
+    v.push(output::<Q>(
+        "v",
+        105,
+        "m/s",
+        "Velocity along body y (FRD)",
+        |m| m.body.velocity.y,
+        &["v0"],
+    ));
+    v.push(output::<Q>(
+        "w",
+        106,
+        "m/s",
+        "Velocity along body z (FRD)",
+        |m| m.body.velocity.z,
+        &["w0"],
+    ));
+    v.push(output::<Q>(
+        "p",
+        107,
+        "rad/s",
+        "Roll rate (body x)",
+        |m| m.body.rates.x,
+        &["p0"],
+    ));
+    v.push(output::<Q>(
+        "q",
+        108,
+        "rad/s",
+        "Pitch rate (body y)",
+        |m| m.body.rates.y,
+        &["q0"],
+    ));
+    v.push(output::<Q>(
+        "r",
+        109,
+        "rad/s",
+        "Yaw rate (body z)",
+        |m| m.body.rates.z,
+        &["r0"],
+    ));
+    v.push(output::<Q>(
+        "phi",
+        110,
+        "rad",
+        "Roll angle (ZYX Euler)",
+        |m| m.out.euler[0],
+        DEPS_EULER,
+    ));
+    v.push(output::<Q>(
+        "theta",
+        111,
+        "rad",
+        "Pitch angle (ZYX Euler)",
+        |m| m.out.euler[1],
+        DEPS_EULER,
+    ));
+    v.push(output::<Q>(
+        "psi",
+        112,
+        "rad",
+        "Yaw angle, azimuth (ZYX Euler), in (-pi, pi]",
+        |m| m.out.euler[2],
+        DEPS_EULER,
+    ));
+    v.push(output::<Q>(
+        "v_n",
+        113,
+        "m/s",
+        "Velocity north (NED)",
+        |m| m.out.velocity_ned[0],
+        DEPS_VNED,
+    ));
+    v.push(output::<Q>(
+        "v_e",
+        114,
+        "m/s",
+        "Velocity east (NED)",
+        |m| m.out.velocity_ned[1],
+        DEPS_VNED,
+    ));
+    v.push(output::<Q>(
+        "v_d",
+        115,
+        "m/s",
+        "Velocity down (NED)",
+        |m| m.out.velocity_ned[2],
+        DEPS_VNED,
+    ));
+    v.push(output::<Q>(
+        "acc_x",
+        128,
+        "m/s2",
+        "Specific force along body x (accelerometer)",
+        |m| m.out.specific_force[0],
+        DEPS_ACC,
+    ));
+    v.push(output::<Q>(
+        "acc_y",
+        129,
+        "m/s2",
+        "Specific force along body y (accelerometer)",
+        |m| m.out.specific_force[1],
+        DEPS_ACC,
+    ));
+    v.push(output::<Q>(
+        "acc_z",
+        130,
+        "m/s2",
+        "Specific force along body z (accelerometer; -g in hover)",
+        |m| m.out.specific_force[2],
+        DEPS_ACC,
+    ));
+    v.push(output::<Q>(
+        "inclination",
+        131,
+        "rad",
+        "Inclination gamma of body z from the vertical: cos(gamma) = cos(phi) cos(theta)",
+        |m| m.out.inclination,
+        &["phi0", "theta0", "psi0"],
+    ));
+
+    // A positive, fixed Real parameter stored at `m.<field>`.
+    macro_rules! param {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
+            param($name, $vr, $unit, Some(0.0), $desc, |m| m.$($field)+, |m, x| {
+                m.$($field)+ = x;
+                Ok(())
+            })
+        };
+    }
+    v.push(param!("mass", 200, "kg", "Vehicle mass", params.mass));
+    v.push(param!(
+        "Ixx",
+        201,
+        "kg.m2",
+        "Principal moment of inertia about body x",
+        params.inertia[0]
+    ));
+    v.push(param!(
+        "Iyy",
+        202,
+        "kg.m2",
+        "Principal moment of inertia about body y",
+        params.inertia[1]
+    ));
+    v.push(param!(
+        "Izz",
+        203,
+        "kg.m2",
+        "Principal moment of inertia about body z",
+        params.inertia[2]
+    ));
+    v.push(param!(
+        "arm_length",
+        204,
+        "m",
+        "Distance from the centre of mass to each rotor axis",
+        params.arm_length
+    ));
+    v.push(param!(
+        "rotor_inertia",
+        205,
+        "kg.m2",
+        "Spin inertia of one rotor with its motor bell",
+        params.rotor_inertia
+    ));
+    v.push(param!(
+        "motor_time_constant",
+        206,
+        "s",
+        "First-order motor lag time constant (0 = ideal motor)",
+        params.motor_time_constant
+    ));
+    v.push(rpm::<Q>(param!(
+        "omega_max",
+        207,
+        "rad/s",
+        "Upper limit of rotor speed",
+        params.omega_max
+    )));
+    v.push(param!("rho", 208, "kg/m3", "Air density", params.rho));
+    v.push(param!(
+        "g",
+        209,
+        "m/s2",
+        "Gravitational acceleration (along +z NED)",
+        params.g
+    ));
+    v.push(param!(
+        "drag_area_x",
+        210,
+        "m2",
+        "Fuselage drag area CD*A along body x",
+        params.drag_area[0]
+    ));
+    v.push(param!(
+        "drag_area_y",
+        211,
+        "m2",
+        "Fuselage drag area CD*A along body y",
+        params.drag_area[1]
+    ));
+    v.push(param!(
+        "drag_area_z",
+        212,
+        "m2",
+        "Fuselage drag area CD*A along body z",
+        params.drag_area[2]
+    ));
+    v.push(Variable {
+        name: "rotor_model",
+        vr: 213,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        min: Some(1.0),
+        max: Some(3.0),
+        description: "Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (trilinear in loadmap_file), 3 blade-element model solved at every evaluation (slow)",
+        access: Access::Integer {
+            get: |m| m.rotor_model as i32,
+            set: Some(|m, x| {
+                m.rotor_model = RotorModelKind::from_code(x)?;
+                Ok(())
+            }),
+        },
+        initial_dependencies: &[],
+    });
+    v.push(Variable {
+        name: "six_component_loads",
+        vr: 214,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description:
+            "Use all six rotor loads (true) or the paper's four: thrust, H-force, torque, rolling moment (false)",
+        access: Access::Boolean {
+            get: |m| m.six_component_loads,
+            set: Some(|m, x| {
+                m.six_component_loads = x;
+                Ok(())
+            }),
+        },
+        initial_dependencies: &[],
+    });
+    v.push(param!(
+        "k_thrust",
+        215,
+        "N.s2/rad2",
+        "Quadratic thrust coefficient (rotor_model = 1)",
+        params.k_thrust
+    ));
+    v.push(param!(
+        "k_torque",
+        216,
+        "N.m.s2/rad2",
+        "Quadratic torque coefficient (rotor_model = 1)",
+        params.k_torque
+    ));
+    v.push(Variable {
+        name: "loadmap_file",
+        vr: 217,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description: "Load-map file, relative to the FMU's resources directory (rotor_model = 2 and 3)",
+        access: Access::String {
+            get: |m| m.loadmap_file.as_str(),
+            set: Some(|m, x| {
+                let p = std::path::Path::new(x);
+                if x.is_empty()
+                    || p.is_absolute()
+                    || p.components().any(|c| matches!(c, std::path::Component::ParentDir))
+                {
+                    return Err(format!(
+                        "'{x}' must be a non-empty path inside the FMU's resources (relative, without '..')"
+                    ));
+                }
+                m.loadmap_file = x.to_owned();
+                Ok(())
+            }),
+        },
+        initial_dependencies: &[],
+    });
+    v.push(param!(
+        "max_step",
+        218,
+        "s",
+        "Largest internal RK4 step; each communication step is split into equal sub-steps",
+        max_step
+    ));
+    macro_rules! ic {
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident, $k:literal) => {
+            v.push(param(
+                $name,
+                $vr,
+                $unit,
+                None,
+                $desc,
+                |m| m.initial.$field[$k],
+                |m, x| {
+                    m.initial.$field[$k] = x;
+                    Ok(())
+                },
+            ));
+        };
+    }
+    ic!("x0", 220, "m", "Initial position north (NED)", position, 0);
+    ic!("y0", 221, "m", "Initial position east (NED)", position, 1);
+    ic!("z0", 222, "m", "Initial position down (NED; -altitude)", position, 2);
+    ic!("u0", 223, "m/s", "Initial velocity along body x", velocity, 0);
+    ic!("v0", 224, "m/s", "Initial velocity along body y", velocity, 1);
+    ic!("w0", 225, "m/s", "Initial velocity along body z", velocity, 2);
+    ic!("phi0", 226, "rad", "Initial roll angle", euler, 0);
+    ic!("theta0", 227, "rad", "Initial pitch angle", euler, 1);
+    ic!("psi0", 228, "rad", "Initial yaw angle", euler, 2);
+    ic!("p0", 229, "rad/s", "Initial roll rate", rates, 0);
+    ic!("q0", 230, "rad/s", "Initial pitch rate", rates, 1);
+    ic!("r0", 231, "rad/s", "Initial yaw rate", rates, 2);
+    v
+}
+
+/// The units the table uses, with SI base-unit exponents
+/// (kg, m, s, A, K, mol, cd, rad).
+pub fn units() -> Vec<UnitDefinition> {
+    const DEG: f64 = 180.0 / std::f64::consts::PI;
+    const RPM: f64 = 30.0 / std::f64::consts::PI;
+    let u = |name, exponents, display_units| UnitDefinition {
+        name,
+        exponents,
+        display_units,
+    };
+    vec![
+        u("m", [0, 1, 0, 0, 0, 0, 0, 0], &[]),
+        u("m/s", [0, 1, -1, 0, 0, 0, 0, 0], &[]),
+        u("m/s2", [0, 1, -2, 0, 0, 0, 0, 0], &[]),
+        u("m2", [0, 2, 0, 0, 0, 0, 0, 0], &[]),
+        u("rad", [0, 0, 0, 0, 0, 0, 0, 1], &[("deg", DEG)]),
+        u("rad/s", [0, 0, -1, 0, 0, 0, 0, 1], &[("deg/s", DEG), ("rpm", RPM)]),
+        u("s", [0, 0, 1, 0, 0, 0, 0, 0], &[]),
+        u("kg", [1, 0, 0, 0, 0, 0, 0, 0], &[]),
+        u("kg.m2", [1, 2, 0, 0, 0, 0, 0, 0], &[]),
+        u("kg/m3", [1, -3, 0, 0, 0, 0, 0, 0], &[]),
+        u("N", [1, 1, -2, 0, 0, 0, 0, 0], &[]),
+        u("N.m", [1, 2, -2, 0, 0, 0, 0, 0], &[]),
+        u("N.s2/rad2", [1, 1, 0, 0, 0, 0, 0, -2], &[]),
+        u("N.m.s2/rad2", [1, 2, 0, 0, 0, 0, 0, -2], &[]),
+    ]
+}
+
+/// The model's interface, built once per process (immutable afterwards).
+pub fn interface() -> &'static Interface<Quadrotor> {
+    static CELL: OnceLock<Interface<Quadrotor>> = OnceLock::new();
+    Interface::cached(&CELL, || {
+        Interface::build(
+            VariableTable::new(variables()),
+            units(),
+            DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 10.0,
+                tolerance: 1e-6,
+                step_size: 1e-3,
+            },
+            &Quadrotor::default(),
+        )
+    })
+}
+
+/// The model's part of documentation/index.html: equations, frames, choices.
+pub const DOCUMENTATION_HTML: &str = include_str!("quadrotor_doc.html");

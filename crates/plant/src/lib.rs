@@ -1,0 +1,30 @@
+//! The quadrotor plant of docs/ARCHITECTURE.md §2 (paper section 2, eqs. 1–4).
+//!
+//! Each stage of the flight-dynamics pipeline has its own module:
+//!
+//! * [`params`] — vehicle parameters with units, defaults and their sources.
+//! * [`frames`] — NED/FRD conventions, quaternion ⇄ ZYX Euler angles.
+//! * [`geometry`] — rotor positions and spin directions (x configuration).
+//! * [`inflow`] — per-rotor inflow from body velocity, rates and wind (eq. 4).
+//! * [`rotor`] — rotor load models and their transfer to the body frame.
+//! * [`airframe`] — fuselage drag and gravity.
+//! * [`motor`] — first-order motor lag, solved exactly over a sub-step.
+//! * [`rigid_body`] — the 6-DOF state and its derivative (eqs. 1–3).
+//! * [`integrator`] — fixed-step RK4 over a communication step.
+//! * [`quadrotor`] — the FMU model: inputs, outputs, initialization.
+//! * [`interface`] — its FMI variable table.
+#![warn(missing_docs)]
+
+pub mod airframe;
+pub mod frames;
+pub mod geometry;
+pub mod inflow;
+pub mod integrator;
+pub mod interface;
+pub mod motor;
+pub mod params;
+pub mod quadrotor;
+pub mod rigid_body;
+pub mod rotor;
+
+pub use quadrotor::Quadrotor;

@@ -1,0 +1,77 @@
+//! The crate graph is the architecture (docs/ARCHITECTURE.md §7): the rules
+//! hold on the resolved graph, and a forbidden edge is caught.
+
+use xtask::crate_graph::Graph;
+
+#[test]
+fn the_workspace_obeys_the_crate_map() {
+    let g = Graph::load().unwrap();
+    let v = g.violations();
+    assert!(v.is_empty(), "{v:#?}");
+    // the FMU crates link their model, the export layer and numerics only
+    for (fmu, model, other) in [
+        ("quadrotor-fmu-plant", "quadrotor-plant", "quadrotor-autopilot"),
+        ("quadrotor-fmu-autopilot", "quadrotor-autopilot", "quadrotor-plant"),
+    ] {
+        let linked = g.closure(fmu);
+        assert!(
+            linked.contains(model) && linked.contains("fmi-export"),
+            "{fmu}: {linked:?}"
+        );
+        assert!(
+            !linked.contains(other) && !linked.contains("cosim"),
+            "{fmu}: {linked:?}"
+        );
+        for stack in ["zip", "quick-xml", "libloading", "toml", "tempfile", "serde_json"] {
+            if fmu == "quadrotor-fmu-autopilot" || stack != "serde_json" {
+                assert!(!linked.contains(stack), "{fmu} links {stack}");
+            }
+        }
+    }
+}
+
+/// The check is not vacuous: an edge from a model to the master's stack, or
+/// from one model to the other, is reported.
+#[test]
+fn a_forbidden_edge_is_reported() {
+    let mut v: serde_json::Value = serde_json::from_str(
+        &String::from_utf8(
+            std::process::Command::new(env!("CARGO"))
+                .current_dir(xtask::repo_root())
+                .args(["metadata", "--format-version", "1", "--locked"])
+                .output()
+                .unwrap()
+                .stdout,
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let id = |name: &str, v: &serde_json::Value| {
+        v["packages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["name"] == name)
+            .map(|p| p["id"].clone())
+            .unwrap()
+    };
+    let (plant, autopilot, zip) = (id("quadrotor-plant", &v), id("quadrotor-autopilot", &v), id("zip", &v));
+    for node in v["resolve"]["nodes"].as_array_mut().unwrap() {
+        if node["id"] == autopilot {
+            for target in [&plant, &zip] {
+                node["deps"].as_array_mut().unwrap().push(serde_json::json!({
+                    "name": "injected", "pkg": target, "dep_kinds": [{"kind": null, "target": null}]
+                }));
+            }
+        }
+    }
+    let violations = Graph::from_metadata(&v).unwrap().violations();
+    let text = violations.join("\n");
+    assert!(
+        text.contains("quadrotor-autopilot depends on quadrotor-plant"),
+        "{text}"
+    );
+    assert!(text.contains("quadrotor-autopilot links zip"), "{text}");
+    assert!(text.contains("quadrotor-autopilot reaches quadrotor-plant"), "{text}");
+    assert!(text.contains("quadrotor-fmu-autopilot links zip"), "{text}");
+}

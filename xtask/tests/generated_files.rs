@@ -1,0 +1,471 @@
+//! Committed generated files match what the code generates, and the
+//! interface carries every variable of docs/ARCHITECTURE.md §5 with its unit.
+
+use fmi_export::logging::MemoryLog;
+use fmi_export::variables::{Access, BaseType, Causality};
+use fmi_export::FmuModel;
+use quadrotor_autopilot::Autopilot;
+use quadrotor_plant::Quadrotor;
+
+mod common;
+
+fn repo(path: &str) -> String {
+    std::fs::read_to_string(xtask::repo_root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+#[test]
+fn committed_model_description_is_current() {
+    assert!(
+        repo("modelDescription/Quadrotor.xml") == Quadrotor::interface().model_description,
+        "modelDescription/Quadrotor.xml is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
+fn committed_autopilot_model_description_is_current() {
+    assert!(
+        repo("modelDescription/Autopilot.xml") == Autopilot::interface().model_description,
+        "modelDescription/Autopilot.xml is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
+fn committed_c_header_is_current() {
+    let generated = xtask::codegen::c_header().unwrap();
+    assert!(
+        repo("include/quadrotor_fmu_fmi2.h") == generated,
+        "include/quadrotor_fmu_fmi2.h is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
+fn the_header_declares_all_44_functions() {
+    let h = &xtask::codegen::c_header().unwrap();
+    let n = h
+        .lines()
+        .filter(|l| !l.starts_with([' ', '*', '/', '#']) && !l.starts_with("typedef") && l.contains('('))
+        .filter(|l| {
+            l.split('(')
+                .next()
+                .and_then(|head| head.rsplit([' ', '*']).next())
+                .is_some_and(|name| name.starts_with("fmi2"))
+        })
+        .count();
+    assert_eq!(n, 44, "{h}");
+}
+
+/// docs/ARCHITECTURE.md §5, Quadrotor: (name, causality, unit).
+const SPEC: &[(&str, Causality, Option<&str>)] = {
+    use Causality::*;
+    &[
+        ("omega_cmd_1", Input, Some("rad/s")),
+        ("omega_cmd_2", Input, Some("rad/s")),
+        ("omega_cmd_3", Input, Some("rad/s")),
+        ("omega_cmd_4", Input, Some("rad/s")),
+        ("wind_n", Input, Some("m/s")),
+        ("wind_e", Input, Some("m/s")),
+        ("wind_d", Input, Some("m/s")),
+        ("x", Output, Some("m")),
+        ("y", Output, Some("m")),
+        ("z", Output, Some("m")),
+        ("altitude", Output, Some("m")),
+        ("u", Output, Some("m/s")),
+        ("v", Output, Some("m/s")),
+        ("w", Output, Some("m/s")),
+        ("p", Output, Some("rad/s")),
+        ("q", Output, Some("rad/s")),
+        ("r", Output, Some("rad/s")),
+        ("phi", Output, Some("rad")),
+        ("theta", Output, Some("rad")),
+        ("psi", Output, Some("rad")),
+        ("v_n", Output, Some("m/s")),
+        ("v_e", Output, Some("m/s")),
+        ("v_d", Output, Some("m/s")),
+        ("omega_1", Output, Some("rad/s")),
+        ("omega_2", Output, Some("rad/s")),
+        ("omega_3", Output, Some("rad/s")),
+        ("omega_4", Output, Some("rad/s")),
+        ("thrust_1", Output, Some("N")),
+        ("thrust_2", Output, Some("N")),
+        ("thrust_3", Output, Some("N")),
+        ("thrust_4", Output, Some("N")),
+        ("torque_1", Output, Some("N.m")),
+        ("torque_2", Output, Some("N.m")),
+        ("torque_3", Output, Some("N.m")),
+        ("torque_4", Output, Some("N.m")),
+        ("acc_x", Output, Some("m/s2")),
+        ("acc_y", Output, Some("m/s2")),
+        ("acc_z", Output, Some("m/s2")),
+        ("inclination", Output, Some("rad")),
+        ("mass", Parameter, Some("kg")),
+        ("Ixx", Parameter, Some("kg.m2")),
+        ("Iyy", Parameter, Some("kg.m2")),
+        ("Izz", Parameter, Some("kg.m2")),
+        ("arm_length", Parameter, Some("m")),
+        ("rotor_inertia", Parameter, Some("kg.m2")),
+        ("motor_time_constant", Parameter, Some("s")),
+        ("omega_max", Parameter, Some("rad/s")),
+        ("rho", Parameter, Some("kg/m3")),
+        ("g", Parameter, Some("m/s2")),
+        ("drag_area_x", Parameter, Some("m2")),
+        ("drag_area_y", Parameter, Some("m2")),
+        ("drag_area_z", Parameter, Some("m2")),
+        ("rotor_model", Parameter, None),
+        ("six_component_loads", Parameter, None),
+        ("k_thrust", Parameter, Some("N.s2/rad2")),
+        ("k_torque", Parameter, Some("N.m.s2/rad2")),
+        ("loadmap_file", Parameter, None),
+        ("max_step", Parameter, Some("s")),
+        ("x0", Parameter, Some("m")),
+        ("y0", Parameter, Some("m")),
+        ("z0", Parameter, Some("m")),
+        ("u0", Parameter, Some("m/s")),
+        ("v0", Parameter, Some("m/s")),
+        ("w0", Parameter, Some("m/s")),
+        ("phi0", Parameter, Some("rad")),
+        ("theta0", Parameter, Some("rad")),
+        ("psi0", Parameter, Some("rad")),
+        ("p0", Parameter, Some("rad/s")),
+        ("q0", Parameter, Some("rad/s")),
+        ("r0", Parameter, Some("rad/s")),
+    ]
+};
+
+#[test]
+fn every_spec_variable_is_there_with_its_causality_and_unit() {
+    let iface = Quadrotor::interface();
+    let xml = &iface.model_description;
+    for (name, causality, unit) in SPEC {
+        let v = iface.table.by_name(name).unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(v.causality, *causality, "{name}");
+        assert_eq!(v.unit, *unit, "{name}");
+        assert!(!v.description.is_empty());
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name} not in the XML");
+    }
+    assert_eq!(
+        iface.table.all().len(),
+        SPEC.len(),
+        "no variable beyond docs/ARCHITECTURE.md §5"
+    );
+    assert!(
+        !xml.contains("name=\"time\""),
+        "no independent time variable (docs/ARCHITECTURE.md §5)"
+    );
+    let kind = |n: &str| iface.table.by_name(n).unwrap().base_type();
+    assert_eq!(kind("rotor_model"), BaseType::Integer);
+    assert_eq!(kind("six_component_loads"), BaseType::Boolean);
+    assert_eq!(kind("loadmap_file"), BaseType::String);
+}
+
+#[test]
+fn guid_follows_the_content() {
+    let iface = Quadrotor::interface();
+    assert!(iface.model_description.contains(&format!("guid=\"{}\"", iface.guid)));
+    // A different start value is a different interface: a different GUID.
+    let mut other = Quadrotor::default();
+    other.params.mass = 6.0;
+    let (g2, _) = fmi_export::fmi2::model_description::generate::<Quadrotor>(
+        &iface.table,
+        &iface.units,
+        &iface.default_experiment,
+        &other,
+    );
+    assert_ne!(g2, iface.guid);
+    let (g3, x3) = fmi_export::fmi2::model_description::generate::<Quadrotor>(
+        &iface.table,
+        &iface.units,
+        &iface.default_experiment,
+        &Quadrotor::default(),
+    );
+    assert_eq!(
+        (g3, x3),
+        (iface.guid.clone(), iface.model_description.clone()),
+        "deterministic"
+    );
+}
+
+/// Perturb each input and exact parameter from its start value; an output's
+/// initial value may only change if the knob is among its declared
+/// InitialUnknowns dependencies (an independent check of the table).
+#[test]
+fn declared_initial_dependencies_cover_what_really_changes() {
+    let iface = Quadrotor::interface();
+    let initial_outputs = |m: &Quadrotor| -> Vec<(&'static str, u64)> {
+        let mut m = m.clone();
+        m.exit_initialization(&mut MemoryLog::default()).unwrap();
+        iface
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real { get, .. } => (v.name, get(&m).to_bits()),
+                _ => unreachable!("all outputs are Real"),
+            })
+            .collect()
+    };
+    let mut base_model = Quadrotor::with_aero(common::default_aero());
+    // Off the trivial point, so that every dependency can show.
+    base_model.initial.rates = [0.3, -0.2, 0.1];
+    base_model.initial.euler = [0.1, 0.2, 0.3];
+    base_model.initial.velocity = [1.0, 2.0, 3.0];
+    base_model.wind_ned = [1.0, -2.0, 0.5];
+    let base = initial_outputs(&base_model);
+    for knob in iface
+        .table
+        .all()
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
+    {
+        let mut m = base_model.clone();
+        match knob.access {
+            Access::Real { get, set: Some(set) } => {
+                let x = get(&m) * 1.001 + 1e-4;
+                set(&mut m, x).unwrap()
+            }
+            Access::Boolean { get, set: Some(set) } => {
+                let x = !get(&m);
+                set(&mut m, x).unwrap()
+            }
+            Access::Integer { get, set: Some(set) } => {
+                // rotor_model: the map (2) against the quadratic model (1).
+                let x = if get(&m) == 1 { 2 } else { 1 };
+                set(&mut m, x).unwrap()
+            }
+            // loadmap_file: another file would need another map in the
+            // resources; it is declared wherever the map's loads reach.
+            _ => continue,
+        }
+        for ((name, a), (_, b)) in base.iter().zip(initial_outputs(&m)) {
+            if *a != b {
+                let out = iface.table.by_name(name).unwrap();
+                assert!(
+                    out.initial_dependencies.contains(&knob.name),
+                    "{name} changes with {} but does not declare it",
+                    knob.name
+                );
+            }
+        }
+    }
+}
+
+/// docs/ARCHITECTURE.md §5, Autopilot: (name, causality, unit), plus the parameters beyond
+/// the names docs/ARCHITECTURE.md §5 spells out (it asks for all loop gains `kp_…`, `ki_…`,
+/// `kd_…` and the adaptive law's parameters).
+const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
+    use Causality::*;
+    &[
+        ("v_n", Input, Some("m/s")),
+        ("v_e", Input, Some("m/s")),
+        ("v_d", Input, Some("m/s")),
+        ("p", Input, Some("rad/s")),
+        ("q", Input, Some("rad/s")),
+        ("r", Input, Some("rad/s")),
+        ("phi", Input, Some("rad")),
+        ("theta", Input, Some("rad")),
+        ("psi", Input, Some("rad")),
+        ("altitude", Input, Some("m")),
+        ("mode", Input, None),
+        ("u_ref", Input, Some("m/s")),
+        ("v_ref", Input, Some("m/s")),
+        ("climb_rate_ref", Input, Some("m/s")),
+        ("psi_ref", Input, Some("rad")),
+        ("phi_ref", Input, Some("rad")),
+        ("theta_ref", Input, Some("rad")),
+        ("omega_cmd_1", Output, Some("rad/s")),
+        ("omega_cmd_2", Output, Some("rad/s")),
+        ("omega_cmd_3", Output, Some("rad/s")),
+        ("omega_cmd_4", Output, Some("rad/s")),
+        ("phi_demand", Output, Some("rad")),
+        ("theta_demand", Output, Some("rad")),
+        ("altitude_hold", Output, Some("m")),
+        ("u_phi", Output, Some("rad/s")),
+        ("u_theta", Output, Some("rad/s")),
+        ("u_psi", Output, Some("rad/s")),
+        ("u_w", Output, Some("rad/s")),
+        ("delta_omega_gamma", Output, Some("rad/s")),
+        ("omega_hover", Parameter, Some("rad/s")),
+        ("w_omega", Parameter, Some("1")),
+        ("omega_min", Parameter, Some("rad/s")),
+        ("omega_max", Parameter, Some("rad/s")),
+        ("max_tilt", Parameter, Some("rad")),
+        ("enhanced_altitude", Parameter, None),
+        ("k_gamma", Parameter, Some("1")),
+        ("enhanced_azimuth", Parameter, None),
+        ("k_wf", Parameter, Some("1/(rad.s)")),
+        ("washout_time_constant", Parameter, Some("s")),
+    ]
+};
+
+#[test]
+fn every_spec_autopilot_variable_is_there_with_its_causality_and_unit() {
+    use fmi_export::variables::Variability;
+    let iface = Autopilot::interface();
+    let xml = &iface.model_description;
+    for (name, causality, unit) in SPEC_AUTOPILOT {
+        let v = iface.table.by_name(name).unwrap_or_else(|| panic!("{name} missing"));
+        assert_eq!(v.causality, *causality, "{name}");
+        assert_eq!(v.unit, *unit, "{name}");
+        assert!(xml.contains(&format!("name=\"{name}\"")), "{name} not in the XML");
+    }
+    for v in iface.table.all() {
+        assert!(!v.description.is_empty(), "{}", v.name);
+        match v.causality {
+            // gains and switches are tunable during a run (docs/ARCHITECTURE.md §5)
+            Causality::Parameter => assert_eq!(v.variability, Variability::Tunable, "{}", v.name),
+            Causality::Input | Causality::Output => {
+                let expected = if v.base_type() == BaseType::Real {
+                    Variability::Continuous
+                } else {
+                    Variability::Discrete
+                };
+                assert_eq!(v.variability, expected, "{}", v.name)
+            }
+            Causality::Local => panic!("{}: no locals", v.name),
+        }
+        if v.base_type() == BaseType::Real {
+            assert!(v.unit.is_some(), "{} has no unit", v.name);
+        }
+    }
+    // every loop has its gains, named after the loop
+    for lp in ["u", "v", "w", "psi"] {
+        for k in ["kp", "ki", "kd"] {
+            assert!(iface.table.by_name(&format!("{k}_{lp}")).is_some(), "{k}_{lp}");
+        }
+    }
+    for lp in ["phi", "theta", "h"] {
+        assert!(iface.table.by_name(&format!("kp_{lp}")).is_some(), "kp_{lp}");
+    }
+    assert!(
+        !xml.contains("name=\"time\""),
+        "no independent time variable (docs/ARCHITECTURE.md §5)"
+    );
+    let kind = |n: &str| iface.table.by_name(n).unwrap().base_type();
+    assert_eq!(kind("mode"), BaseType::Integer);
+    assert_eq!(kind("enhanced_altitude"), BaseType::Boolean);
+    assert_eq!(kind("enhanced_azimuth"), BaseType::Boolean);
+    // the autopilot's measured inputs are the plant's outputs of the same name and unit
+    let plant = Quadrotor::interface();
+    for v in iface.table.all().iter().filter(|v| v.causality == Causality::Input) {
+        if let Some(p) = plant.table.by_name(v.name) {
+            assert_eq!(p.causality, Causality::Output, "{}", v.name);
+            assert_eq!(p.unit, v.unit, "{}", v.name);
+        }
+    }
+    for i in 1..=4 {
+        let name = format!("omega_cmd_{i}");
+        assert_eq!(plant.table.by_name(&name).unwrap().causality, Causality::Input);
+        assert_eq!(iface.table.by_name(&name).unwrap().causality, Causality::Output);
+    }
+}
+
+/// The autopilot's outputs after initialization may only change with the
+/// knobs they declare (perturb every input and parameter, as for the plant).
+#[test]
+fn autopilot_initial_dependencies_cover_what_really_changes() {
+    let iface = Autopilot::interface();
+    let initial_outputs = |m: &Autopilot| -> Vec<(&'static str, u64)> {
+        let mut m = m.clone();
+        m.exit_initialization(&mut MemoryLog::default()).unwrap();
+        iface
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real { get, .. } => (v.name, get(&m).to_bits()),
+                _ => unreachable!("all outputs are Real"),
+            })
+            .collect()
+    };
+    let mut base_model = Autopilot::default();
+    // Off the trivial point: a tilted, moving, climbing vehicle with references set.
+    base_model.measured.v_ned = [1.0, -2.0, 0.5];
+    base_model.measured.rates = [0.1, -0.2, 0.3];
+    base_model.measured.euler = [0.1, 0.2, 0.3];
+    base_model.measured.altitude = 50.0;
+    base_model.operator.u_ref = 1.0;
+    base_model.operator.phi_ref = 0.2;
+    base_model.params.omega_hover = 610.0; // inside the limits, so every limit can show
+    let base = initial_outputs(&base_model);
+    for knob in iface
+        .table
+        .all()
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Input | Causality::Parameter))
+    {
+        let mut m = base_model.clone();
+        let changed = match knob.access {
+            Access::Real { get, set: Some(set) } => {
+                let x = get(&m) * 0.999 - 1e-4;
+                set(&mut m, x)
+            }
+            Access::Boolean { get, set: Some(set) } => {
+                let x = !get(&m);
+                set(&mut m, x)
+            }
+            Access::Integer { get, set: Some(set) } => {
+                let x = 1 - get(&m);
+                set(&mut m, x)
+            }
+            _ => continue,
+        };
+        changed.unwrap_or_else(|e| panic!("{}: {e}", knob.name));
+        for ((name, a), (_, b)) in base.iter().zip(initial_outputs(&m)) {
+            if *a != b {
+                let out = iface.table.by_name(name).unwrap();
+                assert!(
+                    out.initial_dependencies.contains(&knob.name),
+                    "{name} changes with {} but does not declare it",
+                    knob.name
+                );
+            }
+        }
+    }
+    // and the declared ones are real: the rotor commands follow omega_hover
+    let mut m = base_model.clone();
+    m.params.omega_hover = 620.0;
+    assert_ne!(initial_outputs(&m)[0], base[0]);
+}
+
+/// No direct feedthrough (the discrete-time design): after a step, setting
+/// any input changes no output until the next step; ModelStructure says so.
+#[test]
+fn autopilot_outputs_do_not_feed_through() {
+    let iface = Autopilot::interface();
+    assert!(iface.model_description.contains(r#"dependencies=""/>"#));
+    let mut m = Autopilot::default();
+    let mut log = MemoryLog::default();
+    m.measured.altitude = 50.0;
+    m.exit_initialization(&mut log).unwrap();
+    m.do_step(0.0, 1e-3, &mut log).unwrap();
+    let outputs = |m: &Autopilot| -> Vec<u64> {
+        iface
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| match v.access {
+                Access::Real { get, .. } => get(m).to_bits(),
+                _ => unreachable!(),
+            })
+            .collect()
+    };
+    let before = outputs(&m);
+    for v in iface.table.all().iter().filter(|v| v.causality == Causality::Input) {
+        match v.access {
+            Access::Real { get, set: Some(set) } => {
+                let x = get(&m) + 0.3;
+                set(&mut m, x).unwrap()
+            }
+            Access::Integer { get, set: Some(set) } => {
+                let x = 1 - get(&m);
+                set(&mut m, x).unwrap()
+            }
+            _ => unreachable!(),
+        }
+    }
+    assert_eq!(outputs(&m), before, "inputs reach the outputs only through a step");
+    m.do_step(1e-3, 1e-3, &mut log).unwrap();
+    assert_ne!(outputs(&m), before, "and they do after it");
+}
