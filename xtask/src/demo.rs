@@ -136,27 +136,15 @@ impl Metrics {
 }
 
 /// `cargo xtask demo`.
-pub fn demo(args: &[String]) -> Result<(), String> {
+pub fn demo() -> Result<(), String> {
     let root = repo_root();
     let out = root.join("target/demo");
-    if args.iter().any(|a| a == "--help") {
-        eprintln!("usage: cargo xtask demo   (writes {})", out.display());
-        return Ok(());
-    }
     let started = Instant::now();
     let fmus = package::package()?;
     let fmu_dir = root.join("target/fmu");
     let autopilot = fmu_dir.join("Autopilot.fmu");
     if !fmus.iter().any(|f| f.ends_with("Autopilot.fmu")) || !autopilot.is_file() {
-        return Err(format!(
-            "the demo flies Quadrotor.fmu under Autopilot.fmu, and Autopilot.fmu is not built yet \
-             (`cargo xtask package` wrote only {}; the autopilot arrives with issue #4). \
-             The master itself runs now: `cargo xtask cosim examples/scenarios/plant_rotor_step.toml`",
-            fmus.iter()
-                .map(|f| f.file_name().unwrap_or_default().to_string_lossy().into_owned())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ));
+        return Err(format!("`cargo xtask package` did not write {}", autopilot.display()));
     }
     let base = Scenario::load(root.join("examples/scenarios/evaluation.toml")).map_err(|e| e.to_string())?;
     let steps = base.steps().map_err(|e| e.to_string())?;
@@ -298,23 +286,24 @@ pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
 
 /// The table as JSON, for the test that re-flies it through fmpy.
 pub fn table_json(runs: &[(Variant, Metrics)]) -> String {
-    let mut s = String::from("{\n  \"runs\": [\n");
-    for (i, (v, m)) in runs.iter().enumerate() {
-        s.push_str(&format!(
-            "    {{\"name\": \"{}\", \"enhanced\": {}, \"rotor_model\": {}, \"peak_speed\": {:?}, \
-             \"peak_inclination\": {:?}, \"ise_altitude\": {:?}, \"ise_azimuth\": {:?}, \"altitude_loss\": {:?}}}{}\n",
-            v.stem(),
-            v.enhanced,
-            v.rotor_model,
-            m.peak_speed,
-            m.peak_inclination,
-            m.ise_altitude,
-            m.ise_azimuth,
-            m.altitude_loss,
-            if i + 1 < runs.len() { "," } else { "" }
-        ));
-    }
-    s.push_str("  ]\n}\n");
+    let runs: Vec<serde_json::Value> = runs
+        .iter()
+        .map(|(v, m)| {
+            serde_json::json!({
+                "name": v.stem(),
+                "enhanced": v.enhanced,
+                "rotor_model": v.rotor_model,
+                "peak_speed": m.peak_speed,
+                "peak_inclination": m.peak_inclination,
+                "ise_altitude": m.ise_altitude,
+                "ise_azimuth": m.ise_azimuth,
+                "altitude_loss": m.altitude_loss,
+            })
+        })
+        .collect();
+    let mut s =
+        serde_json::to_string_pretty(&serde_json::json!({ "runs": runs })).expect("numbers and strings serialize");
+    s.push('\n');
     s
 }
 
@@ -466,37 +455,45 @@ pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Ve
     Ok(())
 }
 
+/// The arguments of `cargo xtask cosim`.
+#[derive(clap::Args)]
+pub struct CosimArgs {
+    /// The scenario file (TOML), e.g. examples/scenarios/hover.toml.
+    scenario: PathBuf,
+    /// Where the scenario's FMUs are [default: target/fmu].
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
+    /// The recording's CSV [default: target/cosim/<scenario name>.csv].
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// A start value, instance.variable=VALUE (TOML syntax for the value); repeatable.
+    #[arg(long)]
+    set: Vec<String>,
+    /// Time between CSV rows [s] (a multiple of the communication step).
+    #[arg(long)]
+    csv_interval: Option<f64>,
+    /// Also step the same FMUs bare and print the master's cost per step.
+    #[arg(long)]
+    overhead: bool,
+}
+
 /// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]… [--csv-interval S] [--overhead]`:
 /// run one scenario through the master and write its recording. With
 /// `--overhead`, the same FMUs are then stepped bare (doStep only: no
 /// transfer, no inputs, no recording) for as many steps, and the master's
 /// cost per communication step is printed (xtask's build profile applies
 /// to the master; the FMUs are release builds).
-pub fn cosim(args: &[String]) -> Result<(), String> {
-    let usage =
-        "usage: cargo xtask cosim SCENARIO.toml [--fmu-dir DIR] [--csv FILE] [--set instance.variable=VALUE]... [--csv-interval S] [--overhead]";
-    let mut overhead = false;
-    let mut csv_interval = None;
-    let mut scenario_path = None;
-    let mut fmu_dir = repo_root().join("target/fmu");
-    let mut csv = None;
-    let mut sets = Vec::new();
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--fmu-dir" => fmu_dir = PathBuf::from(it.next().ok_or(usage)?),
-            "--csv" => csv = Some(PathBuf::from(it.next().ok_or(usage)?)),
-            "--set" => sets.push(it.next().ok_or(usage)?.clone()),
-            "--overhead" => overhead = true,
-            "--csv-interval" => {
-                let v = it.next().ok_or(usage)?;
-                csv_interval = Some(v.parse::<f64>().map_err(|e| format!("--csv-interval {v}: {e}"))?);
-            }
-            s if !s.starts_with("--") && scenario_path.is_none() => scenario_path = Some(PathBuf::from(s)),
-            _ => return Err(usage.into()),
-        }
-    }
-    let scenario_path = scenario_path.ok_or(usage)?;
+pub fn cosim(args: CosimArgs) -> Result<(), String> {
+    let CosimArgs {
+        scenario: scenario_path,
+        fmu_dir,
+        csv,
+        set: sets,
+        csv_interval,
+        overhead,
+    } = args;
+    let fmu_dir = fmu_dir.unwrap_or_else(|| repo_root().join("target/fmu"));
+    let usage = "--set takes instance.variable=VALUE";
     let mut scenario = Scenario::load(&scenario_path).map_err(|e| e.to_string())?;
     for s in &sets {
         let (target, value) = s.split_once('=').ok_or(usage)?;

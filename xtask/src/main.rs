@@ -16,7 +16,7 @@
 //! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
 //!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
 
-use std::process::{Command, ExitCode};
+use std::process::ExitCode;
 
 mod demo;
 mod loadmap;
@@ -26,14 +26,14 @@ mod ssp;
 
 pub(crate) use xtask::repo_root;
 
-fn cargo() -> Command {
-    let mut c = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
+fn cargo() -> std::process::Command {
+    let mut c = std::process::Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     c.current_dir(repo_root());
     c
 }
 
 /// Run a command, failing with its description.
-fn run(mut cmd: Command, what: &str) -> Result<(), String> {
+fn run(mut cmd: std::process::Command, what: &str) -> Result<(), String> {
     eprintln!("xtask: {what}");
     let status = cmd.status().map_err(|e| format!("{what}: could not start: {e}"))?;
     if status.success() {
@@ -43,26 +43,55 @@ fn run(mut cmd: Command, what: &str) -> Result<(), String> {
     }
 }
 
+/// Project automation for quadrotor-fmu (`cargo xtask <command>`).
+#[derive(clap::Parser)]
+#[command(name = "cargo xtask", about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(clap::Subcommand)]
+enum Command {
+    /// Release build of every FMU and target/fmu/<Model>.fmu.
+    Package,
+    /// Write (or check) the committed generated files: modelDescription/*.xml, include/*.h.
+    Codegen {
+        /// Fail naming each stale file instead of writing it.
+        #[arg(long)]
+        check: bool,
+    },
+    /// Check that the crate graph obeys the crate map (docs/ARCHITECTURE.md §7).
+    Check,
+    /// Every test: crate graph, generated files, fmt, clippy, cargo doc, Rust tests, importer tests.
+    Test,
+    /// The benchmarks (criterion), with their ratios to the targets.
+    Bench,
+    /// The paper's evaluation through the packaged FMUs: CSVs, figures, table in target/demo/.
+    Demo,
+    /// Any scenario through the co-simulation master.
+    Cosim(demo::CosimArgs),
+    /// An SSP 1.0 archive of a scenario (default: the evaluation -> target/fmu/QuadrotorSystem.ssp).
+    Ssp(ssp::SspArgs),
+    /// Generate the default load map into target/loadmap/.
+    Loadmap,
+    /// The rotor model against the UIUC measurements (tables).
+    RotorReport,
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("package") => package::package().map(|_| ()),
-        Some("codegen") => xtask::codegen::codegen(args.iter().any(|a| a == "--check")),
-        Some("check") => xtask::crate_graph::check(),
-        Some("test") => test(),
-        Some("bench") => bench(),
-        Some("demo") => demo::demo(&args[1..]),
-        Some("cosim") => demo::cosim(&args[1..]),
-        Some("ssp") => ssp::ssp(&args[1..]),
-        Some("loadmap") => loadmap::loadmap().map(|_| ()),
-        Some("rotor-report") => loadmap::rotor_report(),
-        _ => {
-            eprintln!(
-                "usage: cargo xtask <package | codegen [--check] | test | check | bench | demo | loadmap | rotor-report\n\
-                 | cosim SCENARIO.toml [options] | ssp [SCENARIO.toml] [options]>"
-            );
-            return ExitCode::from(2);
-        }
+    let cli = <Cli as clap::Parser>::parse();
+    let result = match cli.command {
+        Command::Package => package::package().map(|_| ()),
+        Command::Codegen { check } => xtask::codegen::codegen(check),
+        Command::Check => xtask::crate_graph::check(),
+        Command::Test => test(),
+        Command::Bench => bench(),
+        Command::Demo => demo::demo(),
+        Command::Cosim(args) => demo::cosim(args),
+        Command::Ssp(args) => ssp::ssp(args),
+        Command::Loadmap => loadmap::loadmap().map(|_| ()),
+        Command::RotorReport => loadmap::rotor_report(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -83,7 +112,7 @@ fn test() -> Result<(), String> {
     clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
     run(clippy, "cargo clippy -D warnings")?;
     // Packaging comes before the Rust tests: the co-simulation master's tests
-    // (tests/cosim_*.rs) drive the packaged .fmu archives, as an importer does.
+    // (crates/cosim/tests/) drive the packaged .fmu archives, as an importer does.
     let fmus = package::package()?;
     let mut t = cargo();
     t.args(["test", "--workspace"]);

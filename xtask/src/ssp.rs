@@ -253,22 +253,27 @@ pub fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path) -> Result<(), 
     Ok(())
 }
 
+/// The arguments of `cargo xtask ssp`.
+#[derive(clap::Args)]
+pub struct SspArgs {
+    /// The scenario file [default: examples/scenarios/evaluation.toml].
+    scenario: Option<PathBuf>,
+    /// Where the scenario's FMUs are [default: target/fmu].
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
+    /// The archive to write [default: <fmu-dir>/QuadrotorSystem.ssp for the evaluation, <fmu-dir>/<name>.ssp otherwise].
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
 /// `cargo xtask ssp`.
-pub fn ssp(args: &[String]) -> Result<(), String> {
-    let usage = "usage: cargo xtask ssp [SCENARIO.toml] [--fmu-dir DIR] [--out FILE.ssp]";
+pub fn ssp(args: SspArgs) -> Result<(), String> {
     let root = repo_root();
-    let mut scenario = root.join("examples/scenarios/evaluation.toml");
-    let mut fmu_dir = root.join("target/fmu");
-    let mut out = None;
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        match a.as_str() {
-            "--fmu-dir" => fmu_dir = PathBuf::from(it.next().ok_or(usage)?),
-            "--out" => out = Some(PathBuf::from(it.next().ok_or(usage)?)),
-            s if !s.starts_with("--") => scenario = PathBuf::from(s),
-            _ => return Err(usage.into()),
-        }
-    }
+    let scenario = args
+        .scenario
+        .unwrap_or_else(|| root.join("examples/scenarios/evaluation.toml"));
+    let fmu_dir = args.fmu_dir.unwrap_or_else(|| root.join("target/fmu"));
+    let out = args.out;
     let s = Scenario::load(&scenario).map_err(|e| e.to_string())?;
     let out = out.unwrap_or_else(|| {
         if s.name == "evaluation" {
