@@ -19,13 +19,20 @@ const MASTER_STACK: &[&str] = &["zip", "quick-xml", "libloading", "toml", "tempf
 
 /// Each workspace crate and the workspace crates it may depend on directly.
 const ALLOWED: &[(&str, &[&str])] = &[
+    ("flight-conventions", &[]),
     ("fmi-export", &[]),
-    ("rotor-aero", &[]),
-    ("quadrotor-plant", &["fmi-export", "rotor-aero"]),
-    ("quadrotor-autopilot", &["fmi-export"]),
+    ("rotor-aero", &["flight-conventions"]),
+    ("quadrotor-plant", &["flight-conventions", "fmi-export", "rotor-aero"]),
+    ("quadrotor-autopilot", &["flight-conventions", "fmi-export"]),
     (
         "cosim",
-        &["fmi-export", "rotor-aero", "quadrotor-plant", "quadrotor-autopilot"],
+        &[
+            "flight-conventions",
+            "fmi-export",
+            "rotor-aero",
+            "quadrotor-plant",
+            "quadrotor-autopilot",
+        ],
     ),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),

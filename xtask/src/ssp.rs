@@ -24,12 +24,7 @@ use cosim::{Endpoint, Scenario};
 
 use crate::repo_root;
 
-fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
+use fmi_export::fmi2::model_description::escape as xml_escape;
 
 /// The SystemStructure.ssd of `scenario` whose FMUs are in `fmu_dir`.
 pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, String> {

@@ -20,8 +20,9 @@
 //! W² = U_T² + U_P², Re = ρ W c / μ.
 //!
 //! **Element loads** per unit span, with the section's calibration factors
-//! k_L, k_D and the Prandtl tip-loss factor F (on lift only):
-//! dL = ½ρW²c·k_L C_L·F, dD = ½ρW²c·k_D C_D;
+//! k_L and k_D: dL = ½ρW²c·k_L C_L, dD = ½ρW²c·k_D C_D (the Prandtl
+//! tip-loss factor F acts in each annulus's momentum balance, below, not on
+//! the element loads);
 //! normal (thrust) dT = dL cos φ − dD sin φ, tangential (resisting the
 //! rotation) dF_t = dL sin φ + dD cos φ.
 //!

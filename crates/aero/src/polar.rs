@@ -355,20 +355,7 @@ impl Airfoil {
     }
 }
 
-/// Wrap an angle to (−π, π].
-#[inline]
-pub fn wrap_pi(a: f64) -> f64 {
-    if (-PI..=PI).contains(&a) {
-        a
-    } else {
-        let w = a.rem_euclid(2.0 * PI);
-        if w > PI {
-            w - 2.0 * PI
-        } else {
-            w
-        }
-    }
-}
+pub use conventions::wrap_angle as wrap_pi;
 
 #[cfg(test)]
 mod tests {

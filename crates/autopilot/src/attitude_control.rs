@@ -23,15 +23,7 @@ use std::f64::consts::PI;
 use super::pid::{increment_allowed_by_limit, Pid, PidGains, PidOutput};
 use super::velocity_control::adaptive_ki;
 
-/// Wrap an angle to (−π, π].
-pub fn wrap_pi(a: f64) -> f64 {
-    let w = a.rem_euclid(2.0 * PI); // [0, 2π)
-    if w > PI {
-        w - 2.0 * PI
-    } else {
-        w
-    }
-}
+pub use conventions::wrap_angle as wrap_pi;
 
 /// PD law of roll or pitch: k_p (reference − angle) − k_d rate [rad/s].
 pub fn pd(gains: &PidGains, reference: f64, angle: f64, rate: f64) -> f64 {

@@ -43,7 +43,7 @@
 //! ramps, so that the filtered derivative follows d(Φ·Θ)/dt with little lag
 //! and vanishes soon after the ramp, and long against the 1 ms sample and
 //! the motor lag: τ = 0.1 s, hence k_wf = −300/0.2 = −1500 (rad/s)/rad²
-//! with the default k_d,ψ = 400.
+//! with the default k_d,ψ = 300.
 
 use super::washout::Washout;
 

@@ -93,7 +93,7 @@ pub struct AutopilotParams {
     pub max_climb_rate: f64,
     /// Vertical-speed PID (climb rate up positive, output u_W):
     /// k_p [(rad/s)/(m/s)], k_i [(rad/s)/m], k_d [(rad/s)/(m/s²)].
-    /// Default 350, 250, 10: crossover 5.9 rad/s, integral zero at 0.7 rad/s.
+    /// Default 350, 400, 10: crossover 5.9 rad/s, integral zero at 1.1 rad/s.
     pub vertical_speed: PidGains,
     /// Roll PD (u_Φ, rad/s per rad of error; k_d per rad/s of roll rate p).
     /// Default 270, 0 (PD: the paper's law), 77: crossover ≈ 9 rad/s (see the table above).

@@ -28,15 +28,7 @@ pub fn peak_norm(x: &[f64], y: &[f64]) -> f64 {
     x.iter().zip(y).fold(0.0, |m: f64, (a, b)| m.max(a.hypot(*b)))
 }
 
-/// An angle wrapped to (−π, π] (the azimuth error of docs/ARCHITECTURE.md §4).
-pub fn wrap_angle(a: f64) -> f64 {
-    let w = a - 2.0 * PI * ((a + PI) / (2.0 * PI)).floor();
-    if w <= -PI {
-        w + 2.0 * PI
-    } else {
-        w
-    }
-}
+pub use conventions::wrap_angle;
 
 #[cfg(test)]
 mod tests {

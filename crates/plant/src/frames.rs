@@ -54,16 +54,7 @@ pub fn euler_from_quaternion(q: &UnitQuaternion<f64>) -> (f64, f64, f64) {
     (wrap_angle(phi), theta, wrap_angle(psi))
 }
 
-/// Wrap an angle to (−π, π] [rad].
-pub fn wrap_angle(a: f64) -> f64 {
-    let mut w = a % (2.0 * PI);
-    if w <= -PI {
-        w += 2.0 * PI;
-    } else if w > PI {
-        w -= 2.0 * PI;
-    }
-    w
-}
+pub use conventions::wrap_angle;
 
 /// Cosine of the inclination γ between body z and NED z: cos γ = cos φ cos θ
 /// (paper eq. 10), i.e. the (2,2) element of R.

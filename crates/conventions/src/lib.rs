@@ -1,0 +1,59 @@
+//! # flight-conventions
+//!
+//! The conventions of docs/ARCHITECTURE.md §1 that more than one crate
+//! computes with, written once: the aerodynamics wraps angles of attack, the
+//! plant wraps the Euler angles it outputs, the autopilot wraps its azimuth
+//! error, the co-simulation metrics wrap ψ − ψ_ref — all to the same
+//! half-open interval (−π, π], by the same function.
+#![warn(missing_docs)]
+
+use std::f64::consts::PI;
+
+/// An angle [rad] wrapped to the half-open interval (−π, π].
+///
+/// The identity (bit for bit) on (−π, π]; −π maps to +π; non-finite input
+/// stays non-finite.
+///
+/// ```
+/// use conventions::wrap_angle;
+/// use std::f64::consts::PI;
+/// assert_eq!(wrap_angle(-0.1), -0.1);
+/// assert_eq!(wrap_angle(-PI), PI);
+/// assert!((wrap_angle(1.5 * PI) + 0.5 * PI).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
+    let w = a.rem_euclid(2.0 * PI); // [0, 2π)
+    if w > PI {
+        w - 2.0 * PI
+    } else {
+        w
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_open_interval_and_identity_inside() {
+        for k in -1000..=1000 {
+            let a = k as f64 * 0.0123;
+            let w = wrap_angle(a);
+            assert!(w > -PI && w <= PI, "{a} -> {w}");
+            // the same direction: a − w is a whole number of turns
+            let turns = (a - w) / (2.0 * PI);
+            assert!((turns - turns.round()).abs() < 1e-9, "{a} -> {w}");
+            if a > -PI && a <= PI {
+                assert_eq!(w.to_bits(), a.to_bits());
+            }
+        }
+        assert_eq!(wrap_angle(PI), PI);
+        assert_eq!(wrap_angle(-PI), PI);
+        assert_eq!(wrap_angle(3.0 * PI), PI);
+        assert!(wrap_angle(f64::NAN).is_nan());
+    }
+}
