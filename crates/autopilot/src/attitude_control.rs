@@ -18,7 +18,6 @@
 //!   increment pushes further out, nor while the rotors are saturated in
 //!   the direction it would deepen.
 
-use std::f64::consts::PI;
 
 use super::pid::{increment_allowed_by_limit, Pid, PidGains, PidOutput};
 use super::velocity_control::adaptive_ki;
@@ -84,6 +83,7 @@ impl YawControl {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     #[test]
     fn wrap_is_to_the_half_open_interval() {

@@ -16,7 +16,6 @@
 //! ```
 
 use nalgebra::{Quaternion, UnitQuaternion};
-use std::f64::consts::PI;
 
 /// Quaternion of the ZYX Euler angles roll φ, pitch θ, yaw ψ [rad]:
 /// q = q_z(ψ) ⊗ q_y(θ) ⊗ q_x(φ).
@@ -66,6 +65,7 @@ pub fn cos_inclination(q: &UnitQuaternion<f64>) -> f64 {
 mod tests {
     use super::*;
     use nalgebra::{Rotation3, Vector3};
+    use std::f64::consts::PI;
 
     /// Independent formulation: R built from nalgebra's elementary rotations.
     fn rotation_zyx(phi: f64, theta: f64, psi: f64) -> Rotation3<f64> {
