@@ -6,7 +6,6 @@
 //! rule is (e(T)² − e(t0)²)·h/2, far below the differences between the
 //! autopilots that the table shows.
 
-use std::f64::consts::PI;
 
 /// ∫ e(t)² dt by the trapezoid rule over the samples (t_i, e_i).
 pub fn ise_trapezoid(t: &[f64], e: &[f64]) -> f64 {
@@ -33,6 +32,7 @@ pub use conventions::wrap_angle;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     #[test]
     fn trapezoid_rule_on_samples() {
