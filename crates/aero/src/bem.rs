@@ -68,7 +68,7 @@ pub struct Calibration {
     pub lift_scale: Vec<f64>,
     /// Drag scale factor k_D per section.
     pub drag_scale: Vec<f64>,
-    /// Zero-lift angle shift Δα₀ [deg] per section (added to β).
+    /// Zero-lift angle shift Δα₀ \[deg\] per section (added to β).
     pub alpha_shift_deg: Vec<f64>,
     /// What the factors were fitted to.
     pub fitted_to: String,

@@ -2,12 +2,12 @@
 //! cut-out, the blade count, and the four span-wise airfoil sections of the
 //! paper (section 2).
 //!
-//! Stations are given as r/R, c/R and the local blade angle β [deg]
+//! Stations are given as r/R, c/R and the local blade angle β \[deg\]
 //! measured from the plane of rotation (UIUC convention). Between stations
 //! chord and β are interpolated linearly; the blade starts at the first
 //! station (the hub cut-out) and ends at r/R = 1.
 
-/// Station columns read from a file: r/R, c/R, β [deg].
+/// Station columns read from a file: r/R, c/R, β \[deg\].
 pub type StationTables = (Vec<f64>, Vec<f64>, Vec<f64>);
 
 /// One span-wise section with a constant airfoil.
@@ -28,7 +28,7 @@ pub struct PropellerGeometry {
     pub name: String,
     /// Where the geometry comes from (measurement or derivation).
     pub source: String,
-    /// Tip radius R [m].
+    /// Tip radius R \[m\].
     pub radius: f64,
     /// Number of blades.
     pub blades: u32,
@@ -37,7 +37,7 @@ pub struct PropellerGeometry {
     pub r: Vec<f64>,
     /// Chord c/R at the stations.
     pub chord: Vec<f64>,
-    /// Blade angle β [deg] at the stations.
+    /// Blade angle β \[deg\] at the stations.
     pub beta_deg: Vec<f64>,
     /// The span-wise airfoil sections, contiguous from the hub to the tip.
     pub sections: Vec<Section>,
@@ -115,7 +115,7 @@ impl PropellerGeometry {
         Ok(())
     }
 
-    /// Chord c/R and blade angle β [rad] at r/R (linear between stations).
+    /// Chord c/R and blade angle β \[rad\] at r/R (linear between stations).
     pub fn chord_and_beta(&self, r: f64) -> (f64, f64) {
         let i = match self.r.partition_point(|&x| x <= r) {
             0 => 0,
@@ -136,13 +136,13 @@ impl PropellerGeometry {
             .unwrap_or(self.sections.len() - 1)
     }
 
-    /// Geometric pitch at r/R [m]: 2π r tan β.
+    /// Geometric pitch at r/R \[m\]: 2π r tan β.
     pub fn pitch_at(&self, r: f64) -> f64 {
         let (_, b) = self.chord_and_beta(r);
         2.0 * std::f64::consts::PI * r * self.radius * b.tan()
     }
 
-    /// Disk area πR² [m²].
+    /// Disk area πR² \[m²\].
     pub fn disk_area(&self) -> f64 {
         std::f64::consts::PI * self.radius * self.radius
     }

@@ -69,7 +69,7 @@ pub fn momentum(v: f64, v_ax: f64, v_ip: f64) -> (f64, f64, f64) {
     (m, dm, u)
 }
 
-/// Mean induced velocity [m/s] for a given thrust `thrust` [N] (the inverse
+/// Mean induced velocity [m/s] for a given thrust `thrust` \[N\] (the inverse
 /// of [`momentum`]), by bracketed bisection: the induced velocity momentum
 /// theory alone gives for a known thrust (the tests check the model with it).
 pub fn induced_for_thrust(thrust: f64, rho: f64, area: f64, v_ax: f64, v_ip: f64) -> f64 {

@@ -10,7 +10,7 @@
 //! rebuild the model, which `rotor_model = 3` does), the reference density
 //! ρ_ref [kg/m³], the three axes (`omega` [rad/s], `v_inplane` [m/s],
 //! `v_axial` [m/s], each strictly increasing) and the six load arrays
-//! (`thrust`, `h_force`, `side_force` [N], `torque`, `roll_moment`,
+//! (`thrust`, `h_force`, `side_force` \[N\], `torque`, `roll_moment`,
 //! `pitch_moment` [N·m]) in the frame and sign convention of
 //! [`crate::loads::RotorLoads`], flattened with
 //! index = (i_omega·n_inplane + i_inplane)·n_axial + i_axial.
@@ -41,7 +41,7 @@ pub struct PropellerRecord {
     pub name: String,
     /// Where the geometry comes from.
     pub source: String,
-    /// Diameter [m].
+    /// Diameter \[m\].
     pub diameter: f64,
     /// Blade count.
     pub blades: u32,
@@ -49,7 +49,7 @@ pub struct PropellerRecord {
     pub r_over_radius: Vec<f64>,
     /// Chord c/R.
     pub chord_over_radius: Vec<f64>,
-    /// Blade angle [deg].
+    /// Blade angle \[deg\].
     pub beta_deg: Vec<f64>,
     /// Sections: (r/R start, r/R end, airfoil index).
     pub sections: Vec<SectionRecord>,
@@ -82,7 +82,7 @@ pub struct AirfoilRecord {
 pub struct PolarRecord {
     /// Reynolds number.
     pub reynolds: f64,
-    /// α [deg].
+    /// α \[deg\].
     pub alpha_deg: Vec<f64>,
     /// C_L.
     pub cl: Vec<f64>,
@@ -97,7 +97,7 @@ pub struct CalibrationRecord {
     pub lift_scale: Vec<f64>,
     /// Drag factor per section.
     pub drag_scale: Vec<f64>,
-    /// Zero-lift angle shift per section [deg].
+    /// Zero-lift angle shift per section \[deg\].
     pub alpha_shift_deg: Vec<f64>,
     /// What it was fitted to.
     pub fitted_to: String,
@@ -159,11 +159,11 @@ impl Axes {
 /// The six load arrays.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LoadArrays {
-    /// Thrust [N].
+    /// Thrust \[N\].
     pub thrust: Vec<f64>,
-    /// In-plane drag H [N].
+    /// In-plane drag H \[N\].
     pub h_force: Vec<f64>,
-    /// Side force [N].
+    /// Side force \[N\].
     pub side_force: Vec<f64>,
     /// Shaft torque [N·m].
     pub torque: Vec<f64>,
@@ -671,7 +671,7 @@ impl LoadMap {
         )
     }
 
-    /// The rotor speed at which the map's static thrust equals `thrust` [N]
+    /// The rotor speed at which the map's static thrust equals `thrust` \[N\]
     /// at density `rho` (bisection on the Ω axis; thrust must be within the
     /// map's static range).
     pub fn hover_speed(&self, thrust: f64, rho: f64) -> Option<f64> {

@@ -9,11 +9,11 @@
 /// for a clockwise rotor.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RotorLoads {
-    /// Thrust T [N], along −z_body.
+    /// Thrust T \[N\], along −z_body.
     pub thrust: f64,
-    /// In-plane drag H [N], along −x_w (with the in-plane relative wind).
+    /// In-plane drag H \[N\], along −x_w (with the in-plane relative wind).
     pub h_force: f64,
-    /// Side force Y [N], along +y_w for a clockwise rotor.
+    /// Side force Y \[N\], along +y_w for a clockwise rotor.
     pub side_force: f64,
     /// Shaft torque Q [N·m] resisting the rotation; its reaction on the body
     /// is −s·Q about z_body (s = +1 clockwise).

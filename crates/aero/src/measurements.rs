@@ -7,7 +7,7 @@
 /// One static (V = 0) measurement.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StaticPoint {
-    /// Rotor speed [rpm].
+    /// Rotor speed \[rpm\].
     pub rpm: f64,
     /// Thrust coefficient C_T.
     pub ct: f64,
@@ -29,7 +29,7 @@ pub struct SweepPoint {
 /// An advance-ratio sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
-    /// Nominal rotor speed [rpm].
+    /// Nominal rotor speed \[rpm\].
     pub rpm: f64,
     /// The points, by increasing J.
     pub points: Vec<SweepPoint>,
@@ -87,7 +87,7 @@ pub fn parse_sweep(name: &str, rpm: f64, text: &str) -> Result<Sweep, String> {
 pub struct BenchPoint {
     /// Rotor speed [rad/s].
     pub omega: f64,
-    /// Thrust [N].
+    /// Thrust \[N\].
     pub thrust: f64,
     /// Torque [N·m].
     pub torque: f64,
@@ -111,7 +111,7 @@ pub fn parse_bench(name: &str, text: &str) -> Result<Vec<BenchPoint>, String> {
 pub struct MeasuredPropeller {
     /// Name.
     pub name: &'static str,
-    /// Diameter [m].
+    /// Diameter \[m\].
     pub diameter: f64,
     /// Static test.
     pub static_points: Vec<StaticPoint>,

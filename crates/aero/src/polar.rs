@@ -24,7 +24,7 @@
 
 use std::f64::consts::PI;
 
-/// Resampling step of the extended tables [rad] (0.25°).
+/// Resampling step of the extended tables \[rad\] (0.25°).
 pub const ALPHA_STEP: f64 = PI / 720.0;
 /// Number of samples over [−π, π].
 const SAMPLES: usize = 1441;
@@ -38,7 +38,7 @@ const REVERSED_LIFT_FACTOR: f64 = 0.7;
 pub struct PolarTable {
     /// Reynolds number.
     pub reynolds: f64,
-    /// Angles of attack [deg], strictly increasing.
+    /// Angles of attack \[deg\], strictly increasing.
     pub alpha_deg: Vec<f64>,
     /// Lift coefficients.
     pub cl: Vec<f64>,
@@ -270,7 +270,7 @@ impl Airfoil {
     }
 
     /// How far the table's zero-lift angle lies above the attached-flow one
-    /// [deg], averaged over the tables with Re in [`re_min`, `re_max`]: per
+    /// \[deg\], averaged over the tables with Re in [`re_min`, `re_max`]: per
     /// table, the lift line fitted over α = 2°…6° (attached flow above the
     /// laminar-bubble region) extrapolated to C_L = 0, against the angle
     /// where the tabulated C_L itself crosses zero. At low Reynolds numbers

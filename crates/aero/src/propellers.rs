@@ -141,7 +141,7 @@ pub fn paper_15x4_geometry() -> PropellerGeometry {
 /// and the 15×4″ work (0.75 R at 4000–6500 rpm, and the 15×4″ in hover).
 pub const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
 
-/// Zero-lift angle correction Δα₀ [deg] of each section, from its airfoil's
+/// Zero-lift angle correction Δα₀ \[deg\] of each section, from its airfoil's
 /// polars alone ([`Airfoil::zero_lift_shift_deg`] over
 /// [`ZERO_LIFT_RE_BAND`]): ≈ 3.0° for the E63, ≈ 1.3° for the Clark Y. A
 /// modelling correction, not a fit to any propeller measurement.
@@ -157,7 +157,7 @@ pub fn zero_lift_shifts(geometry: &PropellerGeometry, airfoils: &[Airfoil]) -> V
         .collect()
 }
 
-/// Lowest rotor speed of the static points used for calibration [rpm]: the
+/// Lowest rotor speed of the static points used for calibration \[rpm\]: the
 /// J-sweeps to be predicted were measured at 3000–6000 rpm and the paper's
 /// 15×4″ hovers at Reynolds numbers above 150 000; below 4000 rpm the 11″
 /// blades run at Re < 80 000, where the XFOIL tables are least reliable.

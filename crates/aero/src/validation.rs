@@ -96,9 +96,9 @@ pub fn validate_apc() -> [PropellerValidation; 2] {
     ]
 }
 
-/// Hover figures of a rotor at Ω [rad/s]: thrust [N], torque [N·m],
-/// figure of merit T^1.5/(√(2ρA)·QΩ), ideal induced power T·√(T/(2ρA)) [W]
-/// and shaft power QΩ [W].
+/// Hover figures of a rotor at Ω [rad/s]: thrust \[N\], torque [N·m],
+/// figure of merit T^1.5/(√(2ρA)·QΩ), ideal induced power T·√(T/(2ρA)) \[W\]
+/// and shaft power QΩ \[W\].
 pub fn hover_figures(rotor: &BladeElementRotor, omega: f64, rho: f64) -> (f64, f64, f64, f64, f64) {
     let s = rotor
         .solve(&RotorCondition {

@@ -50,7 +50,7 @@ use fmi_export::fmu_state::{StateReader, StateWriter};
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
 
-/// Limit of the attitude-mode references `phi_ref`, `theta_ref` [rad] (80°).
+/// Limit of the attitude-mode references `phi_ref`, `theta_ref` \[rad\] (80°).
 pub const ATTITUDE_REFERENCE_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
 
 /// Flight mode (`mode` input).
@@ -81,9 +81,9 @@ pub struct Measurements {
     pub v_ned: [f64; 3],
     /// Body rates p, q, r (FRD) [rad/s].
     pub rates: [f64; 3],
-    /// Roll Φ, pitch Θ, yaw Ψ (ZYX Euler) [rad].
+    /// Roll Φ, pitch Θ, yaw Ψ (ZYX Euler) \[rad\].
     pub euler: [f64; 3],
-    /// Altitude h = −z [m].
+    /// Altitude h = −z \[m\].
     pub altitude: f64,
 }
 
@@ -98,11 +98,11 @@ pub struct OperatorInputs {
     pub v_ref: f64,
     /// Demanded climb rate, up positive [m/s]; 0 holds the altitude.
     pub climb_rate_ref: f64,
-    /// Demanded azimuth [rad].
+    /// Demanded azimuth \[rad\].
     pub psi_ref: f64,
-    /// Demanded roll [rad] (mode 1).
+    /// Demanded roll \[rad\] (mode 1).
     pub phi_ref: f64,
-    /// Demanded pitch [rad] (mode 1).
+    /// Demanded pitch \[rad\] (mode 1).
     pub theta_ref: f64,
 }
 
@@ -126,11 +126,11 @@ pub struct ControllerState {
 pub struct Outputs {
     /// Rotor speed commands [rad/s].
     pub omega_cmd: [f64; 4],
-    /// Φ_D [rad].
+    /// Φ_D \[rad\].
     pub phi_demand: f64,
-    /// Θ_D [rad].
+    /// Θ_D \[rad\].
     pub theta_demand: f64,
-    /// The held altitude (while climbing: the measured altitude) [m].
+    /// The held altitude (while climbing: the measured altitude) \[m\].
     pub altitude_hold: f64,
     /// Roll control signal u_Φ [rad/s].
     pub u_phi: f64,
@@ -176,7 +176,7 @@ impl Autopilot {
         Ok(())
     }
 
-    /// One sample of the controller with sample time `h` [s]: the new state
+    /// One sample of the controller with sample time `h` \[s\]: the new state
     /// and outputs, not committed.
     pub fn compute(&self, h: f64) -> (ControllerState, Outputs) {
         let p = &self.params;

@@ -65,12 +65,12 @@ pub fn delta_omega_gamma(phi: f64, theta: f64, omega_hover: f64) -> f64 {
 /// The azimuth enhancement: k_wf·WoF(Φ·Θ) [rad/s of u_Ψ].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AzimuthCoupling {
-    /// The washout filter of Φ·Θ [rad²].
+    /// The washout filter of Φ·Θ \[rad²\].
     pub washout: Washout,
 }
 
 impl AzimuthCoupling {
-    /// WoF(Φ·Θ) at this sample [rad²].
+    /// WoF(Φ·Θ) at this sample \[rad²\].
     pub fn washout_output(&mut self, phi: f64, theta: f64) -> f64 {
         self.washout.output(phi * theta)
     }

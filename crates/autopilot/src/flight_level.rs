@@ -2,7 +2,7 @@
 //! altitude law gives the demanded climb rate, a PID vertical-speed law
 //! gives the collective signal u_W, Ω_O = u_W·[1 1 1 1]ᵀ.
 //!
-//! * Climb rate c = −v_d [m/s], up positive; altitude h [m].
+//! * Climb rate c = −v_d [m/s], up positive; altitude h \[m\].
 //! * Operator's demand: when `climb_rate_ref` ≠ 0 it is the demanded climb
 //!   rate (the altitude law is off); when it is 0 the controller holds the
 //!   altitude h_hold latched at the sample where the demand became zero (and
@@ -22,7 +22,7 @@ use super::washout::FilteredDerivative;
 /// State of the flight-level controller.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FlightLevel {
-    /// The held altitude [m] (valid when `holding`).
+    /// The held altitude \[m\] (valid when `holding`).
     pub altitude_hold: f64,
     /// Whether an altitude is held (the operator's climb demand is zero).
     pub holding: bool,

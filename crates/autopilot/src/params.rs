@@ -63,7 +63,7 @@ pub struct AutopilotParams {
     /// `omega_max`.
     pub omega_max: f64,
     /// Limit of the demanded roll and pitch of the velocity controller (each
-    /// axis) [rad]. Default 30°: g·tan 30° = 5.7 m/s² of horizontal
+    /// axis) \[rad\]. Default 30°: g·tan 30° = 5.7 m/s² of horizontal
     /// acceleration while the basic flight level controller can still hold
     /// altitude (cos 30° = 0.87 of the lift left before it reacts).
     pub max_tilt: f64,
@@ -83,7 +83,7 @@ pub struct AutopilotParams {
     /// the integral up into an overshoot.
     pub ki_velocity_error_scale: f64,
     /// Time constant of the filtered derivatives of the velocity and
-    /// vertical-speed loops [s]. Default 0.05 s: an order above the sample
+    /// vertical-speed loops \[s\]. Default 0.05 s: an order above the sample
     /// time, below the loops' time constants.
     pub derivative_time_constant: f64,
     /// Altitude P law, demanded climb rate per metre of error [1/s].
@@ -105,7 +105,7 @@ pub struct AutopilotParams {
     /// the spin-up reaction's high-frequency loop gain 0.0017·k_d stays < 1.
     pub yaw: PidGains,
     /// e_a of the yaw integral's adaptive coefficient
-    /// k_i,eff = k_i/(1 + (e_ψ/e_a)²) [rad]. Default 0.1 rad (5.7°): a
+    /// k_i,eff = k_i/(1 + (e_ψ/e_a)²) \[rad\]. Default 0.1 rad (5.7°): a
     /// rotor-torque disturbance leaves errors of a few degrees, which the
     /// integral removes at full gain; a 90° step barely charges it.
     pub ki_psi_error_scale: f64,
@@ -124,7 +124,7 @@ pub struct AutopilotParams {
     /// k_wf [(rad/s)/rad²]: gain of WoF(Φ·Θ) into u_Ψ. Default −1500: see
     /// [`super::enhancements`] for the derivation (−k_d,ψ/(2τ) with τ = 0.1 s).
     pub k_wf: f64,
-    /// τ of WoF(s) = τs/(τs + 1) [s]. Default 0.1 s (see
+    /// τ of WoF(s) = τs/(τs + 1) \[s\]. Default 0.1 s (see
     /// [`super::enhancements`]).
     pub washout_time_constant: f64,
 }

@@ -6,7 +6,7 @@
 //!   u_h = v_n cos ψ + v_e sin ψ (forward), v_h = −v_n sin ψ + v_e cos ψ
 //!   (right) [m/s].
 //! * Laws: a_u = k_p e_u + I_u − k_d u̇_h and a_v = k_p e_v + I_v − k_d v̇_h
-//!   [rad], e = reference − measurement, the rates filtered derivatives of
+//!   \[rad\], e = reference − measurement, the rates filtered derivatives of
 //!   the measured velocities. Accelerating forward needs the nose down, so
 //!   Θ_D = −a_u; accelerating right needs a right roll, Φ_D = +a_v
 //!   (docs/ARCHITECTURE.md §4: to fly forward θ_D < 0).
@@ -39,9 +39,9 @@ pub fn adaptive_ki(ki: f64, error: f64, error_scale: f64) -> f64 {
 /// State of the horizontal velocity controllers.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct VelocityControl {
-    /// Longitudinal PID (output: forward tilt demand a_u [rad]).
+    /// Longitudinal PID (output: forward tilt demand a_u \[rad\]).
     pub longitudinal: Pid,
-    /// Lateral PID (output: right tilt demand a_v [rad]).
+    /// Lateral PID (output: right tilt demand a_v \[rad\]).
     pub lateral: Pid,
     /// Filtered derivative of u_h [m/s²].
     pub du: FilteredDerivative,
@@ -52,9 +52,9 @@ pub struct VelocityControl {
 /// One evaluation of the velocity controllers.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VelocityDemand {
-    /// Φ_D, limited [rad].
+    /// Φ_D, limited \[rad\].
     pub phi: f64,
-    /// Θ_D, limited [rad].
+    /// Θ_D, limited \[rad\].
     pub theta: f64,
     /// Longitudinal law before the limit, and its integral candidate.
     pub longitudinal: PidOutput,

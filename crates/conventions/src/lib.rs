@@ -9,7 +9,7 @@
 
 use std::f64::consts::PI;
 
-/// An angle [rad] wrapped to the half-open interval (−π, π].
+/// An angle \[rad\] wrapped to the half-open interval (−π, π].
 ///
 /// The identity (bit for bit) on (−π, π]; −π maps to +π; non-finite input
 /// stays non-finite.

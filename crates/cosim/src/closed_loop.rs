@@ -116,7 +116,7 @@ fn pass<A: FmuModel, B: FmuModel>(
 pub struct ClosedLoop<P: FmuModel, C: FmuModel> {
     plant: P,
     controller: C,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub h: f64,
     /// Steps taken.
     pub steps: u64,
@@ -161,7 +161,7 @@ impl<P: FmuModel, C: FmuModel> ClosedLoop<P, C> {
         })
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.h
     }
@@ -213,7 +213,7 @@ impl<P: FmuModel, C: FmuModel> ClosedLoop<P, C> {
 pub type QuadrotorLoop = ClosedLoop<Quadrotor, Autopilot>;
 
 impl QuadrotorLoop {
-    /// Altitude h [m] (the plant's `altitude`).
+    /// Altitude h \[m\] (the plant's `altitude`).
     pub fn altitude(&self) -> f64 {
         get_real(&self.plant, "altitude").expect("the plant has an altitude output")
     }
@@ -226,7 +226,7 @@ impl QuadrotorLoop {
 }
 
 /// The attitude references of the evaluation manoeuvre (docs/ARCHITECTURE.md
-/// §6) [rad] at time t [s] (φ_ref = θ_ref): 0 until 2 s, a 1 s ramp to 45°,
+/// §6) \[rad\] at time t \[s\] (φ_ref = θ_ref): 0 until 2 s, a 1 s ramp to 45°,
 /// held for 10 s, a 1 s ramp back to 0 (3–13 s hold, 13–14 s ramp down).
 pub fn manoeuvre_reference(t: f64) -> f64 {
     let peak = std::f64::consts::FRAC_PI_4;
@@ -243,7 +243,7 @@ pub fn manoeuvre_reference(t: f64) -> f64 {
     }
 }
 
-/// Duration of the evaluation manoeuvre [s].
+/// Duration of the evaluation manoeuvre \[s\].
 pub const MANOEUVRE_DURATION: f64 = 40.0;
 
 /// Figures of one run of the evaluation manoeuvre.
@@ -253,17 +253,17 @@ pub struct ManoeuvreResult {
     pub ise_altitude: f64,
     /// ISE_ψ = ∫ wrap(ψ − ψ_ref)² dt [rad²·s].
     pub ise_azimuth: f64,
-    /// Largest |h − h_hold| [m].
+    /// Largest |h − h_hold| \[m\].
     pub max_altitude_error: f64,
-    /// Largest |ψ − ψ_ref| [rad].
+    /// Largest |ψ − ψ_ref| \[rad\].
     pub max_azimuth_error: f64,
     /// Peak horizontal speed [m/s].
     pub peak_speed: f64,
-    /// Peak inclination γ [rad].
+    /// Peak inclination γ \[rad\].
     pub peak_inclination: f64,
     /// Share of the steps with at least one rotor command at its limit.
     pub saturated_fraction: f64,
-    /// Altitude and azimuth errors at the end [m], [rad].
+    /// Altitude and azimuth errors at the end \[m\], \[rad\].
     pub final_errors: (f64, f64),
 }
 

@@ -29,7 +29,7 @@ pub struct Recorder {
 pub struct Recording {
     /// Column names `instance.variable`.
     pub names: Vec<String>,
-    /// Communication points [s].
+    /// Communication points \[s\].
     pub time: Vec<f64>,
     /// One row per point, one value per name (Integers and Booleans as f64).
     pub rows: Vec<Vec<f64>>,

@@ -130,7 +130,7 @@ pub struct System {
 }
 
 impl System {
-    /// An empty system stepping by `step_size` [s] from `start_time`.
+    /// An empty system stepping by `step_size` \[s\] from `start_time`.
     pub fn new(start_time: f64, step_size: f64) -> Result<System> {
         if !(step_size > 0.0 && step_size.is_finite() && start_time.is_finite()) {
             return Err(Error::variable(
@@ -332,7 +332,7 @@ impl System {
         self.algorithm
     }
 
-    /// The communication step [s].
+    /// The communication step \[s\].
     pub fn step_size(&self) -> f64 {
         self.step_size
     }
