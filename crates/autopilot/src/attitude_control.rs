@@ -18,7 +18,6 @@
 //!   increment pushes further out, nor while the rotors are saturated in
 //!   the direction it would deepen.
 
-
 use super::pid::{increment_allowed_by_limit, Pid, PidGains, PidOutput};
 use super::velocity_control::adaptive_ki;
 

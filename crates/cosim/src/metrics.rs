@@ -6,7 +6,6 @@
 //! rule is (e(T)² − e(t0)²)·h/2, far below the differences between the
 //! autopilots that the table shows.
 
-
 /// ∫ e(t)² dt by the trapezoid rule over the samples (t_i, e_i).
 pub fn ise_trapezoid(t: &[f64], e: &[f64]) -> f64 {
     assert_eq!(t.len(), e.len(), "one error sample per time");
