@@ -1,54 +1,22 @@
-//! First-order motor lag, solved exactly (docs/ARCHITECTURE.md §2).
+//! First-order motor lag (docs/ARCHITECTURE.md §2.4).
 //!
-//! τ Ω̇ = Ω_cmd − Ω with Ω_cmd clamped to [0, omega_max] and held over a
-//! sub-step: Ω(s) = Ω_cmd + (Ω₀ − Ω_cmd) e^{−s/τ}, Ω̇(s) = (Ω_cmd − Ω(s))/τ.
-//! The exact solution is stable for any τ and step (an explicit integrator
-//! would not be for τ below the step), and the RK4 stages of the rigid body
-//! read Ω and Ω̇ at their own times. τ = 0 is an ideal motor: Ω = Ω_cmd.
+//! τ Ω̇ = clamp(Ω_cmd) − Ω with the command clamped to [0, omega_max] and
+//! held over a communication step. For τ > 0 the rotor speeds are states of
+//! the plant's derivative ([`crate::dynamics`]) and integrated by RK4 with
+//! the rigid body; the internal step is then kept at or below τ/2
+//! ([`crate::integrator::internal_step`]), inside RK4's stability limit
+//! (h/τ < 2.785) for this linear lag. τ = 0 is an ideal motor: Ω = clamp(Ω_cmd),
+//! algebraic, not integrated.
 
 /// Clamp a rotor-speed command to [0, omega_max] [rad/s].
 pub fn clamp_command(cmd: f64, omega_max: f64) -> f64 {
     cmd.clamp(0.0, omega_max)
 }
 
-/// The rotor speeds over one sub-step, from their values at its start.
-#[derive(Debug, Clone, Copy)]
-pub struct MotorTrajectory {
-    start: [f64; 4],
-    target: [f64; 4],
-    tau: f64,
-}
-
-impl MotorTrajectory {
-    /// Speeds `start` [rad/s] moving towards the clamped commands `target`
-    /// [rad/s] with time constant `tau` [s].
-    pub fn new(start: [f64; 4], target: [f64; 4], tau: f64) -> Self {
-        MotorTrajectory { start, target, tau }
-    }
-
-    /// Ω and Ω̇ [rad/s, rad/s²] at time `s` [s] into the sub-step, given
-    /// `decay` = e^{−s/τ} (computed once per stage time for all rotors).
-    pub fn at(&self, decay: f64) -> ([f64; 4], [f64; 4]) {
-        if self.tau == 0.0 {
-            return (self.target, [0.0; 4]);
-        }
-        let mut omega = [0.0; 4];
-        let mut rate = [0.0; 4];
-        for i in 0..4 {
-            omega[i] = self.target[i] + (self.start[i] - self.target[i]) * decay;
-            rate[i] = (self.target[i] - omega[i]) / self.tau;
-        }
-        (omega, rate)
-    }
-
-    /// e^{−s/τ} (unused, 0, for an ideal motor).
-    pub fn decay(&self, s: f64) -> f64 {
-        if self.tau == 0.0 {
-            0.0
-        } else {
-            (-s / self.tau).exp()
-        }
-    }
+/// Ω̇_i = (target_i − Ω_i)/τ [rad/s²] for speeds `omega` [rad/s], clamped
+/// commands `target` [rad/s] and time constant `tau` > 0 [s].
+pub fn lag_rates(omega: &[f64; 4], target: &[f64; 4], tau: f64) -> [f64; 4] {
+    std::array::from_fn(|i| (target[i] - omega[i]) / tau)
 }
 
 #[cfg(test)]
@@ -56,20 +24,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn reaches_63_percent_after_one_time_constant() {
-        let m = MotorTrajectory::new([0.0; 4], [100.0; 4], 0.05);
-        let (o, r) = m.at(m.decay(0.05));
-        // 1 − e^{−1} = 0.632..., exact up to rounding.
-        assert!((o[0] - 100.0 * (1.0 - (-1.0f64).exp())).abs() < 1e-12);
-        assert!((r[0] - (100.0 - o[0]) / 0.05).abs() < 1e-9);
-    }
-
-    #[test]
-    fn ideal_motor_follows_the_command() {
-        let m = MotorTrajectory::new([0.0; 4], [300.0; 4], 0.0);
-        let (o, r) = m.at(m.decay(0.001));
-        assert_eq!(o, [300.0; 4]);
-        assert_eq!(r, [0.0; 4]);
+    fn the_lag_pulls_towards_the_clamped_command() {
+        let r = lag_rates(&[100.0, 200.0, 300.0, 400.0], &[300.0; 4], 0.05);
+        assert_eq!(r, [4000.0, 2000.0, 0.0, -2000.0]);
         assert_eq!(clamp_command(-5.0, 10.0), 0.0);
         assert_eq!(clamp_command(50.0, 10.0), 10.0);
     }

@@ -1,5 +1,7 @@
 //! The quadrotor as an FMU model: parameters, inputs, the state of the rigid
-//! body and the motors, the force summation, and the outputs.
+//! body and the motors, the outputs, and the FMI calls. The physics (state
+//! vector, force summation, derivative) are in [`crate::dynamics`], the
+//! rotor models in [`crate::rotor_models`].
 //!
 //! **Outputs and feedthrough.** Outputs are computed at the end of every
 //! communication step (and at initialization) from the state and the inputs
@@ -13,25 +15,22 @@
 //! and each rotor starts at its commanded speed, clamped to
 //! [0, `omega_max`]: with the default inputs the vehicle starts in trim.
 
-use std::cell::{Cell, RefCell};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use nalgebra::Vector3;
 
-use super::airframe::{fuselage_drag, gravity_body};
+pub use super::dynamics::Loads;
+use super::dynamics::{self, Events, Fault, Inputs, Plant, PlantDerivative, PlantState};
 use super::frames::{cos_inclination, euler_from_quaternion, quaternion_from_euler};
-use super::geometry::{rotor_positions, SPIN};
-use super::inflow::rotor_inflow;
-use super::integrator::{rk4_step, substeps};
-use super::motor::{clamp_command, MotorTrajectory};
+use super::integrator::{internal_step, rk4_step, substeps};
 use super::params::{VehicleParams, DESIGN_HOVER_OMEGA};
-use super::rigid_body::{derivative, RigidBodyDerivative, RigidBodyState};
-use super::rotor::{quadratic_loads, RotorLoads, ToBody};
+use super::rigid_body::RigidBodyState;
+use super::rotor_models::{QuadraticRotor, RotorModel};
 use fmi_export::fmu_state::{StateReader, StateWriter};
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
-use rotor_aero::bem::{BladeElementRotor, RotorCondition};
+use rotor_aero::bem::BladeElementRotor;
 use rotor_aero::loadmap::{LoadMap, LoadMapFile};
 
 /// Largest air-relative speed the model accepts [m/s]: the aerodynamics are
@@ -41,7 +40,10 @@ pub const MAX_SPEED: f64 = 250.0;
 /// manoeuvre; beyond it the state is taken as diverged).
 pub const MAX_RATE: f64 = 200.0;
 
-/// Which rotor model computes the loads (`rotor_model`, docs/ARCHITECTURE.md §2).
+/// Which rotor model computes the loads (`rotor_model`, docs/ARCHITECTURE.md §2.3).
+/// Each code selects one [`RotorModel`] implementation in
+/// [`Quadrotor::with_plant`]; a new model is a new type implementing the
+/// trait and a new code here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RotorModelKind {
     /// 1: T = k_T Ω², Q = k_Q Ω² (paper eq. 11).
@@ -118,9 +120,6 @@ impl RotorAero {
     }
 }
 
-/// Where a rotor first left the load map's envelope: rotor, Ω, V_ip, V_ax.
-type Excursion = Option<(usize, f64, f64, f64)>;
-
 /// Initial conditions (parameters `x0 … r0`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct InitialConditions {
@@ -151,24 +150,6 @@ pub struct Outputs {
     pub inclination: f64,
 }
 
-/// Total loads on the vehicle at one instant.
-#[derive(Debug, Clone, Copy)]
-pub struct Loads {
-    /// Total force in body axes, gravity included [N].
-    pub force: Vector3<f64>,
-    /// Total moment about the centre of mass in body axes [N·m].
-    pub moment: Vector3<f64>,
-    /// Gravity alone, body axes [N].
-    pub weight: Vector3<f64>,
-    /// Rotors and fuselage without gravity, body axes [N] (what an
-    /// accelerometer senses, times the mass).
-    pub aerodynamic: Vector3<f64>,
-    /// Thrust per rotor [N].
-    pub thrust: [f64; 4],
-    /// Shaft torque per rotor [N·m].
-    pub torque: [f64; 4],
-}
-
 /// The quadrotor plant.
 #[derive(Debug, Clone)]
 pub struct Quadrotor {
@@ -190,18 +171,16 @@ pub struct Quadrotor {
     pub wind_ned: [f64; 3],
     /// Rigid-body state.
     pub body: RigidBodyState,
-    /// Rotor speeds [rad/s].
+    /// Rotor speeds [rad/s] (states for τ > 0, the clamped commands for an
+    /// ideal motor; see [`crate::dynamics`]).
     pub omega: [f64; 4],
     /// Outputs of the last step.
     pub out: Outputs,
     resources: Option<PathBuf>,
     aero: Option<Arc<RotorAero>>,
-    /// First excursion outside the map's envelope since the last check.
-    excursion: Cell<Excursion>,
-    /// Has the envelope warning been logged (once per instance)?
+    /// Has the envelope warning been logged (once per instance)? A latched
+    /// warning: part of the FMU state.
     envelope_warned: bool,
-    /// A blade-element solution that failed during the step.
-    aero_fault: RefCell<Option<String>>,
 }
 
 impl Default for Quadrotor {
@@ -220,139 +199,95 @@ impl Default for Quadrotor {
             out: Outputs::default(),
             resources: None,
             aero: None,
-            excursion: Cell::new(None),
             envelope_warned: false,
-            aero_fault: RefCell::new(None),
         }
     }
 }
 
 impl Quadrotor {
-    /// Force summation (paper eqs. 1 and 3): rotors, fuselage drag, gravity,
-    /// rotor gyroscopic moment −ω × h_r and spin-up reaction −J_r Σ Ω̇_i n_i.
-    pub fn loads(&self, s: &RigidBodyState, omega: &[f64; 4], omega_dot: &[f64; 4]) -> Loads {
-        let p = &self.params;
-        let q = s.unit_attitude();
-        let wind_b = q.inverse_transform_vector(&Vector3::from(self.wind_ned));
-        let positions = rotor_positions(p.arm_length);
-        let mut force = Vector3::zeros();
-        let mut moment = Vector3::zeros();
-        let mut thrust = [0.0; 4];
-        let mut torque = [0.0; 4];
-        let mut spin_momentum = 0.0; // Σ s_i Ω_i [rad/s]
-        let mut spin_accel = 0.0; // Σ s_i Ω̇_i [rad/s²]
-        for i in 0..4 {
-            let inflow = rotor_inflow(&s.velocity, &s.rates, &positions[i], &wind_b);
-            let rotor = match (self.rotor_model, &self.aero) {
-                (RotorModelKind::Quadratic, _) => quadratic_loads(omega[i], p.k_thrust, p.k_torque),
-                (RotorModelKind::LoadMap, Some(a)) => {
-                    let (l, clamped) =
-                        a.map
-                            .lookup_with(omega[i], inflow.in_plane, inflow.axial, p.rho, self.six_component_loads);
-                    if clamped && self.excursion.get().is_none() {
-                        self.excursion.set(Some((i, omega[i], inflow.in_plane, inflow.axial)));
-                    }
-                    l
-                }
-                (RotorModelKind::BladeElement, Some(a)) => {
-                    let c = RotorCondition {
-                        omega: omega[i].max(0.0),
-                        v_inplane: inflow.in_plane,
-                        v_axial: inflow.axial,
-                        rho: p.rho,
-                    };
-                    match a.bem.solve(&c) {
-                        Ok(s) => s.loads,
-                        Err(e) => {
-                            self.aero_fault.borrow_mut().get_or_insert(e);
-                            RotorLoads::default()
-                        }
-                    }
-                }
-                (_, None) => {
-                    self.aero_fault
-                        .borrow_mut()
-                        .get_or_insert_with(|| "no load map is loaded".to_owned());
-                    RotorLoads::default()
-                }
-            };
-            let (f, m) = rotor.to_body(&inflow, SPIN[i], self.six_component_loads);
-            force += f;
-            moment += m + positions[i].cross(&f);
-            thrust[i] = rotor.thrust;
-            torque[i] = rotor.torque;
-            spin_momentum += SPIN[i].sign() * omega[i];
-            spin_accel += SPIN[i].sign() * omega_dot[i];
-        }
-        let h_r = Vector3::new(0.0, 0.0, p.rotor_inertia * spin_momentum);
-        moment -= s.rates.cross(&h_r);
-        moment.z -= p.rotor_inertia * spin_accel;
-        let v_air = s.velocity - wind_b;
-        force += fuselage_drag(&v_air, p.rho, &p.drag_area);
-        let weight = gravity_body(&q, p.mass, p.g);
-        let aerodynamic = force;
-        force += weight;
-        Loads {
-            force,
-            moment,
-            weight,
-            aerodynamic,
-            thrust,
-            torque,
+    /// The state vector of the derivative (rigid body and rotor speeds).
+    pub fn state(&self) -> PlantState {
+        PlantState {
+            body: self.body,
+            omega: self.omega,
         }
     }
 
-    /// State derivative for given rotor speeds and accelerations.
-    pub fn derivative(&self, s: &RigidBodyState, omega: &[f64; 4], omega_dot: &[f64; 4]) -> RigidBodyDerivative {
-        let l = self.loads(s, omega, omega_dot);
-        derivative(s, &l.force, &l.moment, self.params.mass, &self.params.inertia)
-    }
-
-    fn targets(&self) -> [f64; 4] {
-        self.omega_cmd.map(|c| clamp_command(c, self.params.omega_max))
-    }
-
-    /// Integrate the state over `h` [s] without committing it.
-    pub fn integrate(&self, h: f64) -> (RigidBodyState, [f64; 4]) {
-        let n = substeps(h, self.max_step);
-        let dt = h / n as f64;
-        let target = self.targets();
-        let mut body = self.body;
-        let mut omega = self.omega;
-        for _ in 0..n {
-            let motor = MotorTrajectory::new(omega, target, self.params.motor_time_constant);
-            let decay_half = motor.decay(0.5 * dt);
-            let decay_full = motor.decay(dt);
-            body = rk4_step(&body, dt, |s, t| {
-                let decay = if t == 0.0 {
-                    1.0
-                } else if t < dt {
-                    decay_half
-                } else {
-                    decay_full
-                };
-                let (om, om_dot) = motor.at(decay);
-                self.derivative(s, &om, &om_dot)
-            });
-            omega = motor.at(decay_full).0;
+    /// The inputs held over the step.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            omega_cmd: self.omega_cmd,
+            wind_ned: self.wind_ned,
         }
-        (body, omega)
     }
 
-    /// Recompute the outputs from the state and the held inputs.
-    pub fn update_outputs(&mut self) {
-        let q = self.body.unit_attitude();
-        let omega_dot = if self.params.motor_time_constant > 0.0 {
-            let t = self.targets();
-            std::array::from_fn(|i| (t[i] - self.omega[i]) / self.params.motor_time_constant)
-        } else {
-            [0.0; 4]
+    /// Run `f` with the derivative's parameters: the vehicle and the rotor
+    /// model selected by `rotor_model` (docs/ARCHITECTURE.md §2.3).
+    /// [`Fault::NoLoadMap`] when that model needs a map that is not loaded.
+    pub fn with_plant<T>(&self, f: impl FnOnce(&Plant<'_>) -> Result<T, Fault>) -> Result<T, Fault> {
+        let quadratic;
+        let rotor: &dyn RotorModel = match (self.rotor_model, self.aero.as_deref()) {
+            (RotorModelKind::Quadratic, _) => {
+                quadratic = QuadraticRotor::of(&self.params);
+                &quadratic
+            }
+            (RotorModelKind::LoadMap, Some(a)) => &a.map,
+            (RotorModelKind::BladeElement, Some(a)) => &a.bem,
+            (_, None) => return Err(Fault::NoLoadMap),
         };
-        let l = self.loads(&self.body, &self.omega, &omega_dot);
+        f(&Plant {
+            params: &self.params,
+            rotor,
+            six_components: self.six_component_loads,
+        })
+    }
+
+    /// Force summation (paper eqs. 1 and 3, [`dynamics::loads`]) at the
+    /// rigid-body state `s` for given rotor speeds `omega` [rad/s] and their
+    /// rates `omega_dot` [rad/s²], with the wind input.
+    pub fn loads(&self, s: &RigidBodyState, omega: &[f64; 4], omega_dot: &[f64; 4]) -> Result<(Loads, Events), Fault> {
+        self.with_plant(|p| dynamics::loads(p, s, omega, omega_dot, &self.wind_ned))
+    }
+
+    /// The derivative ([`dynamics::derivative`]) at `x` with the held inputs.
+    pub fn derivative(&self, x: &PlantState) -> Result<(PlantDerivative, Events), Fault> {
+        let u = self.inputs();
+        self.with_plant(|p| dynamics::derivative(p, x, &u))
+    }
+
+    /// Integrate the state over `h` [s] without committing it: RK4 over
+    /// equal sub-steps of at most [`internal_step`], the inputs held. Returns
+    /// the state at the end and the events of every evaluation on the way
+    /// (the first excursion).
+    pub fn integrate(&self, h: f64) -> Result<(PlantState, Events), Fault> {
+        let n = substeps(h, internal_step(self.max_step, self.params.motor_time_constant));
+        let dt = h / n as f64;
+        let u = self.inputs();
+        self.with_plant(|p| {
+            let mut events = Events::default();
+            let mut x = self.state();
+            for _ in 0..n {
+                x = rk4_step(&x, dt, |s| {
+                    let (d, e) = dynamics::derivative(p, s, &u)?;
+                    events.merge(e);
+                    Ok(d)
+                })?;
+            }
+            Ok((x.with_ideal_motors(p.params, &u), events))
+        })
+    }
+
+    /// The outputs at the state `x` with the held inputs, and the events of
+    /// their evaluation.
+    pub fn outputs(&self, x: &PlantState) -> Result<(Outputs, Events), Fault> {
+        let u = self.inputs();
+        let (omega, omega_dot) = dynamics::rotor_speeds(&self.params, x, &u);
+        let (l, events) = self.loads(&x.body, &omega, &omega_dot)?;
+        let q = x.body.unit_attitude();
         let (phi, theta, psi) = euler_from_quaternion(&q);
-        let v_ned = q.transform_vector(&self.body.velocity);
+        let v_ned = q.transform_vector(&x.body.velocity);
         let sf = l.aerodynamic / self.params.mass;
-        self.out = Outputs {
+        let out = Outputs {
             euler: [phi, theta, psi],
             velocity_ned: [v_ned.x, v_ned.y, v_ned.z],
             thrust: l.thrust,
@@ -360,28 +295,34 @@ impl Quadrotor {
             specific_force: [sf.x, sf.y, sf.z],
             inclination: cos_inclination(&q).clamp(-1.0, 1.0).acos(),
         };
+        Ok((out, events))
     }
 
     /// Is the state inside the model's envelope? The message says what left it.
-    fn check_envelope(&self, body: &RigidBodyState, omega: &[f64; 4], t: f64) -> Result<(), String> {
-        if !body.is_finite() || omega.iter().any(|o| !o.is_finite()) {
+    fn check_envelope(&self, x: &PlantState, t: f64) -> Result<(), String> {
+        if !x.is_finite() {
             return Err(format!(
                 "the state became non-finite at t = {t} s (diverged); the step was not taken"
             ));
         }
-        let speed = body.velocity.norm();
+        let speed = x.body.velocity.norm();
         if speed > MAX_SPEED {
             return Err(format!(
                 "at t = {t} s the speed {speed:.1} m/s exceeds the model's envelope ({MAX_SPEED} m/s); the step was not taken"
             ));
         }
-        let rate = body.rates.norm();
+        let rate = x.body.rates.norm();
         if rate > MAX_RATE {
             return Err(format!(
                 "at t = {t} s the body rate {rate:.1} rad/s exceeds the model's envelope ({MAX_RATE} rad/s); the step was not taken"
             ));
         }
         Ok(())
+    }
+
+    /// Has the envelope warning been given (it is given once per instance)?
+    pub fn envelope_warned(&self) -> bool {
+        self.envelope_warned
     }
 
     /// A plant that uses the given map data (for tests and tools that
@@ -421,6 +362,8 @@ impl Quadrotor {
     }
 
     /// Set the initial state from the parameters (fmi2ExitInitializationMode).
+    /// An envelope excursion at the initial state is not warned about here
+    /// (the first step that sees it warns).
     pub fn initialize(&mut self) -> Result<(), String> {
         self.params.validate()?;
         self.ensure_aero()?;
@@ -429,17 +372,23 @@ impl Quadrotor {
         }
         let ic = &self.initial;
         let q = quaternion_from_euler(ic.euler[0], ic.euler[1], ic.euler[2]);
-        self.body = RigidBodyState {
+        let body = RigidBodyState {
             position: Vector3::from(ic.position),
             velocity: Vector3::from(ic.velocity),
             attitude: *q.quaternion(),
             rates: Vector3::from(ic.rates),
         };
-        self.omega = self.targets();
+        let u = self.inputs();
+        let x = PlantState {
+            body,
+            omega: dynamics::rotor_targets(&self.params, &u),
+        };
         let t0 = 0.0;
-        self.check_envelope(&self.body.clone(), &self.omega.clone(), t0)
-            .map_err(|e| format!("initial state: {e}"))?;
-        self.update_outputs();
+        self.check_envelope(&x, t0).map_err(|e| format!("initial state: {e}"))?;
+        let (out, _) = self.outputs(&x).map_err(|e| format!("initial state: {e}"))?;
+        self.body = x.body;
+        self.omega = x.omega;
+        self.out = out;
         Ok(())
     }
 }
@@ -467,30 +416,35 @@ impl FmuModel for Quadrotor {
     }
 
     fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
-        self.initialize()?;
-        self.excursion.set(None);
-        Ok(())
+        self.initialize()
     }
 
+    /// Integrate into temporaries ([`Quadrotor::integrate`]), check the
+    /// envelope, compute the outputs at the end, and commit only if all
+    /// succeeded; a rotor leaving the load map's envelope is warned about
+    /// once per instance.
     fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String> {
-        let (body, omega) = self.integrate(h);
-        if let Some(e) = self.aero_fault.borrow_mut().take() {
-            return Err(format!("at t = {time} s: {e}; the step was not taken"));
-        }
-        self.check_envelope(&body, &omega, time + h)?;
-        if let Some((i, o, vip, vax)) = self.excursion.take() {
+        let refused = |t: f64, e: Fault| format!("at t = {t} s: {e}; the step was not taken");
+        let (x, mut events) = self.integrate(h).map_err(|e| refused(time, e))?;
+        self.check_envelope(&x, time + h)?;
+        let (out, e) = self.outputs(&x).map_err(|e| refused(time + h, e))?;
+        events.merge(e);
+        if let Some(ex) = events.excursion {
             if !self.envelope_warned {
                 self.envelope_warned = true;
                 let [(o0, o1), (p0, p1), (a0, a1)] = self.aero.as_ref().map_or([(0.0, 0.0); 3], |a| a.map.envelope());
                 log.warning(&format!(
-                    "at t = {time} s rotor {} left the load map's envelope (Ω = {o:.1} rad/s in [{o0}, {o1}], V_ip = {vip:.2} m/s in [{p0}, {p1}], V_ax = {vax:.2} m/s in [{a0}, {a1}]); its loads are clamped to the envelope's edge (this warning is given once per instance)",
-                    i + 1
+                    "at t = {time} s rotor {} left the load map's envelope (Ω = {:.1} rad/s in [{o0}, {o1}], V_ip = {:.2} m/s in [{p0}, {p1}], V_ax = {:.2} m/s in [{a0}, {a1}]); its loads are clamped to the envelope's edge (this warning is given once per instance)",
+                    ex.rotor + 1,
+                    ex.omega,
+                    ex.v_inplane,
+                    ex.v_axial
                 ));
             }
         }
-        self.body = body;
-        self.omega = omega;
-        self.update_outputs();
+        self.body = x.body;
+        self.omega = x.omega;
+        self.out = out;
         Ok(())
     }
 
@@ -530,6 +484,7 @@ impl FmuModel for Quadrotor {
         w.f64s(&o.torque);
         w.f64s(&o.specific_force);
         w.f64(o.inclination);
+        w.bool(self.envelope_warned);
     }
 
     fn read_state(&mut self, r: &mut StateReader) -> Result<(), String> {
@@ -569,6 +524,7 @@ impl FmuModel for Quadrotor {
         r.f64s_into(&mut o.torque)?;
         r.f64s_into(&mut o.specific_force)?;
         o.inclination = r.f64()?;
+        self.envelope_warned = r.bool()?;
         Ok(())
     }
 }

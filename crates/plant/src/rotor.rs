@@ -1,6 +1,6 @@
-//! Rotor loads and their transfer to the body frame (docs/ARCHITECTURE.md §2).
+//! Transfer of a rotor's loads to the body frame (docs/ARCHITECTURE.md §2.2).
 //!
-//! A rotor model returns the six loads in the frame aligned with the rotor's
+//! A rotor model ([`crate::rotor_models`]) returns the six loads in the frame aligned with the rotor's
 //! in-plane inflow, for a rotor of the reference spin (clockwise seen from
 //! above). [`ToBody::to_body`] rotates them into the body frame and
 //! mirrors them for a counter-clockwise rotor.
@@ -33,17 +33,6 @@ impl ToBody for RotorLoads {
         let force = Vector3::new(0.0, 0.0, -self.thrust) - x_w * self.h_force + y_w * (s * side);
         let moment = Vector3::new(0.0, 0.0, -s * self.torque) + x_w * (s * self.roll_moment) + y_w * pitch;
         (force, moment)
-    }
-}
-
-/// The quadratic rotor of the paper's eq. 11: T = k_T Ω², Q = k_Q Ω², no
-/// dependence on inflow (valid in hover only: the paper's point).
-pub fn quadratic_loads(omega: f64, k_thrust: f64, k_torque: f64) -> RotorLoads {
-    let o2 = omega * omega;
-    RotorLoads {
-        thrust: k_thrust * o2,
-        torque: k_torque * o2,
-        ..Default::default()
     }
 }
 

@@ -180,9 +180,14 @@ fn motor_lag_has_the_stated_time_constant() {
     m.omega_cmd = [700.0; 4];
     run(&mut m, tau, tau / 30.0);
     let expected = 700.0 - 100.0 * (-1.0f64).exp();
-    // The motor is solved exactly over each sub-step: rounding only.
+    // The rotor speeds are RK4 states (docs/ARCHITECTURE.md §2.4): over n
+    // steps of z = h/τ = 1/30 the deviation from the command is off by the
+    // relative n·z⁵/120 (RK4's truncation of e^{−z}), here 1.0e-8 of
+    // 100·e^{−1} rad/s, 3.8e-7 rad/s; 1.5 times that is the bound.
+    let z: f64 = 1.0 / 30.0;
+    let bound = 1.5 * 100.0 * (-1.0f64).exp() * 30.0 * z.powi(5) / 120.0;
     for o in m.omega {
-        assert!((o - expected).abs() < 1e-9, "{o} vs {expected}");
+        assert!((o - expected).abs() < bound, "{o} vs {expected}");
     }
     // A command beyond omega_max is clamped.
     m.omega_cmd = [5000.0; 4];
@@ -203,12 +208,12 @@ fn gyroscopic_moment_of_unbalanced_rotor_spin() {
         m.initial.rates = [1.0, 0.0, 0.0];
     });
     let omega = [650.0, 550.0, 650.0, 550.0];
-    let l = m.loads(&m.body, &omega, &[0.0; 4]);
+    let l = m.loads(&m.body, &omega, &[0.0; 4]).unwrap().0;
     let h_z = m.params.rotor_inertia * 200.0;
     let aero_pitch: f64 = {
         let mut m0 = m.clone();
         m0.params.rotor_inertia = 0.0;
-        m0.loads(&m.body, &omega, &[0.0; 4]).moment.y
+        m0.loads(&m.body, &omega, &[0.0; 4]).unwrap().0.moment.y
     };
     assert!(
         (l.moment.y - aero_pitch - h_z).abs() < 1e-12,
@@ -217,8 +222,8 @@ fn gyroscopic_moment_of_unbalanced_rotor_spin() {
         h_z
     );
     // Spin-up of the clockwise rotors reacts on the body about −z.
-    let l2 = m.loads(&m.body, &[600.0; 4], &[100.0, 0.0, 0.0, 0.0]);
-    let l0 = m.loads(&m.body, &[600.0; 4], &[0.0; 4]);
+    let l2 = m.loads(&m.body, &[600.0; 4], &[100.0, 0.0, 0.0, 0.0]).unwrap().0;
+    let l0 = m.loads(&m.body, &[600.0; 4], &[0.0; 4]).unwrap().0;
     assert!((l2.moment.z - l0.moment.z + m.params.rotor_inertia * 100.0).abs() < 1e-12);
 }
 
@@ -284,4 +289,67 @@ fn diverging_state_is_refused_and_the_state_kept() {
         assert!(t < 10.0, "never left the envelope");
     };
     assert!(err.contains("body rate") && err.contains("envelope"), "{err}");
+}
+
+/// Everything that defines the model's future, as FmuModel::write_state
+/// saves it.
+fn serialized(m: &Quadrotor) -> Vec<u8> {
+    let mut w = fmi_export::fmu_state::StateWriter::new();
+    m.write_state(&mut w);
+    w.into_bytes()
+}
+
+#[test]
+fn a_blade_element_failure_refuses_the_step_and_keeps_the_state() {
+    let mut m = initialized(|m| {
+        m.rotor_model = RotorModelKind::BladeElement;
+        m.initial.position[2] = -50.0;
+    });
+    let mut log = MemoryLog::default();
+    m.do_step(0.0, 1e-3, &mut log).unwrap();
+    // A state the blade-element model cannot solve (as a diverged stage).
+    m.body.velocity.x = f64::NAN;
+    let before = serialized(&m);
+    let err = m.do_step(1e-3, 1e-3, &mut log).unwrap_err();
+    assert!(
+        err.contains("t = 0.001 s")
+            && err.contains("rotor 1")
+            && err.contains("non-finite")
+            && err.contains("not taken"),
+        "{err}"
+    );
+    assert_eq!(
+        serialized(&m),
+        before,
+        "nothing committed (the state holds a NaN: compared as bytes)"
+    );
+    // Nothing is latched either: repaired, the model steps again.
+    m.body.velocity.x = 0.0;
+    m.do_step(1e-3, 1e-3, &mut log).unwrap();
+}
+
+#[test]
+fn an_envelope_excursion_is_warned_once_and_the_warning_is_part_of_the_state() {
+    use fmi_export::fmu_state::StateReader;
+    let mut m = initialized(|m| m.initial.position[2] = -50.0);
+    let mut fresh = m.clone();
+    let mut log = MemoryLog::default();
+    // Far above the map's speed range (1200 rad/s).
+    m.params.omega_max = 1500.0;
+    m.omega_cmd = [1500.0; 4];
+    let warnings = |log: &MemoryLog| log.warnings.iter().filter(|w| w.contains("envelope")).count();
+    for k in 0..200 {
+        m.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+    }
+    assert_eq!(warnings(&log), 1, "{:?}", log.warnings);
+    assert!(m.envelope_warned());
+    // The latched warning travels with the FMU state.
+    let bytes = serialized(&m);
+    let mut r = StateReader::new(&bytes);
+    fresh.read_state(&mut r).unwrap();
+    r.finish().unwrap();
+    assert!(fresh.envelope_warned());
+    let mut log2 = MemoryLog::default();
+    fresh.do_step(0.2, 1e-3, &mut log2).unwrap();
+    assert_eq!(warnings(&log2), 0, "warned once per instance, restored state included");
 }

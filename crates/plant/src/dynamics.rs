@@ -1,0 +1,540 @@
+//! The plant as an ordinary differential equation ẋ = f(p, x, u)
+//! (docs/ARCHITECTURE.md §2.1, §2.4, §8 step 6): its state vector, inputs,
+//! parameters, and the derivative built from the force summation of paper
+//! eqs. 1–4.
+//!
+//! **State** ([`PlantState`], 17 numbers): the rigid body (NED position
+//! [m], body-axis velocity [m/s], body→NED attitude quaternion, body rates
+//! [rad/s]) and the four rotor speeds Ω_i [rad/s].
+//!
+//! **Motor states.** For τ = `motor_time_constant` > 0 each rotor speed is a
+//! state with the first-order lag Ω̇_i = (clamp(cmd_i) − Ω_i)/τ, integrated
+//! with the rigid body (one derivative for a Co-Simulation RK4 and a Model
+//! Exchange solver alike). For τ = 0 (ideal motor) the speed is algebraic,
+//! Ω_i = clamp(cmd_i): the derivative reads the commands, reports Ω̇_i = 0,
+//! and the rotor-speed entries of the state are not integrated (the
+//! integrator sets them to the clamped commands, see
+//! [`PlantState::with_ideal_motors`]). The clamp is to [0, `omega_max`].
+//!
+//! **Result.** [`derivative`] is a pure function. What makes the loads
+//! impossible to compute (a failed blade-element solution, a map-based model
+//! without its map) is an `Err` ([`Fault`]); what is only worth a warning
+//! (a rotor outside the load map's envelope, its loads clamped to the edge)
+//! comes back by value in [`Events`].
+
+use std::fmt;
+
+use nalgebra::{Quaternion, Vector3};
+
+use super::airframe::{fuselage_drag, gravity_body};
+use super::geometry::{rotor_positions, SPIN};
+use super::inflow::rotor_inflow;
+use super::motor::{clamp_command, lag_rates};
+use super::params::VehicleParams;
+use super::rigid_body::{self, RigidBodyDerivative, RigidBodyState};
+use super::rotor::ToBody;
+use super::rotor_models::RotorModel;
+
+/// The integrated state: rigid body and rotor speeds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantState {
+    /// Rigid-body state (position, velocity, attitude, rates).
+    pub body: RigidBodyState,
+    /// Rotor speeds Ω_1…Ω_4 [rad/s] (algebraic for an ideal motor, τ = 0).
+    pub omega: [f64; 4],
+}
+
+/// Time derivative of [`PlantState`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantDerivative {
+    /// Of the rigid body (eqs. 1–2).
+    pub body: RigidBodyDerivative,
+    /// Ω̇_1…Ω̇_4 [rad/s²] (0 for an ideal motor).
+    pub omega: [f64; 4],
+}
+
+/// The inputs, held over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inputs {
+    /// Commanded rotor speeds [rad/s] (clamped to [0, `omega_max`] here).
+    pub omega_cmd: [f64; 4],
+    /// Wind velocity in NED (where the air moves to) [m/s].
+    pub wind_ned: [f64; 3],
+}
+
+/// The parameters of the derivative: the vehicle and its rotor model.
+#[derive(Clone, Copy)]
+pub struct Plant<'a> {
+    /// Physical parameters.
+    pub params: &'a VehicleParams,
+    /// The model of every rotor's loads (docs/ARCHITECTURE.md §2.3).
+    pub rotor: &'a dyn RotorModel,
+    /// All six rotor loads (true) or the paper's four (false, §2.2).
+    pub six_components: bool,
+}
+
+/// A rotor outside the load map's envelope: its loads were clamped to the
+/// envelope's edge.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Excursion {
+    /// Rotor index, 0-based (rotor 1 is 0).
+    pub rotor: usize,
+    /// Its speed Ω [rad/s].
+    pub omega: f64,
+    /// Its in-plane inflow V_ip [m/s].
+    pub v_inplane: f64,
+    /// Its axial inflow V_ax [m/s].
+    pub v_axial: f64,
+}
+
+/// What an evaluation noticed without failing.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Events {
+    /// The first envelope excursion, if any.
+    pub excursion: Option<Excursion>,
+}
+
+impl Events {
+    /// Fold in the events of a later evaluation (the first excursion stays).
+    pub fn merge(&mut self, later: Events) {
+        if self.excursion.is_none() {
+            self.excursion = later.excursion;
+        }
+    }
+}
+
+/// Why the derivative could not be computed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Fault {
+    /// A rotor model returned an error for rotor `rotor` (0-based).
+    Rotor {
+        /// Rotor index, 0-based.
+        rotor: usize,
+        /// The model's message.
+        message: String,
+    },
+    /// The rotor model needs a load map and none is loaded.
+    NoLoadMap,
+}
+
+impl fmt::Display for Fault {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Fault::Rotor { rotor, message } => write!(f, "rotor {}: {message}", rotor + 1),
+            Fault::NoLoadMap => f.write_str("no load map is loaded"),
+        }
+    }
+}
+
+impl std::error::Error for Fault {}
+
+/// Total loads on the vehicle at one instant (eq. 1's right-hand side).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Loads {
+    /// Total force in body axes, gravity included [N].
+    pub force: Vector3<f64>,
+    /// Total moment about the centre of mass in body axes [N·m].
+    pub moment: Vector3<f64>,
+    /// Gravity alone, body axes [N].
+    pub weight: Vector3<f64>,
+    /// Rotors and fuselage without gravity, body axes [N] (what an
+    /// accelerometer senses, times the mass).
+    pub aerodynamic: Vector3<f64>,
+    /// Thrust per rotor [N].
+    pub thrust: [f64; 4],
+    /// Shaft torque per rotor [N·m].
+    pub torque: [f64; 4],
+}
+
+/// The rotors' loads summed in the body frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RotorTotals {
+    /// Σ F_i, body axes [N].
+    pub force: Vector3<f64>,
+    /// Σ (M_i + r_i × F_i) about the centre of mass, body axes [N·m].
+    pub moment: Vector3<f64>,
+    /// Thrust per rotor [N].
+    pub thrust: [f64; 4],
+    /// Shaft torque per rotor [N·m].
+    pub torque: [f64; 4],
+}
+
+impl PlantState {
+    /// `self + d·h` (an RK4 stage).
+    pub fn advanced(&self, d: &PlantDerivative, h: f64) -> Self {
+        PlantState {
+            body: self.body.advanced(&d.body, h),
+            omega: std::array::from_fn(|i| self.omega[i] + d.omega[i] * h),
+        }
+    }
+
+    /// Are all components finite?
+    pub fn is_finite(&self) -> bool {
+        self.body.is_finite() && self.omega.iter().all(|o| o.is_finite())
+    }
+
+    /// The same state with a unit attitude quaternion (after an RK4 step).
+    pub fn normalized(mut self) -> Self {
+        let n = self.body.attitude.norm();
+        self.body.attitude = Quaternion::from(self.body.attitude.coords / n);
+        self
+    }
+
+    /// The same state with the algebraic rotor speeds of an ideal motor
+    /// (τ = 0: Ω_i = clamp(cmd_i)); unchanged for τ > 0.
+    pub fn with_ideal_motors(mut self, params: &VehicleParams, u: &Inputs) -> Self {
+        if params.motor_time_constant == 0.0 {
+            self.omega = rotor_targets(params, u);
+        }
+        self
+    }
+}
+
+impl PlantDerivative {
+    /// Weighted sum of the four RK4 slopes: (k1 + 2 k2 + 2 k3 + k4) / 6.
+    pub fn rk4_combination(k: &[PlantDerivative; 4]) -> Self {
+        PlantDerivative {
+            body: RigidBodyDerivative::rk4_combination(&k.map(|d| d.body)),
+            omega: std::array::from_fn(|i| {
+                (k[0].omega[i] + (k[1].omega[i] + k[2].omega[i]) * 2.0 + k[3].omega[i]) / 6.0
+            }),
+        }
+    }
+}
+
+/// The clamped commands clamp(cmd_i) ∈ [0, `omega_max`] [rad/s].
+pub fn rotor_targets(params: &VehicleParams, u: &Inputs) -> [f64; 4] {
+    u.omega_cmd.map(|c| clamp_command(c, params.omega_max))
+}
+
+/// The rotor speeds Ω [rad/s] the loads see and their rates Ω̇ [rad/s²]:
+/// the state and the motor lag for τ > 0, the clamped commands and 0 for an
+/// ideal motor (τ = 0).
+pub fn rotor_speeds(params: &VehicleParams, x: &PlantState, u: &Inputs) -> ([f64; 4], [f64; 4]) {
+    let target = rotor_targets(params, u);
+    let tau = params.motor_time_constant;
+    if tau == 0.0 {
+        (target, [0.0; 4])
+    } else {
+        (x.omega, lag_rates(&x.omega, &target, tau))
+    }
+}
+
+/// ẋ = f(p, x, u): the derivative of the plant's state for parameters `p`,
+/// state `x` and inputs `u` (eqs. 1–4 and the motor lag), with the events
+/// of the evaluation; `Err` when the rotor model fails.
+pub fn derivative(p: &Plant<'_>, x: &PlantState, u: &Inputs) -> Result<(PlantDerivative, Events), Fault> {
+    let (omega, omega_dot) = rotor_speeds(p.params, x, u);
+    let (l, events) = loads(p, &x.body, &omega, &omega_dot, &u.wind_ned)?;
+    let body = rigid_body::derivative(&x.body, &l.force, &l.moment, p.params.mass, &p.params.inertia);
+    Ok((PlantDerivative { body, omega: omega_dot }, events))
+}
+
+/// The force summation (eqs. 1 and 3) for the rigid-body state `s`, rotor
+/// speeds `omega` [rad/s], their rates `omega_dot` [rad/s²] and the wind
+/// `wind_ned` [m/s], in four steps: the rotor loads in the body frame
+/// ([`rotor_loads_body`], eqs. 3–4), their gyroscopic and spin-up reaction
+/// moments ([`rotor_inertia_moment`], eq. 1), the fuselage drag on the
+/// air-relative velocity v_b − Rᵀ·w ([`fuselage_drag`], eq. 1 f_AK) and the
+/// weight ([`gravity_body`], eq. 1 f_GK).
+pub fn loads(
+    p: &Plant<'_>,
+    s: &RigidBodyState,
+    omega: &[f64; 4],
+    omega_dot: &[f64; 4],
+    wind_ned: &[f64; 3],
+) -> Result<(Loads, Events), Fault> {
+    let params = p.params;
+    let q = s.unit_attitude();
+    let wind_b = q.inverse_transform_vector(&Vector3::from(*wind_ned));
+    let (rotors, events) = rotor_loads_body(p, s, omega, &wind_b)?;
+    let moment = rotors.moment + rotor_inertia_moment(&s.rates, omega, omega_dot, params.rotor_inertia);
+    let aerodynamic = rotors.force + fuselage_drag(&(s.velocity - wind_b), params.rho, &params.drag_area);
+    let weight = gravity_body(&q, params.mass, params.g);
+    let l = Loads {
+        force: aerodynamic + weight,
+        moment,
+        weight,
+        aerodynamic,
+        thrust: rotors.thrust,
+        torque: rotors.torque,
+    };
+    Ok((l, events))
+}
+
+/// Rotor loads into the body frame and summed (eq. 3, f_AW = Σ f_AWi): per
+/// rotor, the inflow of eq. 4 (v_b + ω_b × r_i − Rᵀ·w, with the wind
+/// already in body axes `wind_b` [m/s]), the rotor model's loads, their
+/// transfer to the body frame (docs/ARCHITECTURE.md §2.2), and the moment
+/// of the hub force about the centre of mass r_i × F_i.
+pub fn rotor_loads_body(
+    p: &Plant<'_>,
+    s: &RigidBodyState,
+    omega: &[f64; 4],
+    wind_b: &Vector3<f64>,
+) -> Result<(RotorTotals, Events), Fault> {
+    let positions = rotor_positions(p.params.arm_length);
+    let mut totals = RotorTotals {
+        force: Vector3::zeros(),
+        moment: Vector3::zeros(),
+        thrust: [0.0; 4],
+        torque: [0.0; 4],
+    };
+    let mut events = Events::default();
+    for i in 0..4 {
+        let inflow = rotor_inflow(&s.velocity, &s.rates, &positions[i], wind_b);
+        let sample = p
+            .rotor
+            .loads(omega[i], &inflow, p.params.rho, p.six_components)
+            .map_err(|message| Fault::Rotor { rotor: i, message })?;
+        if sample.clamped && events.excursion.is_none() {
+            events.excursion = Some(Excursion {
+                rotor: i,
+                omega: omega[i],
+                v_inplane: inflow.in_plane,
+                v_axial: inflow.axial,
+            });
+        }
+        let (f, m) = sample.loads.to_body(&inflow, SPIN[i], p.six_components);
+        totals.force += f;
+        totals.moment += m + positions[i].cross(&f);
+        totals.thrust[i] = sample.loads.thrust;
+        totals.torque[i] = sample.loads.torque;
+    }
+    Ok((totals, events))
+}
+
+/// Moment of the rotors' spin inertia on the body [N·m] (part of eq. 1's
+/// inertial load, docs/ARCHITECTURE.md §2.1): the gyroscopic moment −ω_b × h_r
+/// of the spin momentum h_r = J_r (Σ s_i Ω_i) z_body, and the reaction of
+/// their spin-up −J_r (Σ s_i Ω̇_i) z_body, for body rates `rates` [rad/s],
+/// rotor speeds `omega` [rad/s], their rates `omega_dot` [rad/s²] and the
+/// spin inertia `j_r` of one rotor [kg·m²].
+pub fn rotor_inertia_moment(rates: &Vector3<f64>, omega: &[f64; 4], omega_dot: &[f64; 4], j_r: f64) -> Vector3<f64> {
+    let mut spin_momentum = 0.0; // Σ s_i Ω_i [rad/s]
+    let mut spin_accel = 0.0; // Σ s_i Ω̇_i [rad/s²]
+    for i in 0..4 {
+        spin_momentum += SPIN[i].sign() * omega[i];
+        spin_accel += SPIN[i].sign() * omega_dot[i];
+    }
+    let h_r = Vector3::new(0.0, 0.0, j_r * spin_momentum);
+    let mut m = -rates.cross(&h_r);
+    m.z -= j_r * spin_accel;
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inflow::RotorInflow;
+    use crate::integrator::rk4_step;
+    use crate::rotor_models::{QuadraticRotor, RotorSample};
+
+    /// A rotor model wrapping another with its thrust scaled by `factor`:
+    /// the shape of a correction such as ground effect, one new type.
+    struct ScaledThrust<M> {
+        inner: M,
+        factor: f64,
+    }
+
+    impl<M: RotorModel> RotorModel for ScaledThrust<M> {
+        fn loads(&self, omega: f64, inflow: &RotorInflow, rho: f64, six: bool) -> Result<RotorSample, String> {
+            let mut s = self.inner.loads(omega, inflow, rho, six)?;
+            s.loads.thrust *= self.factor;
+            Ok(s)
+        }
+    }
+
+    /// A quadratic rotor with an envelope: speeds above `limit` are clamped
+    /// to it and reported, as a load map does.
+    struct Limited {
+        inner: QuadraticRotor,
+        limit: f64,
+    }
+
+    impl RotorModel for Limited {
+        fn loads(&self, omega: f64, inflow: &RotorInflow, rho: f64, six: bool) -> Result<RotorSample, String> {
+            let s = self.inner.loads(omega.min(self.limit), inflow, rho, six)?;
+            Ok(RotorSample {
+                clamped: omega > self.limit,
+                ..s
+            })
+        }
+    }
+
+    fn hover(omega: f64) -> (PlantState, Inputs) {
+        let x = PlantState {
+            body: RigidBodyState::at_rest(),
+            omega: [omega; 4],
+        };
+        let u = Inputs {
+            omega_cmd: [omega; 4],
+            wind_ned: [0.0; 3],
+        };
+        (x, u)
+    }
+
+    fn plant<'a>(params: &'a VehicleParams, rotor: &'a dyn RotorModel) -> Plant<'a> {
+        Plant {
+            params,
+            rotor,
+            six_components: false,
+        }
+    }
+
+    #[test]
+    fn a_custom_rotor_model_drives_the_derivative() {
+        let params = VehicleParams::default();
+        let quadratic = QuadraticRotor::of(&params);
+        let doubled = ScaledThrust {
+            inner: quadratic,
+            factor: 2.0,
+        };
+        let (x, u) = hover(600.0);
+        let (d1, _) = derivative(&plant(&params, &quadratic), &x, &u).unwrap();
+        let (d2, _) = derivative(&plant(&params, &doubled), &x, &u).unwrap();
+        // The quadratic defaults hover at 600 rad/s (k_T = m g / (4·600²)):
+        // w' = 0 to rounding; twice the thrust accelerates up at g.
+        assert!(d1.body.velocity.z.abs() < 1e-12, "{}", d1.body.velocity.z);
+        assert!((d2.body.velocity.z + params.g).abs() < 1e-12, "{}", d2.body.velocity.z);
+        // The torques are untouched and balance (two rotors each way).
+        assert!(d2.body.rates.norm() < 1e-12);
+        assert_eq!(d2.omega, [0.0; 4], "the motors are at their commands");
+    }
+
+    #[test]
+    fn a_blade_element_failure_is_an_err_of_the_derivative() {
+        let params = VehicleParams::default();
+        let bem = rotor_aero::propellers::paper_15x4();
+        let (mut x, u) = hover(600.0);
+        // A diverged RK4 stage: the blade-element model refuses it.
+        x.body.velocity.x = f64::NAN;
+        let p = plant(&params, &bem);
+        match derivative(&p, &x, &u) {
+            Err(Fault::Rotor { rotor: 0, message }) => assert!(message.contains("non-finite"), "{message}"),
+            other => panic!("expected the blade-element failure of rotor 1, got {other:?}"),
+        }
+        // Nothing is remembered: the next evaluation at a good state works.
+        x.body.velocity.x = 0.0;
+        let (d, events) = derivative(&p, &x, &u).unwrap();
+        assert!(d.body.velocity.z.is_finite());
+        assert_eq!(events, Events::default());
+        let e = Fault::Rotor {
+            rotor: 2,
+            message: "why".into(),
+        };
+        assert_eq!(e.to_string(), "rotor 3: why");
+    }
+
+    #[test]
+    fn an_envelope_excursion_is_returned_by_value() {
+        let params = VehicleParams::default();
+        let limited = Limited {
+            inner: QuadraticRotor::of(&params),
+            limit: 750.0,
+        };
+        let p = plant(&params, &limited);
+        let (mut x, mut u) = hover(600.0);
+        x.body.velocity = Vector3::new(3.0, 0.0, -2.0); // forward, climbing
+        x.omega = [600.0, 700.0, 800.0, 900.0];
+        u.omega_cmd = x.omega;
+        let (_, events) = derivative(&p, &x, &u).unwrap();
+        // The first rotor outside (rotor 3, index 2) with its inflow.
+        let expected = Excursion {
+            rotor: 2,
+            omega: 800.0,
+            v_inplane: 3.0,
+            v_axial: 2.0,
+        };
+        assert_eq!(events.excursion, Some(expected));
+        // Pure: the same call gives the same answer, inside gives none.
+        assert_eq!(derivative(&p, &x, &u).unwrap().1.excursion, Some(expected));
+        x.omega = [700.0; 4];
+        assert_eq!(derivative(&p, &x, &u).unwrap().1, Events::default());
+        // Merging keeps the first.
+        let mut first = Events::default();
+        first.merge(Events {
+            excursion: Some(expected),
+        });
+        first.merge(Events {
+            excursion: Some(Excursion { rotor: 0, ..expected }),
+        });
+        assert_eq!(first.excursion, Some(expected));
+    }
+
+    #[test]
+    fn the_motor_states_follow_exp_minus_t_over_tau_to_rk4_accuracy() {
+        let params = VehicleParams::default();
+        let tau = params.motor_time_constant;
+        let quadratic = QuadraticRotor::of(&params);
+        let p = plant(&params, &quadratic);
+        let (mut x, mut u) = hover(600.0);
+        u.omega_cmd = [700.0, 500.0, 700.0, 2000.0]; // the last beyond omega_max
+        let target = [700.0, 500.0, 700.0, params.omega_max];
+        let h = 1e-3;
+        let z = h / tau;
+        // RK4 advances a deviation δ of the linear lag by R(z) = Σ_{k≤4}
+        // (−z)^k/k! instead of e^{−z}; R(z) e^{z} = 1 + z⁵/120 + O(z⁶), so
+        // after n steps δ_n = δ_0 e^{−n z} (1 + n z⁵/120 + …). With z = 1/30
+        // the relative error grows by 3.4·10⁻¹⁰ per step; the bound allows
+        // 1.5 times that (the O(z⁶) and cross terms are ≪ 0.5) plus rounding.
+        let mut worst = 0.0f64;
+        for n in 1..=300 {
+            x = rk4_step(&x, h, |s| derivative(&p, s, &u).map(|(d, _)| d)).unwrap();
+            let t = n as f64 * h;
+            for (i, (&o, &tg)) in x.omega.iter().zip(&target).enumerate() {
+                let d0 = 600.0 - tg;
+                let exact = tg + d0 * (-t / tau).exp();
+                let predicted = d0.abs() * (-t / tau).exp() * n as f64 * z.powi(5) / 120.0;
+                let bound = 1.5 * predicted + 1e-12 * tg;
+                let err = (o - exact).abs();
+                assert!(err <= bound, "t = {t}, rotor {}: {o} vs {exact} (bound {bound})", i + 1);
+                if predicted > 1e-9 {
+                    // Well above rounding (1e-13 of 1200 rad/s).
+                    worst = worst.max(err / predicted);
+                }
+            }
+        }
+        // The bound is not loose: the error is the z⁵/120 term.
+        assert!((0.8..1.5).contains(&worst), "worst error / predicted {worst}");
+        // After 10 τ the speeds are at the clamped commands to 5·10⁻⁵ of the step.
+        for (o, tg) in x.omega.iter().zip(target) {
+            assert!((o - tg).abs() < 5e-5 * (600.0 - tg).abs());
+        }
+    }
+
+    #[test]
+    fn an_ideal_motor_is_algebraic() {
+        let params = VehicleParams {
+            motor_time_constant: 0.0,
+            ..Default::default()
+        };
+        let quadratic = QuadraticRotor::of(&params);
+        let p = plant(&params, &quadratic);
+        let (mut x, mut u) = hover(600.0);
+        x.omega = [0.0; 4]; // ignored: Ω = clamp(cmd)
+        u.omega_cmd = [650.0, 650.0, 650.0, 5000.0];
+        let (d, _) = derivative(&p, &x, &u).unwrap();
+        assert_eq!(d.omega, [0.0; 4], "not integrated");
+        let (omega, _) = rotor_speeds(&params, &x, &u);
+        assert_eq!(omega, [650.0, 650.0, 650.0, params.omega_max]);
+        assert!(d.body.velocity.z < 0.0, "the commanded speeds lift it");
+        assert_eq!(x.with_ideal_motors(&params, &u).omega, omega);
+    }
+
+    #[test]
+    fn spin_up_reaction_uses_the_motor_rates_of_the_derivative() {
+        let params = VehicleParams::default();
+        let quadratic = QuadraticRotor::of(&params);
+        let p = plant(&params, &quadratic);
+        let (x, mut u) = hover(600.0);
+        let (d0, _) = derivative(&p, &x, &u).unwrap();
+        // Rotor 1 (clockwise) commanded 30 rad/s up: Ω̇_1 = 30/τ = 1000 rad/s²,
+        // reaction −J_r Ω̇_1 about z_body (the aerodynamic torques are at 600).
+        u.omega_cmd[0] = 630.0;
+        let (d1, _) = derivative(&p, &x, &u).unwrap();
+        assert!((d1.omega[0] - 30.0 / params.motor_time_constant).abs() < 1e-9);
+        let expected = -params.rotor_inertia * d1.omega[0] / params.inertia[2];
+        assert!((d1.body.rates.z - d0.body.rates.z - expected).abs() < 1e-12);
+    }
+}
