@@ -213,9 +213,14 @@ fn connections_wire_by_name_with_a_one_step_delay() {
         }
     }
     // A's rotor 1: first-order lag (the plant's default 0.03 s) from 600 to
-    // 650 from t = 0.101; the plant integrates the lag exactly, so only the
-    // rounding of exp() and of t_k remains (1e-9 rad/s of 650)
+    // 650 from t = 0.101. The plant integrates the rotor speed with RK4 at
+    // h = 1 ms: the local error on a lag of amplitude A is A (h/τ)^5/120 per
+    // step, and summed over the decay, k steps in, A k (h/τ)^5 e^(−kh/τ)/120,
+    // largest at k = τ/h: A (h/τ)^4 /(120 e) = 1.9e-7 rad/s for A = 50. The
+    // bound is 1.5 times that.
     let tau = 0.03;
+    let h: f64 = 1e-3;
+    let bound = 1.5 * 50.0 * (h / tau).powi(4) / (120.0 * std::f64::consts::E);
     for (k, &t) in rec.time.iter().enumerate() {
         let exact = if t <= 0.101 + 1e-12 {
             600.0
@@ -223,7 +228,7 @@ fn connections_wire_by_name_with_a_one_step_delay() {
             650.0 - 50.0 * (-(t - 0.101) / tau).exp()
         };
         assert!(
-            (a[0][k] - exact).abs() <= 1e-9,
+            (a[0][k] - exact).abs() <= bound,
             "t = {t}: a.omega_1 = {} vs {exact}",
             a[0][k]
         );
