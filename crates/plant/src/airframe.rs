@@ -2,9 +2,9 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-/// Fuselage drag in the body frame (eq. 1, f_AK) [N]: F = −½ ρ |v_a| (C_D A)_axis v_a per
+/// Fuselage drag in the body frame (eq. 1, f_AK) \[N\]: F = −½ ρ |v_a| (C_D A)_axis v_a per
 /// body axis, with v_a the air-relative velocity in the body frame [m/s],
-/// `rho` [kg/m³] and `drag_area` the C_D·A per axis [m²].
+/// `rho` [kg/m³] and `drag_area` the C_D·A per axis \[m²\].
 pub fn fuselage_drag(v_air_b: &Vector3<f64>, rho: f64, drag_area: &[f64; 3]) -> Vector3<f64> {
     let k = -0.5 * rho * v_air_b.norm();
     Vector3::new(
@@ -14,7 +14,7 @@ pub fn fuselage_drag(v_air_b: &Vector3<f64>, rho: f64, drag_area: &[f64; 3]) -> 
     )
 }
 
-/// Weight in the body frame (eq. 1, f_GK) [N]: Rᵀ·[0, 0, m g].
+/// Weight in the body frame (eq. 1, f_GK) \[N\]: Rᵀ·[0, 0, m g].
 pub fn gravity_body(q: &UnitQuaternion<f64>, mass: f64, g: f64) -> Vector3<f64> {
     q.inverse_transform_vector(&Vector3::new(0.0, 0.0, mass * g))
 }

@@ -4,7 +4,7 @@
 //! eqs. 1–4.
 //!
 //! **State** ([`PlantState`], 17 numbers): the rigid body (NED position
-//! [m], body-axis velocity [m/s], body→NED attitude quaternion, body rates
+//! \[m\], body-axis velocity [m/s], body→NED attitude quaternion, body rates
 //! [rad/s]) and the four rotor speeds Ω_i [rad/s].
 //!
 //! **Motor states.** For τ = `motor_time_constant` > 0 each rotor speed is a
@@ -131,16 +131,16 @@ impl std::error::Error for Fault {}
 /// Total loads on the vehicle at one instant (eq. 1's right-hand side).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Loads {
-    /// Total force in body axes, gravity included [N].
+    /// Total force in body axes, gravity included \[N\].
     pub force: Vector3<f64>,
     /// Total moment about the centre of mass in body axes [N·m].
     pub moment: Vector3<f64>,
-    /// Gravity alone, body axes [N].
+    /// Gravity alone, body axes \[N\].
     pub weight: Vector3<f64>,
-    /// Rotors and fuselage without gravity, body axes [N] (what an
+    /// Rotors and fuselage without gravity, body axes \[N\] (what an
     /// accelerometer senses, times the mass).
     pub aerodynamic: Vector3<f64>,
-    /// Thrust per rotor [N].
+    /// Thrust per rotor \[N\].
     pub thrust: [f64; 4],
     /// Shaft torque per rotor [N·m].
     pub torque: [f64; 4],
@@ -149,11 +149,11 @@ pub struct Loads {
 /// The rotors' loads summed in the body frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RotorTotals {
-    /// Σ F_i, body axes [N].
+    /// Σ F_i, body axes \[N\].
     pub force: Vector3<f64>,
     /// Σ (M_i + r_i × F_i) about the centre of mass, body axes [N·m].
     pub moment: Vector3<f64>,
-    /// Thrust per rotor [N].
+    /// Thrust per rotor \[N\].
     pub thrust: [f64; 4],
     /// Shaft torque per rotor [N·m].
     pub torque: [f64; 4],

@@ -17,7 +17,7 @@
 
 use nalgebra::{Quaternion, UnitQuaternion};
 
-/// Quaternion of the ZYX Euler angles roll φ, pitch θ, yaw ψ [rad]:
+/// Quaternion of the ZYX Euler angles roll φ, pitch θ, yaw ψ \[rad\]:
 /// q = q_z(ψ) ⊗ q_y(θ) ⊗ q_x(φ).
 pub fn quaternion_from_euler(phi: f64, theta: f64, psi: f64) -> UnitQuaternion<f64> {
     let (sr, cr) = (0.5 * phi).sin_cos();
@@ -31,7 +31,7 @@ pub fn quaternion_from_euler(phi: f64, theta: f64, psi: f64) -> UnitQuaternion<f
     ))
 }
 
-/// ZYX Euler angles (φ, θ, ψ) [rad] of a unit quaternion; ψ and φ in
+/// ZYX Euler angles (φ, θ, ψ) \[rad\] of a unit quaternion; ψ and φ in
 /// (−π, π], θ in [−π/2, π/2]. At θ = ±π/2 (gimbal lock) φ is reported 0 and
 /// the whole rotation about the vertical goes into ψ.
 pub fn euler_from_quaternion(q: &UnitQuaternion<f64>) -> (f64, f64, f64) {

@@ -42,7 +42,7 @@ pub const SPIN: [Spin; 4] = [
 /// Unit direction of rotors 1–4 from the centre in the body x–y plane.
 const DIRECTION: [[f64; 2]; 4] = [[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]];
 
-/// Position of each rotor hub in the body frame [m] for arm length `l` [m].
+/// Position of each rotor hub in the body frame \[m\] for arm length `l` \[m\].
 pub fn rotor_positions(l: f64) -> [Vector3<f64>; 4] {
     let a = l * std::f64::consts::FRAC_1_SQRT_2;
     DIRECTION.map(|[x, y]| Vector3::new(a * x, a * y, 0.0))

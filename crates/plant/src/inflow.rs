@@ -5,7 +5,7 @@
 //! * the axial inflow V_ax = −(v_i)_z [m/s], positive when climbing (air
 //!   enters the disk from above, the paper's "positive W");
 //! * the in-plane inflow V_ip = |(v_i)_xy| [m/s] with direction
-//!   β = atan2((v_i)_y, (v_i)_x) [rad], the direction in which the hub moves
+//!   β = atan2((v_i)_y, (v_i)_x) \[rad\], the direction in which the hub moves
 //!   through the air (the in-plane relative wind blows the other way).
 
 use nalgebra::Vector3;
@@ -23,13 +23,13 @@ pub struct RotorInflow {
 }
 
 impl RotorInflow {
-    /// The in-plane direction angle β [rad].
+    /// The in-plane direction angle β \[rad\].
     pub fn beta(&self) -> f64 {
         self.direction[1].atan2(self.direction[0])
     }
 }
 
-/// Inflow of a rotor at body position `r` [m] for body velocity `v_b` [m/s],
+/// Inflow of a rotor at body position `r` \[m\] for body velocity `v_b` [m/s],
 /// body rates `omega_b` [rad/s] and the wind already rotated into the body
 /// frame `wind_b` [m/s] (eq. 4).
 pub fn rotor_inflow(

@@ -14,7 +14,7 @@ pub fn clamp_command(cmd: f64, omega_max: f64) -> f64 {
 }
 
 /// Ω̇_i = (target_i − Ω_i)/τ [rad/s²] for speeds `omega` [rad/s], clamped
-/// commands `target` [rad/s] and time constant `tau` > 0 [s].
+/// commands `target` [rad/s] and time constant `tau` > 0 \[s\].
 pub fn lag_rates(omega: &[f64; 4], target: &[f64; 4], tau: f64) -> [f64; 4] {
     std::array::from_fn(|i| (target[i] - omega[i]) / tau)
 }

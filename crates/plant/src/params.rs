@@ -47,7 +47,7 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 pub const SEA_LEVEL_DENSITY: f64 = 1.225;
 /// The paper's design hover speed [rad/s].
 pub const DESIGN_HOVER_OMEGA: f64 = 600.0;
-/// Default mass [kg]: 4·T_map(600 rad/s)/g (see the module documentation).
+/// Default mass \[kg\]: 4·T_map(600 rad/s)/g (see the module documentation).
 pub const DEFAULT_MASS: f64 = 7.711171;
 /// Shaft torque of the default map at 600 rad/s in hover [N·m].
 pub const DEFAULT_HOVER_TORQUE: f64 = 0.3470439;
@@ -55,15 +55,15 @@ pub const DEFAULT_HOVER_TORQUE: f64 = 0.3470439;
 /// The physical parameters of the vehicle.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VehicleParams {
-    /// Total mass [kg].
+    /// Total mass \[kg\].
     pub mass: f64,
     /// Principal moments of inertia about body x, y, z [kg·m²].
     pub inertia: [f64; 3],
-    /// Distance from the centre of mass to each rotor axis [m].
+    /// Distance from the centre of mass to each rotor axis \[m\].
     pub arm_length: f64,
     /// Spin inertia of one rotor with its motor bell [kg·m²].
     pub rotor_inertia: f64,
-    /// Motor lag time constant [s] (0 = ideal motor).
+    /// Motor lag time constant \[s\] (0 = ideal motor).
     pub motor_time_constant: f64,
     /// Upper limit of rotor speed [rad/s].
     pub omega_max: f64,
@@ -71,7 +71,7 @@ pub struct VehicleParams {
     pub rho: f64,
     /// Gravitational acceleration [m/s²] (along +z of NED).
     pub g: f64,
-    /// Fuselage drag areas C_D·A along body x, y, z [m²].
+    /// Fuselage drag areas C_D·A along body x, y, z \[m²\].
     pub drag_area: [f64; 3],
     /// Quadratic thrust coefficient: T = k_T Ω² [N/(rad/s)²].
     pub k_thrust: f64,

@@ -123,11 +123,11 @@ impl RotorAero {
 /// Initial conditions (parameters `x0 … r0`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct InitialConditions {
-    /// Position NED [m].
+    /// Position NED \[m\].
     pub position: [f64; 3],
     /// Velocity in body axes [m/s].
     pub velocity: [f64; 3],
-    /// Roll, pitch, yaw [rad].
+    /// Roll, pitch, yaw \[rad\].
     pub euler: [f64; 3],
     /// Body rates [rad/s].
     pub rates: [f64; 3],
@@ -136,17 +136,17 @@ pub struct InitialConditions {
 /// What the plant reports, computed at the end of each step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outputs {
-    /// Roll φ, pitch θ, yaw ψ [rad], ψ in (−π, π].
+    /// Roll φ, pitch θ, yaw ψ \[rad\], ψ in (−π, π].
     pub euler: [f64; 3],
     /// Velocity in NED [m/s].
     pub velocity_ned: [f64; 3],
-    /// Thrust of each rotor [N].
+    /// Thrust of each rotor \[N\].
     pub thrust: [f64; 4],
     /// Shaft torque of each rotor [N·m].
     pub torque: [f64; 4],
     /// Specific force (what an accelerometer reads) in body axes [m/s²].
     pub specific_force: [f64; 3],
-    /// Inclination γ of the body z axis from the vertical [rad].
+    /// Inclination γ of the body z axis from the vertical \[rad\].
     pub inclination: f64,
 }
 
@@ -161,7 +161,7 @@ pub struct Quadrotor {
     pub six_component_loads: bool,
     /// Load-map file name, relative to the FMU's resources.
     pub loadmap_file: String,
-    /// Largest internal integration step [s].
+    /// Largest internal integration step \[s\].
     pub max_step: f64,
     /// Initial conditions.
     pub initial: InitialConditions,
@@ -255,7 +255,7 @@ impl Quadrotor {
         self.with_plant(|p| dynamics::derivative(p, x, &u))
     }
 
-    /// Integrate the state over `h` [s] without committing it: RK4 over
+    /// Integrate the state over `h` \[s\] without committing it: RK4 over
     /// equal sub-steps of at most [`internal_step`], the inputs held. Returns
     /// the state at the end and the events of every evaluation on the way
     /// (the first excursion).

@@ -2,8 +2,8 @@
 //!
 //! m (v̇ + ω × v) = F,  I ω̇ + ω × (I ω) = M,  ṗ = R v,  q̇ = ½ q ⊗ [0, ω],
 //! with v the velocity of the centre of mass relative to NED expressed in the
-//! body frame [m/s], ω the body rates [rad/s], p the NED position [m], q the
-//! body→NED attitude quaternion, F and M the total force [N] and moment about
+//! body frame [m/s], ω the body rates [rad/s], p the NED position \[m\], q the
+//! body→NED attitude quaternion, F and M the total force \[N\] and moment about
 //! the centre of mass [N·m] in the body frame. The inertia is diagonal
 //! (principal body axes: the vehicle is symmetric, paper assumptions).
 
@@ -12,7 +12,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 /// State of the rigid body.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidBodyState {
-    /// Position of the centre of mass in NED [m].
+    /// Position of the centre of mass in NED \[m\].
     pub position: Vector3<f64>,
     /// Velocity relative to NED, in body axes (u, v, w) [m/s].
     pub velocity: Vector3<f64>,
@@ -87,7 +87,7 @@ impl RigidBodyDerivative {
 }
 
 /// Newton–Euler equations: the derivative of `s` under body force `force`
-/// [N] and moment `moment` [N·m] for `mass` [kg] and principal inertia
+/// \[N\] and moment `moment` [N·m] for `mass` \[kg\] and principal inertia
 /// `inertia` [kg·m²].
 pub fn derivative(
     s: &RigidBodyState,

@@ -13,7 +13,7 @@ use super::inflow::RotorInflow;
 
 /// Transfer of a rotor's loads to the body frame.
 pub trait ToBody {
-    /// Force [N] and moment about the rotor hub [N·m] in the body frame for a
+    /// Force \[N\] and moment about the rotor hub [N·m] in the body frame for a
     /// rotor of spin `spin` seeing `inflow`. With `six_components` false the
     /// paper's four loads are kept (T, H, Q, M_r).
     fn to_body(&self, inflow: &RotorInflow, spin: Spin, six_components: bool) -> (Vector3<f64>, Vector3<f64>);

@@ -48,7 +48,7 @@ unsafe fn instance_mut<'a, M: FmuModel>(c: fmi2Component) -> Option<&'a mut Inst
 /// Run `body` on the instance behind `c` with every check of the standard.
 ///
 /// # Safety
-/// As [`instance_mut`].
+/// As `instance_mut`.
 pub unsafe fn guarded<M: FmuModel>(
     c: fmi2Component,
     name: &str,
