@@ -130,7 +130,7 @@ class Quad:
             v = self.vars[name]
             if v.type == "Real":
                 continue
-            elif v.type == "Integer":
+            elif v.type in ("Integer", "Enumeration"):  # both through fmi2SetInteger
                 self.fmu.setInteger([v.valueReference], [int(value)])
             elif v.type == "Boolean":
                 self.fmu.setBoolean([v.valueReference], [bool(value)])

@@ -56,6 +56,8 @@ def test_spec_interface(ap_md):
     assert v["mode"].causality == "input" and v["mode"].type == "Integer" and v["mode"].variability == "discrete"
     for name, unit in SPEC_OUTPUTS.items():
         assert v[name].causality == "output" and v[name].unit == unit, name
+        # a sampled controller: outputs change at communication points only
+        assert v[name].variability == "discrete", name
     gains = [n for n in v if re.fullmatch(r"k[pid]_\w+", n)]
     assert len(gains) >= 15, gains
     for name in SPEC_PARAMETERS + gains:
@@ -69,6 +71,39 @@ def test_spec_interface(ap_md):
     cs = ap_md.coSimulation
     assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert not cs.canBeInstantiatedOnlyOncePerProcess and not cs.needsExecutionTool
+
+
+def test_every_output_is_discrete(ap_md):
+    outputs = [x for x in ap_md.modelVariables if x.causality == "output"]
+    assert len(outputs) == len(SPEC_OUTPUTS)
+    assert [x.name for x in outputs if x.variability != "discrete"] == []
+
+
+# the ranges the autopilot enforces (AutopilotParams::validate, the setters)
+PARAMETER_RANGES = {
+    "omega_hover": ("0.0", None), "omega_min": ("0.0", None), "omega_max": ("0.0", None),
+    "w_omega": ("0.0", "1.0"), "max_tilt": ("0.0", repr(math.pi / 2)),
+    "ki_velocity_error_scale": ("0.0", None), "ki_psi_error_scale": ("0.0", None),
+    "derivative_time_constant": ("0.0", None), "washout_time_constant": ("0.0", None),
+    "max_climb_rate": ("0.0", None), "max_yaw_command": ("0.0", None), "k_gamma": ("0.0", None),
+}
+
+
+def test_parameter_ranges(ap_md):
+    v = {x.name: x for x in ap_md.modelVariables}
+    gains = [n for n in v if re.fullmatch(r"k[pid]_\w+", n) and not n.endswith("_scale")]
+    assert len(gains) == 17, gains
+    expected = {**PARAMETER_RANGES, **{g: ("0.0", None) for g in gains}}
+    for name, bounds in expected.items():
+        assert (v[name].min, v[name].max) == bounds, name
+    # k_wf is any finite number (negative by default)
+    assert (v["k_wf"].min, v["k_wf"].max) == (None, None)
+
+
+def test_no_model_exchange_attribute(ap_fmu_path):
+    xml = zipfile.ZipFile(ap_fmu_path).read("modelDescription.xml").decode()
+    root = xml[xml.index("<fmiModelDescription"):]
+    assert "numberOfEventIndicators" not in root[:root.index(">")]
 
 
 def test_no_direct_feedthrough_is_declared(ap_md):

@@ -182,8 +182,13 @@ def test_nan_parameter_is_error(unzipdir, md, fmu_log):
 
 # ---------------------------------------------------------------- value references
 
+def _api_type(v):
+    """The fmi2Get*/fmi2Set* family of a variable (Enumerations use Integer's)."""
+    return "Integer" if v.type == "Enumeration" else v.type
+
+
 def _unknown_vr(md, type_):
-    used = [v.valueReference for v in md.modelVariables if v.type == type_]
+    used = [v.valueReference for v in md.modelVariables if _api_type(v) == type_]
     return max(used, default=0) + 1000
 
 
@@ -215,7 +220,7 @@ def test_unknown_value_reference_other_types_is_error(running, md, type_, functi
 def test_value_reference_of_another_type_is_error(running, md, fmu_log):
     """A Real-only value reference used with fmi2GetInteger (no Integer has
     it) must be refused, not answered from some other table."""
-    ints = {v.valueReference for v in md.modelVariables if v.type == "Integer"}
+    ints = {v.valueReference for v in md.modelVariables if _api_type(v) == "Integer"}
     reals = [v for v in md.modelVariables if v.type == "Real" and v.valueReference not in ints]
     assert reals, "every Real value reference is also an Integer one"
     vr = reals[0].valueReference
@@ -386,3 +391,4 @@ def test_fmu_writes_nothing_to_stdout_or_stderr(unzipdir, md, capfd):
     out, err = capfd.readouterr()
     stray = [line for line in (out + err).splitlines() if line.strip() and not line.startswith("[FMU log]")]
     assert stray == [], "the FMU wrote to stdout/stderr itself:\n" + "\n".join(stray)
+

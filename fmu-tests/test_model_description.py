@@ -170,3 +170,36 @@ def test_model_structure_lists_every_output(md):
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     assert sorted(listed) == sorted(outputs), "ModelStructure/Outputs incomplete or extra"
     assert len(listed) == len(set(listed)), "an output is listed twice"
+
+
+# ---- ranges, interface type (FMI 2.0 §2.2.1) ----
+# parameters with a range the model enforces: name -> (min, max) as written
+PARAMETER_RANGES = {
+    **{name: ("0.0", None) for name in [
+        "mass", "Ixx", "Iyy", "Izz", "arm_length", "rotor_inertia", "motor_time_constant",
+        "omega_max", "rho", "g", "drag_area_x", "drag_area_y", "drag_area_z",
+        "k_thrust", "k_torque", "max_step",
+    ]},
+}
+
+
+def test_no_model_exchange_attribute(fmu_path, md):
+    with zipfile.ZipFile(fmu_path) as zf:
+        xml = zf.read("modelDescription.xml").decode()
+    root = xml[xml.index("<fmiModelDescription"):]
+    root = root[:root.index(">")]
+    assert "numberOfEventIndicators" not in root, "a Model Exchange attribute on a Co-Simulation FMU"
+    assert md.modelExchange is None
+
+
+@pytest.mark.parametrize("name,bounds", sorted(PARAMETER_RANGES.items()))
+def test_parameter_range(variables, name, bounds):
+    v = variables[name]
+    assert (v.min, v.max) == bounds, f"{name}: min/max {v.min}/{v.max}, expected {bounds}"
+    assert float(v.start) >= float(bounds[0])
+
+
+def test_initial_states_have_no_range(variables):
+    # the model enforces none per component (only envelopes on the state's norms)
+    for name in INITIAL_STATE_UNITS:
+        assert (variables[name].min, variables[name].max) == (None, None), name

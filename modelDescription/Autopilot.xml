@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{02952653-84b5-55f8-85cd-f06076484ba7}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{6de0ace4-4332-5856-b02d-773bc5bd6736}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -122,51 +122,51 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="omega_cmd_1" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Speed command of rotor 1 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
+    <ScalarVariable name="omega_cmd_1" valueReference="100" causality="output" variability="discrete" initial="calculated" description="Speed command of rotor 1 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="omega_cmd_2" valueReference="101" causality="output" variability="continuous" initial="calculated" description="Speed command of rotor 2 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
+    <ScalarVariable name="omega_cmd_2" valueReference="101" causality="output" variability="discrete" initial="calculated" description="Speed command of rotor 2 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="omega_cmd_3" valueReference="102" causality="output" variability="continuous" initial="calculated" description="Speed command of rotor 3 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
+    <ScalarVariable name="omega_cmd_3" valueReference="102" causality="output" variability="discrete" initial="calculated" description="Speed command of rotor 3 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="omega_cmd_4" valueReference="103" causality="output" variability="continuous" initial="calculated" description="Speed command of rotor 4 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
+    <ScalarVariable name="omega_cmd_4" valueReference="103" causality="output" variability="discrete" initial="calculated" description="Speed command of rotor 4 (eq. 5, clamped to [omega_min, omega_max]); connect to the plant&apos;s input of the same name">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="phi_demand" valueReference="104" causality="output" variability="continuous" initial="calculated" description="Demanded roll Phi_D (velocity controller in mode 0, phi_ref in mode 1)">
+    <ScalarVariable name="phi_demand" valueReference="104" causality="output" variability="discrete" initial="calculated" description="Demanded roll Phi_D (velocity controller in mode 0, phi_ref in mode 1)">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="theta_demand" valueReference="105" causality="output" variability="continuous" initial="calculated" description="Demanded pitch Theta_D (velocity controller in mode 0, theta_ref in mode 1; negative to fly forward)">
+    <ScalarVariable name="theta_demand" valueReference="105" causality="output" variability="discrete" initial="calculated" description="Demanded pitch Theta_D (velocity controller in mode 0, theta_ref in mode 1; negative to fly forward)">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="altitude_hold" valueReference="106" causality="output" variability="continuous" initial="calculated" description="Altitude held by the flight-level controller (while climbing: the measured altitude)">
+    <ScalarVariable name="altitude_hold" valueReference="106" causality="output" variability="discrete" initial="calculated" description="Altitude held by the flight-level controller (while climbing: the measured altitude)">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="u_phi" valueReference="107" causality="output" variability="continuous" initial="calculated" description="Roll control signal u_Phi (eq. 7)">
+    <ScalarVariable name="u_phi" valueReference="107" causality="output" variability="discrete" initial="calculated" description="Roll control signal u_Phi (eq. 7)">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="u_theta" valueReference="108" causality="output" variability="continuous" initial="calculated" description="Pitch control signal u_Theta (eq. 7)">
+    <ScalarVariable name="u_theta" valueReference="108" causality="output" variability="discrete" initial="calculated" description="Pitch control signal u_Theta (eq. 7)">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="u_psi" valueReference="109" causality="output" variability="continuous" initial="calculated" description="Yaw control signal u_Psi (eq. 7; azimuth enhancement included, limited to +-max_yaw_command)">
+    <ScalarVariable name="u_psi" valueReference="109" causality="output" variability="discrete" initial="calculated" description="Yaw control signal u_Psi (eq. 7; azimuth enhancement included, limited to +-max_yaw_command)">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="u_w" valueReference="110" causality="output" variability="continuous" initial="calculated" description="Collective signal u_W of the vertical-speed law (eq. 8), before the inclination compensation">
+    <ScalarVariable name="u_w" valueReference="110" causality="output" variability="discrete" initial="calculated" description="Collective signal u_W of the vertical-speed law (eq. 8), before the inclination compensation">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="delta_omega_gamma" valueReference="111" causality="output" variability="continuous" initial="calculated" description="Inclination compensation Delta_Omega = (1/sqrt(cos(phi) cos(theta)) - 1) omega_hover (eq. 14); added times k_gamma to the collective when enhanced_altitude">
+    <ScalarVariable name="delta_omega_gamma" valueReference="111" causality="output" variability="discrete" initial="calculated" description="Inclination compensation Delta_Omega = (1/sqrt(cos(phi) cos(theta)) - 1) omega_hover (eq. 14); added times k_gamma to the collective when enhanced_altitude">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 30 -->

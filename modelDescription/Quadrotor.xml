@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{165b61ca-c983-5567-852c-c2fe7df14d54}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{67bf6ecd-974b-5809-8dc0-0b045f600eb2}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

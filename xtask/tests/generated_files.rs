@@ -227,7 +227,10 @@ fn declared_initial_dependencies_cover_what_really_changes() {
                 let x = !get(&m);
                 set(&mut m, x).unwrap()
             }
-            Access::Integer { get, set: Some(set) } => {
+            Access::Integer { get, set: Some(set) }
+            | Access::Enumeration {
+                get, set: Some(set), ..
+            } => {
                 // rotor_model: the map (2) against the quadratic model (1).
                 let x = if get(&m) == 1 { 2 } else { 1 };
                 set(&mut m, x).unwrap()
@@ -313,7 +316,8 @@ fn every_spec_autopilot_variable_is_there_with_its_causality_and_unit() {
         match v.causality {
             // gains and switches are tunable during a run (docs/ARCHITECTURE.md §5)
             Causality::Parameter => assert_eq!(v.variability, Variability::Tunable, "{}", v.name),
-            Causality::Input | Causality::Output => {
+            // measured and operator Real inputs may vary continuously
+            Causality::Input => {
                 let expected = if v.base_type() == BaseType::Real {
                     Variability::Continuous
                 } else {
@@ -321,6 +325,9 @@ fn every_spec_autopilot_variable_is_there_with_its_causality_and_unit() {
                 };
                 assert_eq!(v.variability, expected, "{}", v.name)
             }
+            // a sampled controller: every output is piecewise constant
+            // between communication points
+            Causality::Output => assert_eq!(v.variability, Variability::Discrete, "{}", v.name),
             Causality::Local => panic!("{}: no locals", v.name),
         }
         if v.base_type() == BaseType::Real {
@@ -404,7 +411,10 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
                 let x = !get(&m);
                 set(&mut m, x)
             }
-            Access::Integer { get, set: Some(set) } => {
+            Access::Integer { get, set: Some(set) }
+            | Access::Enumeration {
+                get, set: Some(set), ..
+            } => {
                 let x = 1 - get(&m);
                 set(&mut m, x)
             }
@@ -458,7 +468,10 @@ fn autopilot_outputs_do_not_feed_through() {
                 let x = get(&m) + 0.3;
                 set(&mut m, x).unwrap()
             }
-            Access::Integer { get, set: Some(set) } => {
+            Access::Integer { get, set: Some(set) }
+            | Access::Enumeration {
+                get, set: Some(set), ..
+            } => {
                 let x = 1 - get(&m);
                 set(&mut m, x).unwrap()
             }
@@ -468,4 +481,285 @@ fn autopilot_outputs_do_not_feed_through() {
     assert_eq!(outputs(&m), before, "inputs reach the outputs only through a step");
     m.do_step(1e-3, 1e-3, &mut log).unwrap();
     assert_ne!(outputs(&m), before, "and they do after it");
+}
+
+/// The text of the first `<tag …>` element of `xml` whose attributes contain
+/// `needle` (up to its `>`).
+fn element<'a>(xml: &'a str, needle: &str) -> &'a str {
+    let at = xml.find(needle).unwrap_or_else(|| panic!("{needle} not in the XML"));
+    let start = if needle.starts_with('<') {
+        at
+    } else {
+        xml[..at].rfind('<').unwrap()
+    };
+    let end = at + xml[at..].find('>').unwrap();
+    &xml[start..=end]
+}
+
+/// The autopilot's outputs change only in fmi2DoStep: discrete. The plant's
+/// outputs are continuous; every non-Real input is discrete.
+#[test]
+fn variability_of_outputs_and_inputs() {
+    use fmi_export::variables::Variability;
+    let ap = Autopilot::interface();
+    for v in ap.table.all().iter().filter(|v| v.causality == Causality::Output) {
+        assert_eq!(v.variability, Variability::Discrete, "{}", v.name);
+        assert!(
+            element(&ap.model_description, &format!(r#"name="{}""#, v.name)).contains(r#"variability="discrete""#),
+            "{}",
+            v.name
+        );
+    }
+    let plant = Quadrotor::interface();
+    for v in plant.table.all().iter().filter(|v| v.causality == Causality::Output) {
+        assert_eq!(v.variability, Variability::Continuous, "{}", v.name);
+    }
+    for v in ap
+        .table
+        .all()
+        .iter()
+        .filter(|v| v.causality == Causality::Input && v.base_type() != BaseType::Real)
+    {
+        assert_eq!(v.variability, Variability::Discrete, "{}", v.name);
+    }
+    for v in plant.table.all() {
+        if v.base_type() != BaseType::Real && v.causality == Causality::Input {
+            assert_eq!(v.variability, Variability::Discrete, "{}", v.name);
+        }
+    }
+}
+
+/// A Co-Simulation-only FMU carries no Model Exchange attribute
+/// (numberOfEventIndicators is ignored for Co-Simulation, FMI 2.0.4 §2.2.1).
+#[test]
+fn no_model_exchange_attributes() {
+    for xml in [
+        &Quadrotor::interface().model_description,
+        &Autopilot::interface().model_description,
+    ] {
+        for me in [
+            "numberOfEventIndicators",
+            "<ModelExchange",
+            "<Derivatives",
+            "completedIntegratorStepNotNeeded",
+        ] {
+            assert!(!xml.contains(me), "{me} in a Co-Simulation-only description");
+        }
+    }
+}
+
+/// The ranges written to the XML (min/max) on the parameters where the models
+/// enforce one.
+const RANGES: &[(&str, &str, Option<f64>, Option<f64>)] = &[
+    // the plant: positive or non-negative (VehicleParams::validate, max_step)
+    ("Quadrotor", "mass", Some(0.0), None),
+    ("Quadrotor", "Ixx", Some(0.0), None),
+    ("Quadrotor", "Iyy", Some(0.0), None),
+    ("Quadrotor", "Izz", Some(0.0), None),
+    ("Quadrotor", "arm_length", Some(0.0), None),
+    ("Quadrotor", "rotor_inertia", Some(0.0), None),
+    ("Quadrotor", "motor_time_constant", Some(0.0), None),
+    ("Quadrotor", "omega_max", Some(0.0), None),
+    ("Quadrotor", "rho", Some(0.0), None),
+    ("Quadrotor", "g", Some(0.0), None),
+    ("Quadrotor", "drag_area_x", Some(0.0), None),
+    ("Quadrotor", "drag_area_y", Some(0.0), None),
+    ("Quadrotor", "drag_area_z", Some(0.0), None),
+    ("Quadrotor", "k_thrust", Some(0.0), None),
+    ("Quadrotor", "k_torque", Some(0.0), None),
+    ("Quadrotor", "max_step", Some(0.0), None),
+    // the autopilot (AutopilotParams::validate and the setters)
+    ("Autopilot", "omega_hover", Some(0.0), None),
+    ("Autopilot", "w_omega", Some(0.0), Some(1.0)),
+    ("Autopilot", "omega_min", Some(0.0), None),
+    ("Autopilot", "omega_max", Some(0.0), None),
+    ("Autopilot", "max_tilt", Some(0.0), Some(std::f64::consts::FRAC_PI_2)),
+    ("Autopilot", "ki_velocity_error_scale", Some(0.0), None),
+    ("Autopilot", "derivative_time_constant", Some(0.0), None),
+    ("Autopilot", "max_climb_rate", Some(0.0), None),
+    ("Autopilot", "ki_psi_error_scale", Some(0.0), None),
+    ("Autopilot", "max_yaw_command", Some(0.0), None),
+    ("Autopilot", "k_gamma", Some(0.0), None),
+    ("Autopilot", "washout_time_constant", Some(0.0), None),
+];
+
+#[test]
+fn ranged_parameters_carry_min_and_max_in_the_xml() {
+    let mut gains = 0;
+    for v in Autopilot::interface().table.all() {
+        if v.name.len() > 3 && ["kp_", "ki_", "kd_"].contains(&&v.name[..3]) && !v.name.ends_with("_scale") {
+            assert_eq!(v.min, Some(0.0), "gain {} is >= 0", v.name);
+            gains += 1;
+        }
+    }
+    assert_eq!(gains, 17);
+    for (model, name, min, max) in RANGES {
+        let (xml, table_min, table_max) = match *model {
+            "Quadrotor" => {
+                let v = Quadrotor::interface().table.by_name(name).unwrap();
+                (&Quadrotor::interface().model_description, v.min, v.max)
+            }
+            _ => {
+                let v = Autopilot::interface().table.by_name(name).unwrap();
+                (&Autopilot::interface().model_description, v.min, v.max)
+            }
+        };
+        assert_eq!((table_min, table_max), (*min, *max), "{model}.{name}");
+        let var = &xml[xml.find(&format!(r#"<ScalarVariable name="{name}""#)).unwrap()..];
+        let real = element(var, "<Real");
+        let attr = |a: &str, x: Option<f64>| match x {
+            Some(x) => assert!(real.contains(&format!(r#"{a}="{x:?}""#)), "{model}.{name}: {real}"),
+            None => assert!(!real.contains(&format!(" {a}=")), "{model}.{name}: {real}"),
+        };
+        attr("min", *min);
+        attr("max", *max);
+    }
+}
+
+/// The table's min/max say what the models enforce, no more and no less:
+/// a value just outside a declared bound is refused by the model itself
+/// (setter or exit-initialization validation, bypassing the export layer's
+/// check of the bound), and a negative value of a parameter without a
+/// declared minimum is accepted.
+#[test]
+fn table_ranges_are_what_the_models_enforce() {
+    fn check<M: FmuModel>(base: &M, ranged: &mut Vec<&'static str>) {
+        for v in M::interface()
+            .table
+            .all()
+            .iter()
+            .filter(|v| v.causality == Causality::Parameter)
+        {
+            let Access::Real { get, set: Some(set) } = v.access else {
+                continue;
+            };
+            let refused = |x: f64| {
+                let mut m = base.clone();
+                set(&mut m, x).is_err() || m.exit_initialization(&mut MemoryLog::default()).is_err()
+            };
+            let x0 = get(base);
+            match v.min {
+                Some(min) => {
+                    let below = min - 1e-9 * min.abs().max(1.0);
+                    assert!(refused(below), "{}: {below} is below min = {min} but accepted", v.name);
+                    ranged.push(v.name);
+                }
+                None => assert!(
+                    !refused(x0 - 0.1),
+                    "{} = {} is refused: the table should declare its minimum",
+                    v.name,
+                    x0 - 0.1
+                ),
+            }
+            match v.max {
+                Some(max) => {
+                    let above = max + 1e-9 * max.abs().max(1.0);
+                    assert!(refused(above), "{}: {above} is above max = {max} but accepted", v.name);
+                }
+                None => assert!(
+                    !refused(x0 * 1.01 + 1e-3),
+                    "{} = {} is refused: the table should declare its maximum",
+                    v.name,
+                    x0 * 1.01 + 1e-3
+                ),
+            }
+        }
+    }
+    let mut ranged = Vec::new();
+    check(&Quadrotor::with_aero(common::default_aero()), &mut ranged);
+    check(&Autopilot::default(), &mut ranged);
+    let mut expected: Vec<&str> = RANGES.iter().map(|r| r.1).collect();
+    expected.extend(
+        Autopilot::interface()
+            .table
+            .all()
+            .iter()
+            .filter(|v| {
+                v.name.len() > 3 && ["kp_", "ki_", "kd_"].contains(&&v.name[..3]) && !v.name.ends_with("_scale")
+            })
+            .map(|v| v.name),
+    );
+    ranged.sort_unstable();
+    expected.sort_unstable();
+    assert_eq!(ranged, expected);
+}
+
+/// The GUID is a name-based UUID of the description's content: any change
+/// of the description (here a variable's type and its variability) changes it.
+#[test]
+fn guid_changes_with_the_description() {
+    use fmi_export::variables::{EnumerationItem, EnumerationType, Initial, Variability, Variable, VariableTable};
+    static TY: EnumerationType = EnumerationType {
+        name: "T",
+        description: "t",
+        items: &[EnumerationItem {
+            name: "one",
+            value: 1,
+            description: "1",
+        }],
+    };
+    let table = |enumeration: bool, variability: Variability| {
+        let access = if enumeration {
+            Access::Enumeration {
+                ty: &TY,
+                get: |_: &Quadrotor| 1,
+                set: None,
+            }
+        } else {
+            Access::Integer {
+                get: |_: &Quadrotor| 1,
+                set: None,
+            }
+        };
+        VariableTable::new(vec![Variable {
+            name: "n",
+            vr: 1,
+            causality: Causality::Parameter,
+            variability,
+            initial: Some(Initial::Exact),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "n",
+            access,
+            initial_dependencies: &[],
+        }])
+    };
+    let iface = Quadrotor::interface();
+    let guid = |t: &VariableTable<Quadrotor>| {
+        let (guid, xml) = fmi_export::fmi2::model_description::generate::<Quadrotor>(
+            t,
+            &iface.units,
+            &iface.default_experiment,
+            &Quadrotor::default(),
+        );
+        assert!(xml.contains(&format!("guid=\"{guid}\"")));
+        guid
+    };
+    // the export layer's Enumeration: a SimpleType in TypeDefinitions
+    // (after UnitDefinitions, before LogCategories), the variable declares it
+    let (_, xml) = fmi_export::fmi2::model_description::generate::<Quadrotor>(
+        &table(true, Variability::Fixed),
+        &iface.units,
+        &iface.default_experiment,
+        &Quadrotor::default(),
+    );
+    let at = |tag: &str| xml.find(tag).unwrap_or_else(|| panic!("{tag} missing:\n{xml}"));
+    assert!(at("</UnitDefinitions>") < at("<TypeDefinitions>") && at("</TypeDefinitions>") < at("<LogCategories>"));
+    assert!(xml.contains(
+        "    <SimpleType name=\"T\" description=\"t\">\n      <Enumeration>\n        <Item name=\"one\" value=\"1\" description=\"1\"/>\n      </Enumeration>\n    </SimpleType>\n"
+    ));
+    assert!(xml.contains(r#"<Enumeration declaredType="T" start="1"/>"#), "{xml}");
+    let (_, plain) = fmi_export::fmi2::model_description::generate::<Quadrotor>(
+        &table(false, Variability::Fixed),
+        &iface.units,
+        &iface.default_experiment,
+        &Quadrotor::default(),
+    );
+    assert!(!plain.contains("TypeDefinitions"), "none without an Enumeration");
+    let a = guid(&table(true, Variability::Fixed));
+    assert_eq!(a, guid(&table(true, Variability::Fixed)), "deterministic");
+    assert_ne!(a, guid(&table(false, Variability::Fixed)), "Integer vs Enumeration");
+    assert_ne!(a, guid(&table(true, Variability::Tunable)), "fixed vs tunable");
 }

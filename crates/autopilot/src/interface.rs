@@ -20,7 +20,7 @@ use fmi_export::Interface;
 type A = Autopilot;
 type Setter = fn(&mut A, f64) -> Result<(), String>;
 
-use fmi_export::variables::row::{input, output, rpm};
+use fmi_export::variables::row::{input, rpm};
 
 #[allow(clippy::too_many_arguments)]
 fn param(
@@ -78,6 +78,19 @@ fn boolean(
 }
 
 const DEPS_OMEGA: &[&str] = &["omega_hover", "omega_min", "omega_max"];
+
+/// An output: piecewise constant between communication points (the
+/// autopilot is a sampled controller: its outputs change in fmi2DoStep only).
+fn output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+    get: fn(&A) -> f64,
+    deps: &'static [&'static str],
+) -> Variable<A> {
+    row::discrete(row::output(name, vr, unit, description, get, deps))
+}
 
 /// A finite value ≥ 0 (the table's `min = 0` says the same to the importer).
 fn non_negative(x: f64) -> Result<f64, String> {
@@ -195,7 +208,7 @@ fn variables() -> Vec<Variable<A>> {
     // ----- outputs -----
     macro_rules! cmd {
         ($name:literal, $vr:literal, $i:literal) => {
-            v.push(rpm::<A>(output::<A>(
+            v.push(rpm::<A>(output(
                 $name,
                 $vr,
                 "rad/s",
@@ -213,7 +226,7 @@ fn variables() -> Vec<Variable<A>> {
     cmd!("omega_cmd_2", 101, 2);
     cmd!("omega_cmd_3", 102, 3);
     cmd!("omega_cmd_4", 103, 4);
-    v.push(output::<A>(
+    v.push(output(
         "phi_demand",
         104,
         "rad",
@@ -221,7 +234,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.phi_demand,
         &[],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "theta_demand",
         105,
         "rad",
@@ -229,7 +242,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.theta_demand,
         &[],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "altitude_hold",
         106,
         "m",
@@ -237,7 +250,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.altitude_hold,
         &["altitude"],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "u_phi",
         107,
         "rad/s",
@@ -245,7 +258,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_phi,
         &[],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "u_theta",
         108,
         "rad/s",
@@ -253,7 +266,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_theta,
         &[],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "u_psi",
         109,
         "rad/s",
@@ -261,7 +274,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_psi,
         &[],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "u_w",
         110,
         "rad/s",
@@ -269,7 +282,7 @@ fn variables() -> Vec<Variable<A>> {
         |m| m.out.u_w,
         &[],
     ));
-    v.push(output::<A>(
+    v.push(output(
         "delta_omega_gamma",
         111,
         "rad/s",

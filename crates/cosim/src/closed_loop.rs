@@ -352,6 +352,10 @@ pub fn set_by_name<M: FmuModel>(model: &mut M, name: &str, value: Value) -> Resu
     let r = match (&v.access, value) {
         (Access::Real { set: Some(s), .. }, Value::Real(x)) => s(model, x),
         (Access::Integer { set: Some(s), .. }, Value::Integer(x)) => s(model, x),
+        (Access::Enumeration { ty, set: Some(s), .. }, Value::Integer(x)) => match ty.item(x) {
+            Some(_) => s(model, x),
+            None => Err(format!("{x} is not an item of {} ({})", ty.name, ty.listing())),
+        },
         (Access::Boolean { set: Some(s), .. }, Value::Boolean(x)) => s(model, x),
         _ => Err(format!("it is not a settable variable of type {value:?}")),
     };

@@ -43,6 +43,14 @@ impl VarType {
         }
     }
 
+    /// The type for messages: an Enumeration says that it takes Integers.
+    pub fn label(self) -> &'static str {
+        match self {
+            VarType::Enumeration => "Enumeration (set and read as Integer)",
+            t => t.name(),
+        }
+    }
+
     /// The FMI API the value goes through (Enumeration uses Integer's).
     pub fn access(self) -> VarType {
         if self == VarType::Enumeration {
@@ -517,6 +525,34 @@ mod tests {
         // value references are per base type
         assert_eq!(md.name_of(VarType::Integer, 3), Some("n"));
         assert_eq!(md.name_of(VarType::Real, 3), Some("a&b"));
+    }
+
+    #[test]
+    fn reads_enumerations_as_integers_past_their_type_definitions() {
+        let xml = XML
+            .replace(
+                "  <DefaultExperiment",
+                r#"  <UnitDefinitions><Unit name="m"><BaseUnit m="1"/></Unit></UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Mode"><Enumeration><Item name="a" value="1"/><Item name="b" value="2"/></Enumeration></SimpleType>
+  </TypeDefinitions>
+  <LogCategories><Category name="logAll"/></LogCategories>
+  <DefaultExperiment"#,
+            )
+            .replace(
+                "</ModelVariables>",
+                r#"  <ScalarVariable name="mode" valueReference="4" causality="input" variability="discrete"><Enumeration declaredType="Mode" start="2"/></ScalarVariable>
+  </ModelVariables>"#,
+            );
+        let md = ModelDescription::parse(&xml, Path::new("m.xml")).unwrap();
+        assert_eq!(md.variables.len(), 3, "the SimpleType's Enumeration is no variable");
+        let mode = md.variable("mode").unwrap();
+        assert_eq!(
+            (mode.vr, mode.kind, mode.kind.access(), mode.start.as_deref()),
+            (4, VarType::Enumeration, VarType::Integer, Some("2"))
+        );
+        assert_eq!(mode.variability, Variability::Discrete);
+        assert_eq!(md.name_of(VarType::Integer, 4), Some("mode"));
     }
 
     #[test]

@@ -254,7 +254,7 @@ fn to_value(v: &ScalarVariable, x: &toml::Value, what: &str, origin: &Path) -> R
     let bad = || {
         Error::scenario(
             origin,
-            format!("{what}: {x:?} is not a value of the {} variable", v.kind.name()),
+            format!("{what}: {x:?} is not a value of the {} variable", v.kind.label()),
         )
     };
     Ok(match (v.kind.access(), x) {

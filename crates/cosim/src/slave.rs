@@ -458,7 +458,7 @@ impl Slave {
                 format!("{}.{name}", self.name),
                 format!(
                     "is {}, cannot take the {} value {value:?}",
-                    v.kind.name(),
+                    v.kind.label(),
                     value.kind().name()
                 ),
             ));

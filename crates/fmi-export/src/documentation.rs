@@ -39,17 +39,27 @@ code{{background:#f4f4f4}}</style>\n</head>\n<body>"
             "<h2>{title}</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>type</th><th>unit</th><th>variability</th><th>start</th><th>description</th></tr>"
         );
         for v in iface.table.all().iter().filter(|v| v.causality == causality) {
-            let start = if v.has_start() {
+            let mut start = if v.has_start() {
                 start_text(&v.access, defaults)
             } else {
                 String::new()
             };
+            let mut type_name = v.base_type().name().to_owned();
+            if let Some(ty) = v.access.enumeration() {
+                type_name = format!(
+                    "Enumeration <a href=\"#type-{0}\"><code>{0}</code></a>",
+                    escape(ty.name)
+                );
+                if let Some(item) = start.parse().ok().and_then(|x| ty.item(x)) {
+                    start = format!("{start} ({})", escape(item.name));
+                }
+            }
             let _ = writeln!(
                 h,
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td></tr>",
                 escape(v.name),
                 v.vr,
-                v.base_type().name(),
+                type_name,
                 escape(v.unit.unwrap_or("")),
                 v.variability,
                 start,
@@ -57,6 +67,31 @@ code{{background:#f4f4f4}}</style>\n</head>\n<body>"
             );
         }
         let _ = writeln!(h, "</table>");
+    }
+    let types = iface.table.enumeration_types();
+    if !types.is_empty() {
+        let _ = writeln!(
+            h,
+            "<h2>Enumeration types</h2>\n<p>Set and read with fmi2SetInteger / fmi2GetInteger: the value column is the integer.</p>"
+        );
+        for ty in types {
+            let _ = writeln!(
+                h,
+                "<h3 id=\"type-{0}\"><code>{0}</code></h3>\n<p>{1}</p>\n<table>\n<tr><th>value</th><th>item</th><th>description</th></tr>",
+                escape(ty.name),
+                escape(ty.description)
+            );
+            for item in ty.items {
+                let _ = writeln!(
+                    h,
+                    "<tr><td>{}</td><td><code>{}</code></td><td>{}</td></tr>",
+                    item.value,
+                    escape(item.name),
+                    escape(item.description)
+                );
+            }
+            let _ = writeln!(h, "</table>");
+        }
     }
     let _ = writeln!(h, "</body>\n</html>");
     h

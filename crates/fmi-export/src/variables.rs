@@ -40,6 +40,44 @@ pub type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
 /// A setter of a String variable.
 pub type StrSetter<M> = for<'a> fn(&mut M, &'a str) -> Result<(), String>;
 
+/// One item of an [`EnumerationType`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EnumerationItem {
+    /// Item name (`<Item name>`).
+    pub name: &'static str,
+    /// The integer that fmi2GetInteger/fmi2SetInteger carry for it.
+    pub value: i32,
+    /// What the item means.
+    pub description: &'static str,
+}
+
+/// An enumeration type: a `<SimpleType>` with an `<Enumeration>` in
+/// `<TypeDefinitions>` (FMI 2.0.4 §2.2.3). Declared once by the model (a
+/// `static`), referred to by every variable of that type.
+#[derive(Debug, PartialEq, Eq)]
+pub struct EnumerationType {
+    /// `<SimpleType name>`, unique within the model (the variables'
+    /// `declaredType`).
+    pub name: &'static str,
+    /// `<SimpleType description>`.
+    pub description: &'static str,
+    /// The items, in the order written.
+    pub items: &'static [EnumerationItem],
+}
+
+impl EnumerationType {
+    /// The item whose value is `value`.
+    pub fn item(&self, value: i32) -> Option<&EnumerationItem> {
+        self.items.iter().find(|i| i.value == value)
+    }
+
+    /// `1 quadratic, 2 load_map, ...`: the items for messages.
+    pub fn listing(&self) -> String {
+        let items: Vec<String> = self.items.iter().map(|i| format!("{} {}", i.value, i.name)).collect();
+        items.join(", ")
+    }
+}
+
 /// The base type of a variable, with its getter and setter. Setters validate
 /// the value (range, finiteness) and return a message naming the fault.
 pub enum Access<M> {
@@ -52,6 +90,17 @@ pub enum Access<M> {
     },
     /// fmi2Integer.
     Integer {
+        /// Read the value.
+        get: fn(&M) -> i32,
+        /// Write the value, or explain why not.
+        set: Option<Setter<M, i32>>,
+    },
+    /// An Enumeration of type `ty`: accessed with fmi2GetInteger and
+    /// fmi2SetInteger (FMI 2.0.4 §2.2.7); the export layer refuses a value
+    /// that is not one of the items before the setter sees it.
+    Enumeration {
+        /// The type (its `<SimpleType>`).
+        ty: &'static EnumerationType,
         /// Read the value.
         get: fn(&M) -> i32,
         /// Write the value, or explain why not.
@@ -73,7 +122,27 @@ pub enum Access<M> {
     },
 }
 
-/// The four FMI base types.
+impl<M> Access<M> {
+    /// Getter and setter of an Integer or Enumeration (what fmi2GetInteger
+    /// and fmi2SetInteger reach), None for the other types.
+    #[allow(clippy::type_complexity)]
+    pub fn integer(&self) -> Option<(fn(&M) -> i32, Option<Setter<M, i32>>)> {
+        match *self {
+            Access::Integer { get, set } | Access::Enumeration { get, set, .. } => Some((get, set)),
+            _ => None,
+        }
+    }
+
+    /// The enumeration type, for an Enumeration.
+    pub fn enumeration(&self) -> Option<&'static EnumerationType> {
+        match *self {
+            Access::Enumeration { ty, .. } => Some(ty),
+            _ => None,
+        }
+    }
+}
+
+/// The FMI 2.0 variable types of a ScalarVariable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[allow(missing_docs)]
 pub enum BaseType {
@@ -81,16 +150,27 @@ pub enum BaseType {
     Integer,
     Boolean,
     String,
+    Enumeration,
 }
 
 impl BaseType {
-    /// The element name in modelDescription.xml and the suffix of fmi2Get*.
+    /// The element name in modelDescription.xml.
     pub fn name(self) -> &'static str {
         match self {
             BaseType::Real => "Real",
             BaseType::Integer => "Integer",
             BaseType::Boolean => "Boolean",
             BaseType::String => "String",
+            BaseType::Enumeration => "Enumeration",
+        }
+    }
+
+    /// The suffix of the fmi2Get*/fmi2Set* functions that access it
+    /// (an Enumeration goes through Integer's).
+    pub fn api(self) -> &'static str {
+        match self {
+            BaseType::Enumeration => "Integer",
+            t => t.name(),
         }
     }
 }
@@ -130,6 +210,7 @@ impl<M> Variable<M> {
         match self.access {
             Access::Real { .. } => BaseType::Real,
             Access::Integer { .. } => BaseType::Integer,
+            Access::Enumeration { .. } => BaseType::Enumeration,
             Access::Boolean { .. } => BaseType::Boolean,
             Access::String { .. } => BaseType::String,
         }
@@ -156,7 +237,7 @@ impl<M> Variable<M> {
     pub fn set_forbidden(&self, phase: SetPhase) -> Option<&'static str> {
         let writable = match self.access {
             Access::Real { set, .. } => set.is_some(),
-            Access::Integer { set, .. } => set.is_some(),
+            Access::Integer { set, .. } | Access::Enumeration { set, .. } => set.is_some(),
             Access::Boolean { set, .. } => set.is_some(),
             Access::String { set, .. } => set.is_some(),
         };
@@ -204,7 +285,28 @@ impl<M> VariableTable<M> {
             assert!(by_vr.insert(v.vr, i).is_none(), "duplicate value reference {}", v.vr);
             assert!(names.insert(v.name), "duplicate variable name {}", v.name);
         }
-        VariableTable { variables, by_vr }
+        let table = VariableTable { variables, by_vr };
+        let types = table.enumeration_types();
+        for (i, t) in types.iter().enumerate() {
+            assert!(!t.items.is_empty(), "enumeration type {} has no item", t.name);
+            assert!(
+                types[..i].iter().all(|u| u.name != t.name),
+                "two enumeration types named {}",
+                t.name
+            );
+            for (j, item) in t.items.iter().enumerate() {
+                assert!(
+                    t.items[..j]
+                        .iter()
+                        .all(|o| o.value != item.value && o.name != item.name),
+                    "enumeration type {}: item {} {} declared twice",
+                    t.name,
+                    item.value,
+                    item.name
+                );
+            }
+        }
+        table
     }
 
     /// All variables in declaration order (the ModelVariables order).
@@ -220,6 +322,18 @@ impl<M> VariableTable<M> {
     /// Look up by name.
     pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
         self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// The enumeration types the variables use, each once, in the order of
+    /// first use (the `<TypeDefinitions>`).
+    pub fn enumeration_types(&self) -> Vec<&'static EnumerationType> {
+        let mut types: Vec<&'static EnumerationType> = Vec::new();
+        for ty in self.variables.iter().filter_map(|v| v.access.enumeration()) {
+            if !types.iter().any(|t| std::ptr::eq(*t, ty)) {
+                types.push(ty);
+            }
+        }
+        types
     }
 
     /// 1-based index in ModelVariables (what ModelStructure refers to).
@@ -308,6 +422,13 @@ pub mod row {
                 None,
             )
         }
+    }
+
+    /// Piecewise constant between communication points (the outputs of a
+    /// sampled controller): `variability="discrete"`.
+    pub fn discrete<M>(mut v: Variable<M>) -> Variable<M> {
+        v.variability = Variability::Discrete;
+        v
     }
 
     /// A rotor speed: shown in rpm by tools that honour display units.

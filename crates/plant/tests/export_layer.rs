@@ -148,7 +148,7 @@ fn misuse_names_the_function_the_variable_and_the_fault() {
     assert_eq!(unsafe { ffi::get_real::<Quadrotor>(f.c, &vr, 1, &mut v) }, fmi2Error);
     assert!(
         f.last_error()
-            .contains("'rotor_model' (vr 213) is a Integer, not a Real"),
+            .contains("'rotor_model' (vr 213) is an Integer, not a Real"),
         "{}",
         f.last_error()
     );

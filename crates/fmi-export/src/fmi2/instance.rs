@@ -197,9 +197,9 @@ impl<M: FmuModel> Instance<M> {
         self.prepare_get()?;
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.variable(*vr)?;
-            match v.access {
-                Access::Integer { get, .. } => *slot = get(&self.model),
-                _ => return Err(type_mismatch(v, "Integer")),
+            match v.access.integer() {
+                Some((get, _)) => *slot = get(&self.model),
+                None => return Err(type_mismatch(v, "Integer")),
             }
         }
         Ok(fmi2Status::fmi2OK)
@@ -310,19 +310,28 @@ impl<M: FmuModel> Instance<M> {
         )
     }
 
-    /// fmi2SetInteger.
+    /// fmi2SetInteger (Integers and Enumerations; an Enumeration takes the
+    /// values of its items only).
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         self.set_values(
             "Integer",
             vrs,
             values,
-            |v, x| bounds(v, *x as f64),
-            |v, m| match v.access {
-                Access::Integer { get, .. } => Some(get(m)),
-                _ => None,
+            |v, x| {
+                if let Some(ty) = v.access.enumeration() {
+                    if ty.item(*x).is_none() {
+                        return Err(format!(
+                            "value {x} is not an item of the enumeration {} ({})",
+                            ty.name,
+                            ty.listing()
+                        ));
+                    }
+                }
+                bounds(v, *x as f64)
             },
-            |v, m, x| match v.access {
-                Access::Integer { set: Some(set), .. } => Some(set(m, x)),
+            |v, m| v.access.integer().map(|(get, _)| get(m)),
+            |v, m, x| match v.access.integer() {
+                Some((_, Some(set))) => Some(set(m, x)),
                 _ => None,
             },
         )
@@ -493,11 +502,22 @@ impl<M: FmuModel> Snapshot<M> {
 }
 
 fn type_mismatch<M>(v: &Variable<M>, requested: &str) -> String {
+    let t = v.base_type();
+    let api = if t.api() == t.name() {
+        String::new()
+    } else {
+        format!(" (accessed as {})", t.api())
+    };
+    let article = if t.name().starts_with(['A', 'E', 'I', 'O', 'U']) {
+        "an"
+    } else {
+        "a"
+    };
     format!(
-        "'{}' (vr {}) is a {}, not a {requested}",
+        "'{}' (vr {}) is {article} {}{api}, not a {requested}",
         v.name,
         v.vr,
-        v.base_type().name()
+        t.name()
     )
 }
 

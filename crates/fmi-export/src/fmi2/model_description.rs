@@ -89,7 +89,7 @@ fn initial(i: Initial) -> &'static str {
 pub fn start_text<M>(access: &Access<M>, defaults: &M) -> String {
     match access {
         Access::Real { get, .. } => real(get(defaults)),
-        Access::Integer { get, .. } => get(defaults).to_string(),
+        Access::Integer { get, .. } | Access::Enumeration { get, .. } => get(defaults).to_string(),
         Access::Boolean { get, .. } => if get(defaults) { "true" } else { "false" }.to_owned(),
         Access::String { get, .. } => escape(get(defaults)),
     }
@@ -123,7 +123,7 @@ fn document<M: FmuModel>(
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{}" author="quadrotor-fmu developers" version="{}" generationTool="quadrotor-fmu {}" variableNamingConvention="flat" numberOfEventIndicators="0">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{}" author="quadrotor-fmu developers" version="{}" generationTool="quadrotor-fmu {}" variableNamingConvention="flat">"#,
         escape(M::DESCRIPTION),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),
@@ -153,6 +153,32 @@ fn document<M: FmuModel>(
         let _ = writeln!(x, "    </Unit>");
     }
     let _ = writeln!(x, "  </UnitDefinitions>");
+    // FMI 2.0.4 §2.2.3: after UnitDefinitions, before LogCategories.
+    let types = table.enumeration_types();
+    if !types.is_empty() {
+        let _ = writeln!(x, "  <TypeDefinitions>");
+        for ty in types {
+            let _ = writeln!(
+                x,
+                r#"    <SimpleType name="{}" description="{}">"#,
+                escape(ty.name),
+                escape(ty.description)
+            );
+            let _ = writeln!(x, "      <Enumeration>");
+            for item in ty.items {
+                let _ = writeln!(
+                    x,
+                    r#"        <Item name="{}" value="{}" description="{}"/>"#,
+                    escape(item.name),
+                    item.value,
+                    escape(item.description)
+                );
+            }
+            let _ = writeln!(x, "      </Enumeration>");
+            let _ = writeln!(x, "    </SimpleType>");
+        }
+        let _ = writeln!(x, "  </TypeDefinitions>");
+    }
     let _ = writeln!(x, "  <LogCategories>");
     for c in Category::ALL {
         let _ = writeln!(
@@ -190,6 +216,9 @@ fn document<M: FmuModel>(
             escape(v.description)
         );
         let mut t = String::new();
+        if let Some(ty) = v.access.enumeration() {
+            let _ = write!(t, r#" declaredType="{}""#, escape(ty.name));
+        }
         if v.base_type() == BaseType::Real {
             if let Some(u) = v.unit {
                 let _ = write!(t, r#" unit="{}""#, escape(u));
@@ -254,7 +283,7 @@ fn document<M: FmuModel>(
 
 fn fmt_bound(t: BaseType, v: f64) -> String {
     match t {
-        BaseType::Integer => format!("{}", v as i64),
+        BaseType::Integer | BaseType::Enumeration => format!("{}", v as i64),
         _ => real(v),
     }
 }
