@@ -29,7 +29,7 @@ pub fn pd(gains: &PidGains, reference: f64, angle: f64, rate: f64) -> f64 {
 }
 
 /// The yaw controller's state.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct YawControl {
     /// The yaw PID.
     pub pid: Pid,

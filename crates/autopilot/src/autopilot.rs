@@ -43,10 +43,8 @@ use super::enhancements::{delta_omega_gamma, AzimuthCoupling};
 use super::flight_level::FlightLevel;
 use super::mixer::{Mixer, PITCH, ROLL, YAW};
 use super::params::AutopilotParams;
-use super::pid::{Pid, PidGains};
+use super::pid::Pid;
 use super::velocity_control::{heading_frame, VelocityControl, VelocityInputs};
-use super::washout::{FilteredDerivative, Washout};
-use fmi_export::fmu_state::{StateReader, StateWriter};
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
 
@@ -54,7 +52,7 @@ use fmi_export::FmuModel;
 pub const ATTITUDE_REFERENCE_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
 
 /// Flight mode (`mode` input).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum Mode {
     /// 0: the operator sets velocities, climb rate and azimuth.
     #[default]
@@ -75,7 +73,7 @@ impl Mode {
 }
 
 /// The measured inputs (the plant's outputs of the same names).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Measurements {
     /// Velocity north, east, down (NED) [m/s].
     pub v_ned: [f64; 3],
@@ -88,7 +86,7 @@ pub struct Measurements {
 }
 
 /// The operator's inputs.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct OperatorInputs {
     /// Flight mode.
     pub mode: Mode,
@@ -107,7 +105,7 @@ pub struct OperatorInputs {
 }
 
 /// The controller's memory.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct ControllerState {
     /// Horizontal velocity controllers.
     pub velocity: VelocityControl,
@@ -122,7 +120,7 @@ pub struct ControllerState {
 }
 
 /// The outputs, held between steps.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Outputs {
     /// Rotor speed commands [rad/s].
     pub omega_cmd: [f64; 4],
@@ -145,7 +143,7 @@ pub struct Outputs {
 }
 
 /// The autopilot.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Autopilot {
     /// Parameters.
     pub params: AutopilotParams,
@@ -361,173 +359,18 @@ impl FmuModel for Autopilot {
         Ok(())
     }
 
-    fn write_state(&self, w: &mut StateWriter) {
-        write_params(&self.params, w);
-        let m = &self.measured;
-        w.f64s(&m.v_ned);
-        w.f64s(&m.rates);
-        w.f64s(&m.euler);
-        w.f64(m.altitude);
-        let o = &self.operator;
-        w.i32(o.mode as i32);
-        w.f64s(&[o.u_ref, o.v_ref, o.climb_rate_ref, o.psi_ref, o.phi_ref, o.theta_ref]);
-        let s = &self.state;
-        let v = &s.velocity;
-        w.f64(v.longitudinal.integral);
-        w.f64(v.lateral.integral);
-        write_washout(&v.du.washout, w);
-        write_washout(&v.dv.washout, w);
-        let f = &s.flight_level;
-        w.f64(f.altitude_hold);
-        w.bool(f.holding);
-        w.f64(f.vertical_speed.integral);
-        write_washout(&f.dc.washout, w);
-        w.f64(s.yaw.pid.integral);
-        write_washout(&s.azimuth.washout, w);
-        w.i32(s.last_mode as i32);
-        let out = &self.out;
-        w.f64s(&out.omega_cmd);
-        w.f64s(&[
-            out.phi_demand,
-            out.theta_demand,
-            out.altitude_hold,
-            out.u_phi,
-            out.u_theta,
-            out.u_psi,
-            out.u_w,
-            out.delta_omega_gamma,
-        ]);
+    /// The whole model: parameters, measurements, operator inputs, the
+    /// controller's integrators and filters, and the held outputs.
+    type State = Autopilot;
+
+    fn save_state(&self) -> Autopilot {
+        self.clone()
     }
 
-    fn read_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        self.params = read_params(r)?;
-        let m = &mut self.measured;
-        r.f64s_into(&mut m.v_ned)?;
-        r.f64s_into(&mut m.rates)?;
-        r.f64s_into(&mut m.euler)?;
-        m.altitude = r.f64()?;
-        let o = &mut self.operator;
-        o.mode = Mode::from_code(r.i32()?)?;
-        let mut refs = [0.0; 6];
-        r.f64s_into(&mut refs)?;
-        [o.u_ref, o.v_ref, o.climb_rate_ref, o.psi_ref, o.phi_ref, o.theta_ref] = refs;
-        let s = &mut self.state;
-        s.velocity.longitudinal.integral = r.f64()?;
-        s.velocity.lateral.integral = r.f64()?;
-        s.velocity.du = FilteredDerivative {
-            washout: read_washout(r)?,
-        };
-        s.velocity.dv = FilteredDerivative {
-            washout: read_washout(r)?,
-        };
-        let f = &mut s.flight_level;
-        f.altitude_hold = r.f64()?;
-        f.holding = r.bool()?;
-        f.vertical_speed.integral = r.f64()?;
-        f.dc = FilteredDerivative {
-            washout: read_washout(r)?,
-        };
-        s.yaw.pid.integral = r.f64()?;
-        s.azimuth.washout = read_washout(r)?;
-        s.last_mode = Mode::from_code(r.i32()?)?;
-        let out = &mut self.out;
-        r.f64s_into(&mut out.omega_cmd)?;
-        let mut d = [0.0; 8];
-        r.f64s_into(&mut d)?;
-        [
-            out.phi_demand,
-            out.theta_demand,
-            out.altitude_hold,
-            out.u_phi,
-            out.u_theta,
-            out.u_psi,
-            out.u_w,
-            out.delta_omega_gamma,
-        ] = d;
-        self.params.validate()
+    fn restore_state(&mut self, saved: Autopilot) -> Result<(), String> {
+        *self = saved;
+        Ok(())
     }
-}
-
-fn write_washout(f: &Washout, w: &mut StateWriter) {
-    w.f64(f.lowpass);
-    w.bool(f.primed);
-}
-
-fn read_washout(r: &mut StateReader) -> Result<Washout, String> {
-    Ok(Washout {
-        lowpass: r.f64()?,
-        primed: r.bool()?,
-    })
-}
-
-fn write_gains(g: &PidGains, w: &mut StateWriter) {
-    w.f64s(&[g.kp, g.ki, g.kd]);
-}
-
-fn read_gains(r: &mut StateReader) -> Result<PidGains, String> {
-    let mut k = [0.0; 3];
-    r.f64s_into(&mut k)?;
-    Ok(PidGains {
-        kp: k[0],
-        ki: k[1],
-        kd: k[2],
-    })
-}
-
-fn write_params(p: &AutopilotParams, w: &mut StateWriter) {
-    w.f64s(&[p.omega_hover, p.w_omega, p.omega_min, p.omega_max, p.max_tilt]);
-    write_gains(&p.velocity_u, w);
-    write_gains(&p.velocity_v, w);
-    w.f64s(&[
-        p.ki_velocity_error_scale,
-        p.derivative_time_constant,
-        p.kp_h,
-        p.max_climb_rate,
-    ]);
-    write_gains(&p.vertical_speed, w);
-    write_gains(&p.roll, w);
-    write_gains(&p.pitch, w);
-    write_gains(&p.yaw, w);
-    w.f64(p.max_yaw_command);
-    w.f64(p.ki_psi_error_scale);
-    w.bool(p.enhanced_altitude);
-    w.f64(p.k_gamma);
-    w.bool(p.enhanced_azimuth);
-    w.f64(p.k_wf);
-    w.f64(p.washout_time_constant);
-}
-
-fn read_params(r: &mut StateReader) -> Result<AutopilotParams, String> {
-    let mut a = [0.0; 5];
-    r.f64s_into(&mut a)?;
-    let velocity_u = read_gains(r)?;
-    let velocity_v = read_gains(r)?;
-    let mut b = [0.0; 4];
-    r.f64s_into(&mut b)?;
-    Ok(AutopilotParams {
-        omega_hover: a[0],
-        w_omega: a[1],
-        omega_min: a[2],
-        omega_max: a[3],
-        max_tilt: a[4],
-        velocity_u,
-        velocity_v,
-        ki_velocity_error_scale: b[0],
-        derivative_time_constant: b[1],
-        kp_h: b[2],
-        max_climb_rate: b[3],
-        vertical_speed: read_gains(r)?,
-        roll: read_gains(r)?,
-        pitch: read_gains(r)?,
-        yaw: read_gains(r)?,
-        max_yaw_command: r.f64()?,
-        ki_psi_error_scale: r.f64()?,
-        enhanced_altitude: r.bool()?,
-        k_gamma: r.f64()?,
-        enhanced_azimuth: r.bool()?,
-        k_wf: r.f64()?,
-        washout_time_constant: r.f64()?,
-    })
 }
 
 #[cfg(test)]

@@ -63,7 +63,7 @@ pub fn delta_omega_gamma(phi: f64, theta: f64, omega_hover: f64) -> f64 {
 }
 
 /// The azimuth enhancement: k_wf·WoF(Φ·Θ) [rad/s of u_Ψ].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct AzimuthCoupling {
     /// The washout filter of Φ·Θ \[rad²\].
     pub washout: Washout,

@@ -20,7 +20,7 @@ use super::pid::{Pid, PidGains, PidOutput};
 use super::washout::FilteredDerivative;
 
 /// State of the flight-level controller.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct FlightLevel {
     /// The held altitude \[m\] (valid when `holding`).
     pub altitude_hold: f64,

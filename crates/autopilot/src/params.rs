@@ -47,7 +47,7 @@
 use super::pid::PidGains;
 
 /// The autopilot's parameters (all tunable during a run, docs/ARCHITECTURE.md §5).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct AutopilotParams {
     /// Ω_H, the rotor speed of hover trim (eq. 5) [rad/s]. Default 600: the
     /// paper's design hover point and the default plant's hover speed.

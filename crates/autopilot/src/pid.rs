@@ -14,7 +14,7 @@
 //! time h (exact for the input held over the step).
 
 /// Gains of one loop. Units depend on the loop (see [`super::params`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PidGains {
     /// Proportional gain k_p.
     pub kp: f64,
@@ -25,7 +25,7 @@ pub struct PidGains {
 }
 
 /// The state of one PID loop: its integral.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Pid {
     /// Integral term I (unit of the loop's output).
     pub integral: f64,

@@ -37,7 +37,7 @@ pub fn adaptive_ki(ki: f64, error: f64, error_scale: f64) -> f64 {
 }
 
 /// State of the horizontal velocity controllers.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct VelocityControl {
     /// Longitudinal PID (output: forward tilt demand a_u \[rad\]).
     pub longitudinal: Pid,

@@ -16,7 +16,7 @@
 
 /// Washout (high-pass) filter state. Units: the output has the unit of the
 /// input.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Washout {
     /// Low-pass state z (unit of the input).
     pub lowpass: f64,
@@ -58,7 +58,7 @@ pub fn decay(h: f64, tau: f64) -> f64 {
 /// A filtered derivative s/(τ_d s + 1) = WoF(s)/τ_d: the rate of the
 /// measured signal for the D terms of the velocity loops (derivative on the
 /// measurement, so a step of the reference gives no derivative kick).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct FilteredDerivative {
     /// The washout it is built on.
     pub washout: Washout,

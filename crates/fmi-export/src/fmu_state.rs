@@ -1,189 +1,195 @@
-//! Serialized FMU states: versioned, pointer-free little-endian bytes with a
-//! GUID check, so that a state saved by one process restores in another.
+//! Serialized FMU states: versioned, pointer-free, checksummed bytes, so that
+//! a state saved by one process restores in another and a damaged or foreign
+//! buffer is refused with a message, never restored.
 //!
-//! Layout: magic `QFMUSTAT`, format version (u32), GUID (string), then the
-//! export layer's fields (machine state, time, stop time) and the model's own
-//! payload. Every value is written explicitly; f64 as its IEEE bits, so a
-//! restore is bit-exact.
+//! Layout (all integers little endian):
+//!
+//! | bytes | what |
+//! |---|---|
+//! | 8 | magic `QFMUSTAT` |
+//! | 4 | format version ([`FORMAT_VERSION`]) |
+//! | 4 | n, the length of the payload |
+//! | 4 | CRC-32 (IEEE) of the payload |
+//! | n | the [`Envelope`] encoded by postcard (serde's compact binary format) |
+//!
+//! The envelope carries the FMU's GUID (an instance refuses a state of
+//! another FMU), the export layer's fields (machine state, time, stop time)
+//! and the model's own state, whatever its serde derive writes: a new field of
+//! a model is saved and restored without a line of code here. Floats are
+//! written by their IEEE bits, so a restore is bit-exact. The checksum comes
+//! first on reading: any changed byte of the payload (a bit flip, an 8-byte
+//! word overwritten with a NaN) is refused before anything is decoded, and
+//! decoding never allocates more than the buffer holds.
+
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
 
 /// Magic bytes at the start of every serialized state.
 pub const MAGIC: &[u8; 8] = b"QFMUSTAT";
-/// Bump when the layout changes; older states are refused with a message.
-pub const FORMAT_VERSION: u32 = 1;
+/// Bump when the layout or a model's state changes incompatibly; other
+/// versions are refused with a message naming both.
+pub const FORMAT_VERSION: u32 = 2;
 
-/// Appends values to a byte buffer.
-#[derive(Default)]
-pub struct StateWriter {
-    bytes: Vec<u8>,
+const HEADER: usize = 8 + 4 + 4 + 4;
+
+/// Everything a serialized FMU state holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Envelope<S> {
+    /// The GUID of the FMU that wrote it.
+    pub guid: String,
+    /// The instance's machine state, as a tag.
+    pub machine_state: u8,
+    /// Current time \[s\].
+    pub time: f64,
+    /// Stop time of fmi2SetupExperiment \[s\], if one was given.
+    pub stop_time: Option<f64>,
+    /// Time of the last successful step \[s\].
+    pub last_successful_time: f64,
+    /// Were start values changed since the outputs were last computed?
+    pub initial_state_stale: bool,
+    /// The model's state.
+    pub model: S,
 }
 
-impl StateWriter {
-    /// An empty writer.
-    pub fn new() -> Self {
-        Self::default()
-    }
-    /// The bytes written so far.
-    pub fn into_bytes(self) -> Vec<u8> {
-        self.bytes
-    }
-    /// Raw bytes (no length prefix).
-    pub fn raw(&mut self, b: &[u8]) {
-        self.bytes.extend_from_slice(b);
-    }
-    /// A u8.
-    pub fn u8(&mut self, v: u8) {
-        self.bytes.push(v);
-    }
-    /// A u32, little endian.
-    pub fn u32(&mut self, v: u32) {
-        self.raw(&v.to_le_bytes());
-    }
-    /// An i32, little endian.
-    pub fn i32(&mut self, v: i32) {
-        self.raw(&v.to_le_bytes());
-    }
-    /// An f64 by its bits.
-    pub fn f64(&mut self, v: f64) {
-        self.raw(&v.to_bits().to_le_bytes());
-    }
-    /// A slice of f64, length-prefixed.
-    pub fn f64s(&mut self, v: &[f64]) {
-        self.u32(v.len() as u32);
-        for x in v {
-            self.f64(*x);
-        }
-    }
-    /// A bool as one byte.
-    pub fn bool(&mut self, v: bool) {
-        self.u8(v as u8);
-    }
-    /// A UTF-8 string, length-prefixed.
-    pub fn str(&mut self, s: &str) {
-        self.u32(s.len() as u32);
-        self.raw(s.as_bytes());
-    }
+/// The bytes of `envelope`.
+pub fn encode<S: Serialize>(envelope: &Envelope<S>) -> Result<Vec<u8>, String> {
+    let payload = postcard::to_stdvec(envelope).map_err(|e| format!("the FMU state cannot be encoded: {e}"))?;
+    let mut bytes = Vec::with_capacity(HEADER + payload.len());
+    bytes.extend_from_slice(MAGIC);
+    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    let n = u32::try_from(payload.len()).map_err(|_| "the FMU state is larger than 4 GiB".to_owned())?;
+    bytes.extend_from_slice(&n.to_le_bytes());
+    bytes.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+    bytes.extend_from_slice(&payload);
+    Ok(bytes)
 }
 
-/// Reads values back, failing with a message at the first inconsistency.
-pub struct StateReader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> StateReader<'a> {
-    /// Read from `bytes`.
-    pub fn new(bytes: &'a [u8]) -> Self {
-        StateReader { bytes, pos: 0 }
+/// The envelope in `bytes`, or why they are not a state of this format.
+pub fn decode<S: DeserializeOwned>(bytes: &[u8]) -> Result<Envelope<S>, String> {
+    if bytes.len() < HEADER {
+        return Err(format!(
+            "truncated FMU state: {} bytes, the header alone has {HEADER}",
+            bytes.len()
+        ));
     }
-    /// Raw bytes.
-    pub fn raw(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self
-            .pos
-            .checked_add(n)
-            .filter(|&e| e <= self.bytes.len())
-            .ok_or_else(|| {
-                format!(
-                    "truncated FMU state: needed {n} bytes at offset {} of {}",
-                    self.pos,
-                    self.bytes.len()
-                )
-            })?;
-        let out = &self.bytes[self.pos..end];
-        self.pos = end;
-        Ok(out)
+    if &bytes[..8] != MAGIC {
+        return Err("the bytes are not a serialized FMU state of this FMU family (wrong magic)".into());
     }
-    /// A u8.
-    pub fn u8(&mut self) -> Result<u8, String> {
-        Ok(self.raw(1)?[0])
+    let word = |at: usize| u32::from_le_bytes(bytes[at..at + 4].try_into().expect("4 bytes"));
+    let version = word(8);
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "FMU state format version {version}; this FMU reads version {FORMAT_VERSION}"
+        ));
     }
-    /// A u32.
-    pub fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.raw(4)?.try_into().expect("4 bytes")))
+    let payload = &bytes[HEADER..];
+    let n = word(12) as usize;
+    if payload.len() != n {
+        return Err(format!(
+            "{} FMU state: the header announces {n} payload bytes, the buffer holds {}",
+            if payload.len() < n { "truncated" } else { "corrupt" },
+            payload.len()
+        ));
     }
-    /// An i32.
-    pub fn i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.raw(4)?.try_into().expect("4 bytes")))
+    let (stored, computed) = (word(16), crc32fast::hash(payload));
+    if stored != computed {
+        return Err(format!(
+            "corrupt FMU state: checksum {computed:08x} of the {} payload bytes does not match the stored {stored:08x}",
+            payload.len()
+        ));
     }
-    /// An f64.
-    pub fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_bits(u64::from_le_bytes(
-            self.raw(8)?.try_into().expect("8 bytes"),
-        )))
+    let (envelope, rest) = postcard::take_from_bytes(payload).map_err(|e| format!("corrupt FMU state: {e}"))?;
+    if !rest.is_empty() {
+        return Err(format!("corrupt FMU state: {} trailing bytes", rest.len()));
     }
-    /// A length-prefixed slice of f64 of exactly `expected` elements.
-    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
-        let n = self.u32()? as usize;
-        if n != out.len() {
-            return Err(format!("FMU state holds {n} values where {} are expected", out.len()));
-        }
-        for x in out.iter_mut() {
-            *x = self.f64()?;
-        }
-        Ok(())
-    }
-    /// A bool.
-    pub fn bool(&mut self) -> Result<bool, String> {
-        match self.u8()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            b => Err(format!(
-                "corrupt FMU state: boolean byte {b} at offset {}",
-                self.pos - 1
-            )),
-        }
-    }
-    /// A string.
-    pub fn string(&mut self) -> Result<String, String> {
-        let n = self.u32()? as usize;
-        let b = self.raw(n)?;
-        String::from_utf8(b.to_vec()).map_err(|_| "corrupt FMU state: string is not UTF-8".to_owned())
-    }
-    /// Fail unless every byte was consumed.
-    pub fn finish(&self) -> Result<(), String> {
-        if self.pos == self.bytes.len() {
-            Ok(())
-        } else {
-            Err(format!("FMU state has {} trailing bytes", self.bytes.len() - self.pos))
-        }
-    }
+    Ok(envelope)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn values_round_trip_bit_exactly() {
-        let mut w = StateWriter::new();
-        w.f64(-0.0);
-        w.f64(f64::MIN_POSITIVE / 3.0);
-        w.i32(-7);
-        w.bool(true);
-        w.str("ünï");
-        w.f64s(&[1.0, 2.5]);
-        let bytes = w.into_bytes();
-        let mut r = StateReader::new(&bytes);
-        assert_eq!(r.f64().unwrap().to_bits(), (-0.0f64).to_bits());
-        assert_eq!(r.f64().unwrap().to_bits(), (f64::MIN_POSITIVE / 3.0).to_bits());
-        assert_eq!(r.i32().unwrap(), -7);
-        assert!(r.bool().unwrap());
-        assert_eq!(r.string().unwrap(), "ünï");
-        let mut v = [0.0; 2];
-        r.f64s_into(&mut v).unwrap();
-        assert_eq!(v, [1.0, 2.5]);
-        r.finish().unwrap();
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    struct Model {
+        x: [f64; 3],
+        name: String,
+        on: bool,
+        code: i32,
+    }
+
+    fn sample() -> Envelope<Model> {
+        Envelope {
+            guid: "{guid}".into(),
+            machine_state: 3,
+            time: 1.25,
+            stop_time: None,
+            last_successful_time: 1.25,
+            initial_state_stale: false,
+            model: Model {
+                x: [-0.0, f64::MIN_POSITIVE / 3.0, f64::NAN],
+                name: "ünï".into(),
+                on: true,
+                code: -7,
+            },
+        }
     }
 
     #[test]
-    fn truncation_and_garbage_are_reported() {
-        let mut r = StateReader::new(&[1, 2]);
-        assert!(r.u32().unwrap_err().contains("truncated"));
-        let mut r = StateReader::new(&[7]);
-        assert!(r.bool().unwrap_err().contains("boolean"));
-        let mut w = StateWriter::new();
-        w.f64s(&[1.0]);
-        let b = w.into_bytes();
-        let mut r = StateReader::new(&b);
-        assert!(r.f64s_into(&mut [0.0; 2]).unwrap_err().contains("expected"));
+    fn values_round_trip_bit_exactly() {
+        let bytes = encode(&sample()).unwrap();
+        let back: Envelope<Model> = decode(&bytes).unwrap();
+        let bits = |m: &Model| m.x.map(f64::to_bits);
+        assert_eq!(bits(&back.model), bits(&sample().model));
+        assert_eq!(
+            (back.model.name.as_str(), back.model.on, back.model.code),
+            ("ünï", true, -7)
+        );
+        assert_eq!(back.guid, "{guid}");
+        // the same state, the same bytes
+        assert_eq!(encode(&back).unwrap(), bytes);
+    }
+
+    /// Every single-byte change and every 8-byte word overwritten with a NaN
+    /// is refused: the CRC-32 detects every error burst of up to 32 bits, and
+    /// longer ones but for 2⁻³² of them (none here: every case is checked).
+    #[test]
+    fn any_damaged_byte_or_word_is_refused() {
+        let bytes = encode(&sample()).unwrap();
+        for i in 0..bytes.len() {
+            for flip in [0x01u8, 0x80, 0xff] {
+                let mut b = bytes.clone();
+                b[i] ^= flip;
+                assert!(decode::<Model>(&b).is_err(), "byte {i} ^ {flip:#x} accepted");
+            }
+        }
+        for i in HEADER..bytes.len().saturating_sub(8) {
+            let mut b = bytes.clone();
+            b[i..i + 8].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+            if b != bytes {
+                let e = decode::<Model>(&b).unwrap_err();
+                assert!(e.contains("checksum"), "{e}");
+            }
+        }
+    }
+
+    #[test]
+    fn truncation_version_and_magic_are_named() {
+        let bytes = encode(&sample()).unwrap();
+        assert!(decode::<Model>(&bytes[..5]).unwrap_err().contains("truncated"));
+        let e = decode::<Model>(&bytes[..bytes.len() - 1]).unwrap_err();
+        assert!(e.contains("truncated") && e.contains("announces"), "{e}");
+        let mut b = bytes.clone();
+        b[8] = 1;
+        assert!(decode::<Model>(&b).unwrap_err().contains("version 1"));
+        let mut b = bytes.clone();
+        b[0] = b'X';
+        assert!(decode::<Model>(&b).unwrap_err().contains("magic"));
+        // a valid checksum over a payload of the wrong shape
+        let mut b = bytes[..HEADER].to_vec();
+        let junk = [0xffu8; 3];
+        b[12..16].copy_from_slice(&3u32.to_le_bytes());
+        b[16..20].copy_from_slice(&crc32fast::hash(&junk).to_le_bytes());
+        b.extend_from_slice(&junk);
+        assert!(decode::<Model>(&b).unwrap_err().contains("corrupt"));
     }
 }

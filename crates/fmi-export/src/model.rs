@@ -4,7 +4,6 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 use crate::fmi2::model_description::{self, DefaultExperiment, UnitDefinition};
-use crate::fmu_state::{StateReader, StateWriter};
 use crate::logging::ModelLog;
 use crate::variables::VariableTable;
 
@@ -37,13 +36,23 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     /// recovers it.
     fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String>;
 
-    /// Write everything that defines the model's future (parameters, inputs,
-    /// states, latched warnings) as pointer-free bytes.
-    fn write_state(&self, w: &mut StateWriter);
+    /// The model's part of an FMU state: everything that defines its future
+    /// (parameters, inputs, states, latched warnings), as a serde value. It
+    /// is encoded by [`crate::fmu_state`] (postcard, versioned, with the GUID
+    /// and a checksum); a field added to it is saved and restored with no
+    /// further code. Most models use `Self` with `#[serde(skip)]` on what an
+    /// instance owns apart from its state (resources, loaded data).
+    type State: serde::Serialize + serde::de::DeserializeOwned;
 
-    /// Read what [`FmuModel::write_state`] wrote into `self` (a fresh
-    /// instance of the same FMU).
-    fn read_state(&mut self, r: &mut StateReader) -> Result<(), String>;
+    /// The state to save (fmi2SerializeFMUstate).
+    fn save_state(&self) -> Self::State;
+
+    /// Take over `saved` (decoded from a serialized FMU state) into `self`,
+    /// a fresh instance of the same FMU with its resources. The bytes came
+    /// from outside: check what the setters would check (a resource path, a
+    /// code) and load what the state refers to; `Err` says what is wrong, and
+    /// the export layer then discards `self`.
+    fn restore_state(&mut self, saved: Self::State) -> Result<(), String>;
 }
 
 /// The static interface of a model: its variable table, units, default

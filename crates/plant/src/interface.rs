@@ -512,15 +512,7 @@ fn variables() -> Vec<Variable<Q>> {
         access: Access::String {
             get: |m| m.loadmap_file.as_str(),
             set: Some(|m, x| {
-                let p = std::path::Path::new(x);
-                if x.is_empty()
-                    || p.is_absolute()
-                    || p.components().any(|c| matches!(c, std::path::Component::ParentDir))
-                {
-                    return Err(format!(
-                        "'{x}' must be a non-empty path inside the FMU's resources (relative, without '..')"
-                    ));
-                }
+                crate::quadrotor::check_loadmap_file(x)?;
                 m.loadmap_file = x.to_owned();
                 Ok(())
             }),

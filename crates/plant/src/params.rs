@@ -53,7 +53,7 @@ pub const DEFAULT_MASS: f64 = 7.711171;
 pub const DEFAULT_HOVER_TORQUE: f64 = 0.3470439;
 
 /// The physical parameters of the vehicle.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct VehicleParams {
     /// Total mass \[kg\].
     pub mass: f64,

@@ -27,7 +27,6 @@ use super::integrator::{internal_step, rk4_step, substeps};
 use super::params::{VehicleParams, DESIGN_HOVER_OMEGA};
 use super::rigid_body::RigidBodyState;
 use super::rotor_models::{QuadraticRotor, RotorModel};
-use fmi_export::fmu_state::{StateReader, StateWriter};
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
 use rotor_aero::bem::BladeElementRotor;
@@ -44,7 +43,7 @@ pub const MAX_RATE: f64 = 200.0;
 /// Each code selects one [`RotorModel`] implementation in
 /// [`Quadrotor::with_plant`]; a new model is a new type implementing the
 /// trait and a new code here.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum RotorModelKind {
     /// 1: T = k_T Ω², Q = k_Q Ω² (paper eq. 11).
     Quadratic = 1,
@@ -121,7 +120,7 @@ impl RotorAero {
 }
 
 /// Initial conditions (parameters `x0 … r0`).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct InitialConditions {
     /// Position NED \[m\].
     pub position: [f64; 3],
@@ -134,7 +133,7 @@ pub struct InitialConditions {
 }
 
 /// What the plant reports, computed at the end of each step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Outputs {
     /// Roll φ, pitch θ, yaw ψ \[rad\], ψ in (−π, π].
     pub euler: [f64; 3],
@@ -151,7 +150,7 @@ pub struct Outputs {
 }
 
 /// The quadrotor plant.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Quadrotor {
     /// Physical parameters.
     pub params: VehicleParams,
@@ -176,7 +175,11 @@ pub struct Quadrotor {
     pub omega: [f64; 4],
     /// Outputs of the last step.
     pub out: Outputs,
+    /// The unpacked resources directory: the instance's, not its state's.
+    #[serde(skip)]
     resources: Option<PathBuf>,
+    /// The loaded map data: reloaded from `loadmap_file` on restore.
+    #[serde(skip)]
     aero: Option<Arc<RotorAero>>,
     /// Has the envelope warning been logged (once per instance)? A latched
     /// warning: part of the FMU state.
@@ -202,6 +205,19 @@ impl Default for Quadrotor {
             envelope_warned: false,
         }
     }
+}
+
+/// Is `file` a valid `loadmap_file`: a non-empty path inside the FMU's
+/// resources (relative, without `..`)? Checked by the setter and on the
+/// restore of a serialized FMU state.
+pub fn check_loadmap_file(file: &str) -> Result<(), String> {
+    let p = Path::new(file);
+    if file.is_empty() || p.is_absolute() || p.components().any(|c| matches!(c, std::path::Component::ParentDir)) {
+        return Err(format!(
+            "'{file}' must be a non-empty path inside the FMU's resources (relative, without '..')"
+        ));
+    }
+    Ok(())
 }
 
 impl Quadrotor {
@@ -448,83 +464,26 @@ impl FmuModel for Quadrotor {
         Ok(())
     }
 
-    fn write_state(&self, w: &mut StateWriter) {
-        let p = &self.params;
-        w.f64(p.mass);
-        w.f64s(&p.inertia);
-        w.f64(p.arm_length);
-        w.f64(p.rotor_inertia);
-        w.f64(p.motor_time_constant);
-        w.f64(p.omega_max);
-        w.f64(p.rho);
-        w.f64(p.g);
-        w.f64s(&p.drag_area);
-        w.f64(p.k_thrust);
-        w.f64(p.k_torque);
-        w.i32(self.rotor_model as i32);
-        w.bool(self.six_component_loads);
-        w.str(&self.loadmap_file);
-        w.f64(self.max_step);
-        let ic = &self.initial;
-        for a in [&ic.position, &ic.velocity, &ic.euler, &ic.rates] {
-            w.f64s(a);
-        }
-        w.f64s(&self.omega_cmd);
-        w.f64s(&self.wind_ned);
-        let b = &self.body;
-        w.f64s(b.position.as_slice());
-        w.f64s(b.velocity.as_slice());
-        w.f64s(b.attitude.coords.as_slice());
-        w.f64s(b.rates.as_slice());
-        w.f64s(&self.omega);
-        let o = &self.out;
-        w.f64s(&o.euler);
-        w.f64s(&o.velocity_ned);
-        w.f64s(&o.thrust);
-        w.f64s(&o.torque);
-        w.f64s(&o.specific_force);
-        w.f64(o.inclination);
-        w.bool(self.envelope_warned);
+    /// Parameters, inputs, the rigid-body and rotor states, the outputs and
+    /// the envelope-warning latch: every field but the resources directory
+    /// and the loaded map data (`#[serde(skip)]`), which the restoring
+    /// instance has and reloads when `loadmap_file` names another map.
+    type State = Quadrotor;
+
+    fn save_state(&self) -> Quadrotor {
+        self.clone()
     }
 
-    fn read_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        let p = &mut self.params;
-        p.mass = r.f64()?;
-        r.f64s_into(&mut p.inertia)?;
-        p.arm_length = r.f64()?;
-        p.rotor_inertia = r.f64()?;
-        p.motor_time_constant = r.f64()?;
-        p.omega_max = r.f64()?;
-        p.rho = r.f64()?;
-        p.g = r.f64()?;
-        r.f64s_into(&mut p.drag_area)?;
-        p.k_thrust = r.f64()?;
-        p.k_torque = r.f64()?;
-        self.rotor_model = RotorModelKind::from_code(r.i32()?)?;
-        self.six_component_loads = r.bool()?;
-        self.loadmap_file = r.string()?;
-        self.ensure_aero()?;
-        self.max_step = r.f64()?;
-        let ic = &mut self.initial;
-        for a in [&mut ic.position, &mut ic.velocity, &mut ic.euler, &mut ic.rates] {
-            r.f64s_into(a)?;
-        }
-        r.f64s_into(&mut self.omega_cmd)?;
-        r.f64s_into(&mut self.wind_ned)?;
-        let b = &mut self.body;
-        r.f64s_into(b.position.as_mut_slice())?;
-        r.f64s_into(b.velocity.as_mut_slice())?;
-        r.f64s_into(b.attitude.coords.as_mut_slice())?;
-        r.f64s_into(b.rates.as_mut_slice())?;
-        r.f64s_into(&mut self.omega)?;
-        let o = &mut self.out;
-        r.f64s_into(&mut o.euler)?;
-        r.f64s_into(&mut o.velocity_ned)?;
-        r.f64s_into(&mut o.thrust)?;
-        r.f64s_into(&mut o.torque)?;
-        r.f64s_into(&mut o.specific_force)?;
-        o.inclination = r.f64()?;
-        self.envelope_warned = r.bool()?;
-        Ok(())
+    fn restore_state(&mut self, saved: Quadrotor) -> Result<(), String> {
+        // a state buffer is input from outside, like fmi2SetString
+        check_loadmap_file(&saved.loadmap_file).map_err(|e| format!("loadmap_file {e}"))?;
+        let resources = self.resources.take();
+        let aero = self.aero.take();
+        *self = Quadrotor {
+            resources,
+            aero,
+            ..saved
+        };
+        self.ensure_aero()
     }
 }

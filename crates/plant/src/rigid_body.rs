@@ -10,7 +10,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 /// State of the rigid body.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RigidBodyState {
     /// Position of the centre of mass in NED \[m\].
     pub position: Vector3<f64>,

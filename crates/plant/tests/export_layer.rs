@@ -476,14 +476,46 @@ fn fmu_state_round_trip_is_bit_exact_and_serialization_checks_its_input() {
         fmi2Error
     );
     assert!(h.last_error().contains("truncated"), "{}", h.last_error());
+    // One flipped bit anywhere in the payload: the checksum refuses it.
     let mut corrupt = bytes.clone();
-    corrupt[20] ^= 0x1;
+    corrupt[size - 9] ^= 0x1;
     let h = F::new();
     assert_eq!(
         unsafe { ffi::deserialize_fmu_state::<Quadrotor>(h.c, corrupt.as_ptr(), size, &mut s3) },
         fmi2Error
     );
-    assert!(h.last_error().contains("GUID"), "{}", h.last_error());
+    assert!(h.last_error().contains("checksum"), "{}", h.last_error());
+    // Well-formed states (valid checksums) that must still be refused: one of
+    // another FMU, and one whose loadmap_file points outside the resources
+    // (a state buffer is input from outside, like fmi2SetString).
+    let raw: Vec<u8> = bytes.iter().map(|&b| b as u8).collect();
+    let decoded: fmi_export::fmu_state::Envelope<Quadrotor> = fmi_export::fmu_state::decode(&raw).unwrap();
+    let refused = |e: fmi_export::fmu_state::Envelope<Quadrotor>, what: &str| {
+        let b = fmi_export::fmu_state::encode(&e).unwrap();
+        let h = F::new();
+        let mut s4: *mut c_void = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { ffi::deserialize_fmu_state::<Quadrotor>(h.c, b.as_ptr() as *const i8, b.len(), &mut s4) },
+            fmi2Error,
+            "{what} accepted"
+        );
+        h.last_error()
+    };
+    let mut foreign = decoded.clone();
+    foreign.guid = "{00000000-0000-0000-0000-000000000000}".into();
+    assert!(refused(foreign, "a foreign GUID").contains("GUID"));
+    for path in ["/etc/passwd", "../../loadmap.json", ""] {
+        let mut outside = decoded.clone();
+        outside.model.loadmap_file = path.into();
+        let e = refused(outside, path);
+        assert!(
+            e.contains("loadmap_file") && e.contains("inside the FMU's resources"),
+            "{e}"
+        );
+    }
+    let mut bad_time = decoded.clone();
+    bad_time.time = f64::NAN;
+    assert!(refused(bad_time, "a NaN time").contains("time"));
     unsafe {
         assert_eq!(ffi::free_fmu_state::<Quadrotor>(f.c, &mut s), fmi2OK);
         assert!(s.is_null());

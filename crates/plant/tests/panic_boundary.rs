@@ -9,7 +9,6 @@ use std::sync::OnceLock;
 use fmi_export::fmi2::ffi;
 use fmi_export::fmi2::model_description::DefaultExperiment;
 use fmi_export::fmi2::types::fmi2Status;
-use fmi_export::fmu_state::{StateReader, StateWriter};
 use fmi_export::logging::ModelLog;
 use fmi_export::variables::{row, Causality, Variability, VariableTable};
 use fmi_export::{FmuModel, Interface};
@@ -65,11 +64,12 @@ impl FmuModel for Fragile {
         }
         Ok(())
     }
-    fn write_state(&self, w: &mut StateWriter) {
-        w.f64(self.u);
+    type State = f64;
+    fn save_state(&self) -> f64 {
+        self.u
     }
-    fn read_state(&mut self, r: &mut StateReader) -> Result<(), String> {
-        self.u = r.f64()?;
+    fn restore_state(&mut self, u: f64) -> Result<(), String> {
+        self.u = u;
         Ok(())
     }
 }

@@ -291,12 +291,22 @@ fn diverging_state_is_refused_and_the_state_kept() {
     assert!(err.contains("body rate") && err.contains("envelope"), "{err}");
 }
 
-/// Everything that defines the model's future, as FmuModel::write_state
-/// saves it.
+/// Everything that defines the model's future, as FmuModel::save_state
+/// saves it, encoded as in a serialized FMU state.
 fn serialized(m: &Quadrotor) -> Vec<u8> {
-    let mut w = fmi_export::fmu_state::StateWriter::new();
-    m.write_state(&mut w);
-    w.into_bytes()
+    fmi_export::fmu_state::encode(&envelope(m)).unwrap()
+}
+
+fn envelope(m: &Quadrotor) -> fmi_export::fmu_state::Envelope<Quadrotor> {
+    fmi_export::fmu_state::Envelope {
+        guid: String::new(),
+        machine_state: 0,
+        time: 0.0,
+        stop_time: None,
+        last_successful_time: 0.0,
+        initial_state_stale: false,
+        model: m.save_state(),
+    }
 }
 
 #[test]
@@ -330,7 +340,6 @@ fn a_blade_element_failure_refuses_the_step_and_keeps_the_state() {
 
 #[test]
 fn an_envelope_excursion_is_warned_once_and_the_warning_is_part_of_the_state() {
-    use fmi_export::fmu_state::StateReader;
     let mut m = initialized(|m| m.initial.position[2] = -50.0);
     let mut fresh = m.clone();
     let mut log = MemoryLog::default();
@@ -345,9 +354,8 @@ fn an_envelope_excursion_is_warned_once_and_the_warning_is_part_of_the_state() {
     assert!(m.envelope_warned());
     // The latched warning travels with the FMU state.
     let bytes = serialized(&m);
-    let mut r = StateReader::new(&bytes);
-    fresh.read_state(&mut r).unwrap();
-    r.finish().unwrap();
+    let saved: fmi_export::fmu_state::Envelope<Quadrotor> = fmi_export::fmu_state::decode(&bytes).unwrap();
+    fresh.restore_state(saved.model).unwrap();
     assert!(fresh.envelope_warned());
     let mut log2 = MemoryLog::default();
     fresh.do_step(0.2, 1e-3, &mut log2).unwrap();

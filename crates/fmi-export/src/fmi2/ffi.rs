@@ -513,7 +513,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
         |inst| {
             let snap = snapshot_ref::<M>(state)?;
             let size = size.as_mut().ok_or("size (size_t*) is NULL")?;
-            *size = inst.serialize(snap).len();
+            *size = inst.serialize(snap)?.len();
             Ok(fmi2OK)
         },
     )
@@ -531,7 +531,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
 ) -> fmi2Status {
     guarded::<M>(c, "fmi2SerializeFMUstate", Function::SerializeFMUstate, |inst| {
         let snap = snapshot_ref::<M>(state)?;
-        let data = inst.serialize(snap);
+        let data = inst.serialize(snap)?;
         if data.len() != size {
             return Err(format!(
                 "size = {size} but the serialized state has {} bytes (ask fmi2SerializedFMUstateSize)",

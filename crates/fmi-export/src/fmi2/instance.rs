@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use crate::fmi2::state_machine::MachineState;
 use crate::fmi2::types::fmi2Status;
-use crate::fmu_state::{StateReader, StateWriter, FORMAT_VERSION, MAGIC};
+use crate::fmu_state;
 use crate::logging::{Category, Logger};
 use crate::model::FmuModel;
 use crate::variables::{Access, SetPhase, Variable};
@@ -52,14 +52,10 @@ pub struct Snapshot<M: FmuModel> {
 }
 
 /// A per-model tag so that a pointer of another kind is recognised (best
-/// effort: FNV-1a of the model identifier, salted per kind of object).
+/// effort: the CRC-32 of the model identifier in the high word, the kind of
+/// object in the low word).
 fn magic_of<M: FmuModel>(salt: u64) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325 ^ salt;
-    for b in M::MODEL_IDENTIFIER.bytes() {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x100_0000_01b3);
-    }
-    h
+    (u64::from(crc32fast::hash(M::MODEL_IDENTIFIER.as_bytes())) << 32) | (0x5146_0000 | salt)
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -433,58 +429,52 @@ impl<M: FmuModel> Instance<M> {
         self.log_event(&format!("FMU state restored at t = {} s", s.time));
     }
 
-    /// fmi2SerializeFMUstate's bytes.
-    pub fn serialize(&self, s: &Snapshot<M>) -> Vec<u8> {
-        let mut w = StateWriter::new();
-        w.raw(MAGIC);
-        w.u32(FORMAT_VERSION);
-        w.str(&M::interface().guid);
-        w.u8(s.state.to_tag());
-        w.f64(s.time);
-        w.bool(s.stop_time.is_some());
-        w.f64(s.stop_time.unwrap_or(0.0));
-        w.f64(s.last_successful_time);
-        w.bool(s.initial_state_stale);
-        s.model.write_state(&mut w);
-        w.into_bytes()
+    /// fmi2SerializeFMUstate's bytes (layout: [`crate::fmu_state`]).
+    pub fn serialize(&self, s: &Snapshot<M>) -> Result<Vec<u8>, String> {
+        fmu_state::encode(&fmu_state::Envelope {
+            guid: M::interface().guid.clone(),
+            machine_state: s.state.to_tag(),
+            time: s.time,
+            stop_time: s.stop_time,
+            last_successful_time: s.last_successful_time,
+            initial_state_stale: s.initial_state_stale,
+            model: s.model.save_state(),
+        })
     }
 
-    /// fmi2DeSerializeFMUstate: bytes → a snapshot of this FMU.
+    /// fmi2DeSerializeFMUstate: bytes → a snapshot of this FMU. The bytes come
+    /// from outside: the checksum, the format version and the GUID are checked
+    /// before the model sees anything, and the model checks its own part.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
-        let mut r = StateReader::new(bytes);
-        if r.raw(MAGIC.len())? != MAGIC {
-            return Err("the bytes are not a serialized FMU state of quadrotor-fmu".into());
-        }
-        let version = r.u32()?;
-        if version != FORMAT_VERSION {
+        let e: fmu_state::Envelope<M::State> = fmu_state::decode(bytes)?;
+        if e.guid != M::interface().guid {
             return Err(format!(
-                "FMU state format version {version}; this FMU reads version {FORMAT_VERSION}"
-            ));
-        }
-        let guid = r.string()?;
-        if guid != M::interface().guid {
-            return Err(format!(
-                "the FMU state belongs to GUID {guid}, this FMU is {}",
+                "the FMU state belongs to GUID {}, this FMU is {}",
+                e.guid,
                 M::interface().guid
             ));
         }
-        let tag = r.u8()?;
-        let state = MachineState::from_tag(tag).ok_or_else(|| format!("corrupt FMU state: state tag {tag}"))?;
-        let time = r.f64()?;
-        let has_stop = r.bool()?;
-        let stop = r.f64()?;
-        let last_successful_time = r.f64()?;
-        let initial_state_stale = r.bool()?;
+        let state = MachineState::from_tag(e.machine_state)
+            .ok_or_else(|| format!("corrupt FMU state: machine state tag {}", e.machine_state))?;
+        for (name, t) in [("time", e.time), ("last successful time", e.last_successful_time)] {
+            if !t.is_finite() {
+                return Err(format!("corrupt FMU state: {name} {t} is not finite"));
+            }
+        }
+        if e.stop_time.is_some_and(|t| !t.is_finite()) {
+            return Err(format!("corrupt FMU state: stop time {:?} is not finite", e.stop_time));
+        }
         let mut model = self.pristine.clone();
-        model.read_state(&mut r)?;
-        r.finish()?;
+        model
+            .restore_state(e.model)
+            .map_err(|m| format!("the FMU state cannot be restored: {m}"))?;
         Ok(Snapshot {
             magic: magic_of::<M>(2),
             state,
-            time,
-            stop_time: has_stop.then_some(stop),
-            last_successful_time,
-            initial_state_stale,
+            time: e.time,
+            stop_time: e.stop_time,
+            last_successful_time: e.last_successful_time,
+            initial_state_stale: e.initial_state_stale,
             model,
         })
     }
