@@ -391,6 +391,20 @@ fn validate_axes(axes: &Axes) -> Result<(), String> {
 }
 
 impl LoadMapFile {
+    /// Parse JSON text (not yet validated: [`LoadMap::from_file`] does
+    /// that). `source` names the text in messages.
+    pub fn from_json(text: &str, source: &str) -> Result<LoadMapFile, String> {
+        serde_json::from_str(text).map_err(|e| format!("load map {source}: not a valid load-map file: {e}"))
+    }
+
+    /// Read and parse a file (not yet validated: [`LoadMap::from_file`]
+    /// does that); messages name the path.
+    pub fn read(path: &std::path::Path) -> Result<LoadMapFile, String> {
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
+        LoadMapFile::from_json(&text, &path.display().to_string())
+    }
+
     /// Serialize to JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("a load map serializes")
@@ -535,8 +549,13 @@ impl Axis {
 }
 
 impl LoadMap {
-    /// Validate a parsed file. `source` names it in messages.
-    pub fn from_file(file: LoadMapFile, source: &str) -> Result<LoadMap, String> {
+    /// Validate a parsed file and build the lookup table from it. `source`
+    /// names it in messages. The file is borrowed: the loads are copied
+    /// once, into the node-interleaved layout of [`LoadMap`] (which the
+    /// lookup needs anyway), so a caller that keeps the file (to rebuild
+    /// the blade-element model from it, docs/ARCHITECTURE.md §3) never
+    /// clones its ~4 MB of load arrays.
+    pub fn from_file(file: &LoadMapFile, source: &str) -> Result<LoadMap, String> {
         let fail = |m: String| Err(format!("load map {source}: {m}"));
         if file.format != FORMAT {
             return fail(format!("format is {:?}, not {FORMAT:?}", file.format));
@@ -582,9 +601,9 @@ impl LoadMap {
             .collect();
         let minor = (0..n).map(|k| [l.side_force[k], l.pitch_moment[k]]).collect();
         Ok(LoadMap {
-            omega: Axis::new(file.axes.omega),
-            v_inplane: Axis::new(file.axes.v_inplane),
-            v_axial: Axis::new(file.axes.v_axial),
+            omega: Axis::new(file.axes.omega.clone()),
+            v_inplane: Axis::new(file.axes.v_inplane.clone()),
+            v_axial: Axis::new(file.axes.v_axial.clone()),
             main,
             minor,
             reference_density: file.reference_density,
@@ -592,18 +611,17 @@ impl LoadMap {
         })
     }
 
-    /// Parse and validate JSON text.
+    /// Parse and validate JSON text: the map and the parsed file (whose
+    /// metadata rebuilds the blade-element model), without copying the file.
     pub fn from_json(text: &str, source: &str) -> Result<(LoadMap, LoadMapFile), String> {
-        let file: LoadMapFile =
-            serde_json::from_str(text).map_err(|e| format!("load map {source}: not a valid load-map file: {e}"))?;
-        Ok((LoadMap::from_file(file.clone(), source)?, file))
+        let file = LoadMapFile::from_json(text, source)?;
+        Ok((LoadMap::from_file(&file, source)?, file))
     }
 
     /// Read, parse and validate a file.
     pub fn read(path: &std::path::Path) -> Result<(LoadMap, LoadMapFile), String> {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
-        LoadMap::from_json(&text, &path.display().to_string())
+        let file = LoadMapFile::read(path)?;
+        Ok((LoadMap::from_file(&file, &path.display().to_string())?, file))
     }
 
     /// The envelope: (Ω, V_ip, V_ax) ranges.
@@ -695,6 +713,192 @@ impl LoadMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A small map with non-uniform axes and nonlinear loads (the model
+    /// records are placeholders: `LoadMap::from_file` does not read them).
+    fn small_file() -> LoadMapFile {
+        let axes = Axes {
+            omega: vec![0.0, 100.0, 250.0, 300.0, 600.0],
+            v_inplane: vec![0.0, 1.5, 4.0, 10.0],
+            v_axial: vec![-5.0, -1.0, 0.0, 0.5, 3.0, 8.0],
+        };
+        let mut loads = LoadArrays {
+            thrust: vec![],
+            h_force: vec![],
+            side_force: vec![],
+            torque: vec![],
+            roll_moment: vec![],
+            pitch_moment: vec![],
+        };
+        for &o in &axes.omega {
+            for &p in &axes.v_inplane {
+                for &a in &axes.v_axial {
+                    loads.thrust.push(1e-5 * o * o - 0.01 * o * a);
+                    loads.h_force.push(0.002 * o * p + 0.1 * p * p);
+                    loads.side_force.push(-0.001 * o * p * a);
+                    loads.torque.push(2e-7 * o * o + 1e-4 * a * a * p);
+                    loads.roll_moment.push((0.01 * o).sin() * p);
+                    loads.pitch_moment.push(a.exp().ln_1p() - 0.3 * p);
+                }
+            }
+        }
+        LoadMapFile {
+            format: FORMAT.to_owned(),
+            format_version: FORMAT_VERSION,
+            generator: "test".to_owned(),
+            propeller: PropellerRecord {
+                name: String::new(),
+                source: String::new(),
+                diameter: 0.38,
+                blades: 2,
+                r_over_radius: vec![],
+                chord_over_radius: vec![],
+                beta_deg: vec![],
+                sections: vec![],
+            },
+            airfoils: vec![],
+            calibration: CalibrationRecord {
+                lift_scale: vec![],
+                drag_scale: vec![],
+                alpha_shift_deg: vec![],
+                fitted_to: String::new(),
+            },
+            radial_stations: 0,
+            azimuth_stations: 0,
+            reference_density: 1.2,
+            axes,
+            layout: LAYOUT.to_owned(),
+            loads,
+        }
+    }
+
+    /// Trilinear interpolation straight from the file's flattened arrays
+    /// (cell found by a linear search, coordinates clamped): the reference
+    /// the restructured table must reproduce.
+    fn reference_lookup(f: &LoadMapFile, x: [f64; 3], rho: f64) -> [f64; 6] {
+        let axes = [&f.axes.omega, &f.axes.v_inplane, &f.axes.v_axial];
+        let mut cell = [(0usize, 0.0f64); 3];
+        for d in 0..3 {
+            let v = axes[d];
+            let xc = x[d].clamp(v[0], v[v.len() - 1]);
+            let i = (0..v.len() - 1).find(|&i| xc <= v[i + 1]).unwrap();
+            cell[d] = (i, (xc - v[i]) / (v[i + 1] - v[i]));
+        }
+        let (nj, nk) = (axes[1].len(), axes[2].len());
+        let l = &f.loads;
+        let arrays = [
+            &l.thrust,
+            &l.h_force,
+            &l.side_force,
+            &l.torque,
+            &l.roll_moment,
+            &l.pitch_moment,
+        ];
+        let mut out = [0.0; 6];
+        for di in 0..2 {
+            for dj in 0..2 {
+                for dk in 0..2 {
+                    let w = |d: usize, b: usize| if b == 1 { cell[d].1 } else { 1.0 - cell[d].1 };
+                    let weight = w(0, di) * w(1, dj) * w(2, dk);
+                    let idx = ((cell[0].0 + di) * nj + cell[1].0 + dj) * nk + cell[2].0 + dk;
+                    for (c, a) in arrays.iter().enumerate() {
+                        out[c] += weight * a[idx];
+                    }
+                }
+            }
+        }
+        out.map(|v| v * rho / f.reference_density)
+    }
+
+    #[test]
+    fn from_file_by_reference_gives_the_lookups_of_the_file_and_leaves_it_unchanged() {
+        let file = small_file();
+        let before = file.clone();
+        let map = LoadMap::from_file(&file, "small.json").unwrap();
+        assert_eq!(file, before, "from_file must not change the file it borrows");
+        assert_eq!(map.source, "small.json");
+        assert_eq!(map.reference_density, 1.2);
+        assert_eq!(map.envelope(), [(0.0, 600.0), (0.0, 10.0), (-5.0, 8.0)]);
+        // The JSON path (parse, then validate the parsed file) builds the
+        // same table and hands back the same file.
+        let (from_text, parsed) = LoadMap::from_json(&file.to_json(), "small.json").unwrap();
+        assert_eq!(parsed, file);
+        let loads = |l: RotorLoads| {
+            [
+                l.thrust,
+                l.h_force,
+                l.side_force,
+                l.torque,
+                l.roll_moment,
+                l.pitch_moment,
+            ]
+        };
+        // Every node gives the file's values exactly (at ρ = ρ_ref), in the
+        // file's flattening order.
+        let n = &file.axes;
+        let mut idx = 0;
+        for &o in &n.omega {
+            for &p in &n.v_inplane {
+                for &a in &n.v_axial {
+                    let (l, clamped) = map.lookup(o, p, a, 1.2);
+                    assert!(!clamped);
+                    let f = &file.loads;
+                    let want = [
+                        f.thrust[idx],
+                        f.h_force[idx],
+                        f.side_force[idx],
+                        f.torque[idx],
+                        f.roll_moment[idx],
+                        f.pitch_moment[idx],
+                    ];
+                    assert_eq!(loads(l), want, "node {idx}");
+                    idx += 1;
+                }
+            }
+        }
+        // Off the nodes (inside and outside the envelope, at another
+        // density) the lookup is the trilinear interpolation of the file.
+        for k in 0..2000u32 {
+            let s = |m: u32, lo: f64, hi: f64| lo + (hi - lo) * ((k * m) % 1009) as f64 / 1008.0;
+            let x = [s(7, -20.0, 650.0), s(13, -1.0, 12.0), s(29, -7.0, 10.0)];
+            let (l, clamped) = map.lookup(x[0], x[1], x[2], 1.1);
+            let outside = x[0] < 0.0 || x[0] > 600.0 || x[1] < 0.0 || x[1] > 10.0 || x[2] < -5.0 || x[2] > 8.0;
+            assert_eq!(clamped, outside, "{x:?}");
+            let want = reference_lookup(&file, x, 1.1);
+            for (c, (got, want)) in loads(l).iter().zip(want).enumerate() {
+                assert!(
+                    (got - want).abs() <= 1e-12 * (1.0 + want.abs()),
+                    "{x:?} load {c}: {got} vs {want}"
+                );
+            }
+            let (t, _) = from_text.lookup(x[0], x[1], x[2], 1.1);
+            assert_eq!(loads(t), loads(l), "{x:?}: the JSON path differs");
+            let (four, _) = map.lookup_with(x[0], x[1], x[2], 1.1, false);
+            let f = loads(four);
+            assert_eq!([f[0], f[1], f[3], f[4]], [l.thrust, l.h_force, l.torque, l.roll_moment]);
+            assert_eq!([f[2], f[5]], [0.0, 0.0]);
+        }
+    }
+
+    #[test]
+    fn from_file_by_reference_still_names_the_file_and_the_fault() {
+        let mut file = small_file();
+        file.loads.torque.pop();
+        let e = LoadMap::from_file(&file, "short.json").unwrap_err();
+        assert!(
+            e.contains("short.json") && e.contains("loads.torque has 119 values"),
+            "{e}"
+        );
+        let mut file = small_file();
+        file.axes.v_axial[2] = -2.0;
+        let e = LoadMap::from_file(&file, "axis.json").unwrap_err();
+        assert!(
+            e.contains("axis.json") && e.contains("v_axial is not strictly increasing"),
+            "{e}"
+        );
+        let e = LoadMapFile::from_json("{", "cut.json").unwrap_err();
+        assert!(e.contains("cut.json") && e.contains("not a valid load-map file"), "{e}");
+    }
 
     #[test]
     fn the_binned_locate_agrees_with_a_search_on_a_nonuniform_axis() {

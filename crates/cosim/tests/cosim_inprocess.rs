@@ -44,9 +44,8 @@ fn gauss_seidel_through_the_fmus_is_the_in_process_closed_loop() {
     let _ = autopilot_fmu();
     // the plant's load map, as the FMU carries it
     let archive = FmuArchive::open(quadrotor_fmu()).unwrap();
-    let map = archive.dir().join("resources").join(rotor_aero::DEFAULT_LOADMAP_FILE);
-    let (_, file) = rotor_aero::loadmap::LoadMap::read(&map).unwrap();
-    let aero = Arc::new(RotorAero::from_file(file, rotor_aero::DEFAULT_LOADMAP_FILE).unwrap());
+    let resources = archive.dir().join("resources");
+    let aero = Arc::new(RotorAero::read(&resources, rotor_aero::DEFAULT_LOADMAP_FILE).unwrap());
     let inprocess = run_manoeuvre(Quadrotor::with_aero(aero), Autopilot::default(), false, 1e-3).unwrap();
     let expected = [
         inprocess.ise_altitude,

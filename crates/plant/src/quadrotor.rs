@@ -88,11 +88,15 @@ pub struct RotorAero {
 }
 
 impl RotorAero {
-    /// From a parsed map file; `file` names it.
-    pub fn from_file(data: LoadMapFile, file: &str) -> Result<RotorAero, String> {
+    /// From a parsed map file; `file` names it. The file is validated and
+    /// the lookup table built once ([`LoadMap::from_file`] borrows the file,
+    /// so its load arrays are not cloned), then the blade-element model is
+    /// rebuilt from its metadata (docs/ARCHITECTURE.md §3.7).
+    pub fn from_file(data: &LoadMapFile, file: &str) -> Result<RotorAero, String> {
+        let map = LoadMap::from_file(data, file)?;
         let bem = data.rotor().map_err(|e| format!("load map {file}: {e}"))?;
         Ok(RotorAero {
-            map: LoadMap::from_file(data, file)?,
+            map,
             bem,
             file: file.to_owned(),
         })
@@ -104,16 +108,18 @@ impl RotorAero {
     /// tools that work without an FMU's resources.
     pub fn generate_default() -> Result<RotorAero, String> {
         RotorAero::from_file(
-            rotor_aero::default_loadmap(&|_, _| {})?,
+            &rotor_aero::default_loadmap(&|_, _| {})?,
             rotor_aero::DEFAULT_LOADMAP_FILE,
         )
     }
 
-    /// Read `file` from the resources directory `resources`.
+    /// Read `file` from the resources directory `resources`: the file is
+    /// read and parsed once, validated once and the map built once
+    /// (docs/ARCHITECTURE.md §3.7); messages name the full path.
     pub fn read(resources: &Path, file: &str) -> Result<RotorAero, String> {
         let path = resources.join(file);
-        let (_, data) = LoadMap::read(&path)?;
-        RotorAero::from_file(data, &path.display().to_string()).map(|mut a| {
+        let data = LoadMapFile::read(&path)?;
+        RotorAero::from_file(&data, &path.display().to_string()).map(|mut a| {
             a.file = file.to_owned();
             a
         })

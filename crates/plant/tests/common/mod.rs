@@ -23,7 +23,7 @@ pub fn default_aero() -> Arc<quadrotor_plant::quadrotor::RotorAero> {
     static AERO: OnceLock<Arc<quadrotor_plant::quadrotor::RotorAero>> = OnceLock::new();
     AERO.get_or_init(|| {
         Arc::new(
-            quadrotor_plant::quadrotor::RotorAero::from_file(default_map().clone(), rotor_aero::DEFAULT_LOADMAP_FILE)
+            quadrotor_plant::quadrotor::RotorAero::from_file(default_map(), rotor_aero::DEFAULT_LOADMAP_FILE)
                 .expect("the default map is valid"),
         )
     })
