@@ -97,14 +97,14 @@ impl Variant {
 pub struct Metrics {
     /// max √(v_n² + v_e²) [m/s].
     pub peak_speed: f64,
-    /// max γ [rad].
+    /// max γ \[rad\].
     pub peak_inclination: f64,
     /// ∫(h − h(t0))² dt [m²·s]: h_hold is the start altitude (climb_rate_ref
     /// is zero all along, so the autopilot holds the altitude it started at).
     pub ise_altitude: f64,
     /// ∫ wrap(ψ − ψ_ref)² dt [rad²·s].
     pub ise_azimuth: f64,
-    /// h(t0) − min h [m].
+    /// h(t0) − min h \[m\].
     pub altitude_loss: f64,
 }
 

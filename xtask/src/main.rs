@@ -4,8 +4,9 @@
 //! * `codegen [--check]` — write (or check) the committed generated files:
 //!   `modelDescription/<Model>.xml` and `include/quadrotor_fmu_fmi2.h`.
 //! * `check` — the crate graph obeys the crate map (docs/ARCHITECTURE.md §7).
-//! * `test` — every test: the crate graph, the generated files, formatting, clippy, Rust tests, packaging, and the
-//!   importer tests of `fmu-tests/` in a virtual environment it creates.
+//! * `test` — every test: the crate graph, the generated files, formatting, clippy, cargo doc
+//!   (warnings are errors), Rust tests, packaging, and the importer tests of `fmu-tests/` in a
+//!   virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
 //! * `loadmap` — generate the default load map into `target/loadmap/`.
 //! * `rotor-report` — the rotor model's validation against measurements.
@@ -111,6 +112,12 @@ fn test() -> Result<(), String> {
     let mut clippy = cargo();
     clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
     run(clippy, "cargo clippy -D warnings")?;
+    // Every intra-doc link must resolve: unit brackets in doc comments are
+    // escaped (`\[s\]`), references to items name public ones.
+    let mut doc = cargo();
+    doc.args(["doc", "--workspace", "--no-deps"]);
+    doc.env("RUSTDOCFLAGS", "-D warnings");
+    run(doc, "cargo doc (warnings are errors: every intra-doc link resolves)")?;
     // Packaging comes before the Rust tests: the co-simulation master's tests
     // (crates/cosim/tests/) drive the packaged .fmu archives, as an importer does.
     let fmus = package::package()?;
@@ -144,7 +151,7 @@ fn bench() -> Result<(), String> {
     print_ratios()
 }
 
-/// Criterion's mean estimate [ns] of a benchmark (target/criterion/<id>/new).
+/// Criterion's mean estimate \[ns\] of a benchmark (`target/criterion/<id>/new`).
 fn estimate_ns(id: &str) -> Result<f64, String> {
     let path = repo_root().join("target/criterion").join(id).join("new/estimates.json");
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -34,7 +34,7 @@
 //! csv_interval = 0.01    # [s] between CSV rows (every point is kept in memory)
 //! ```
 //!
-//! **Input series.** `points` are (t [s], value) pairs with t non-decreasing.
+//! **Input series.** `points` are (t \[s\], value) pairs with t non-decreasing.
 //! A Real input is interpolated linearly between points; an Integer or
 //! Boolean one holds the value of the last point at or before t. Before the
 //! first point the first value holds, after the last the last. Two points
@@ -96,7 +96,7 @@ pub struct Connections {
 pub struct InputSeries {
     /// `instance.input`.
     pub variable: String,
-    /// (t [s], value) points.
+    /// (t \[s\], value) points.
     pub points: Vec<[f64; 2]>,
 }
 
@@ -106,7 +106,7 @@ pub struct InputSeries {
 pub struct OutputEntry {
     /// `instance.variable` names to record at every communication point.
     pub variables: Vec<String>,
-    /// Time between CSV rows [s] (default: every point).
+    /// Time between CSV rows \[s\] (default: every point).
     pub csv_interval: Option<f64>,
 }
 
@@ -119,12 +119,12 @@ pub struct Scenario {
     /// What the scenario flies.
     #[serde(default)]
     pub description: String,
-    /// Start time [s].
+    /// Start time \[s\].
     #[serde(default)]
     pub start_time: f64,
-    /// Duration [s]: a whole number of steps.
+    /// Duration \[s\]: a whole number of steps.
     pub duration: f64,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub step: f64,
     /// Stepping scheme (default Jacobi; Gauss-Seidel goes in `fmu` order).
     #[serde(default)]

@@ -29,7 +29,7 @@ pub struct Instance<M: FmuModel> {
     /// The model.
     pub model: M,
     pristine: M,
-    /// The FMU's current communication time [s].
+    /// The FMU's current communication time \[s\].
     pub time: f64,
     stop_time: Option<f64>,
     last_successful_time: f64,

@@ -27,13 +27,13 @@ const BASE_UNIT_NAMES: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"
 /// `<DefaultExperiment>`.
 #[derive(Debug, Clone, Copy)]
 pub struct DefaultExperiment {
-    /// Start time [s].
+    /// Start time \[s\].
     pub start_time: f64,
-    /// Stop time [s].
+    /// Stop time \[s\].
     pub stop_time: f64,
     /// Relative tolerance (informative for a fixed-step slave).
     pub tolerance: f64,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub step_size: f64,
 }
 
