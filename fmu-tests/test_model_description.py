@@ -180,6 +180,9 @@ PARAMETER_RANGES = {
         "omega_max", "rho", "g", "drag_area_x", "drag_area_y", "drag_area_z",
         "k_thrust", "k_torque", "max_step",
     ]},
+    # the initial state's envelope per component: |v| <= 250 m/s, |omega| <= 200 rad/s
+    **{name: ("-250.0", "250.0") for name in ["u0", "v0", "w0"]},
+    **{name: ("-200.0", "200.0") for name in ["p0", "q0", "r0"]},
 }
 
 
@@ -199,7 +202,8 @@ def test_parameter_range(variables, name, bounds):
     assert float(v.start) >= float(bounds[0])
 
 
-def test_initial_states_have_no_range(variables):
-    # the model enforces none per component (only envelopes on the state's norms)
-    for name in INITIAL_STATE_UNITS:
+def test_positions_and_angles_have_no_range(variables):
+    # any initial position and attitude is accepted; velocities and rates carry
+    # the envelope's per-component bound (PARAMETER_RANGES)
+    for name in ["x0", "y0", "z0", "phi0", "theta0", "psi0"]:
         assert (variables[name].min, variables[name].max) == (None, None), name

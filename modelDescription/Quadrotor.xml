@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{67bf6ecd-974b-5809-8dc0-0b045f600eb2}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{12119a36-5654-5ee6-b5ab-bb002226aae6}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -302,15 +302,15 @@
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="u0" valueReference="223" causality="parameter" variability="fixed" initial="exact" description="Initial velocity along body x">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="v0" valueReference="224" causality="parameter" variability="fixed" initial="exact" description="Initial velocity along body y">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="w0" valueReference="225" causality="parameter" variability="fixed" initial="exact" description="Initial velocity along body z">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="phi0" valueReference="226" causality="parameter" variability="fixed" initial="exact" description="Initial roll angle">
@@ -326,15 +326,15 @@
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="p0" valueReference="229" causality="parameter" variability="fixed" initial="exact" description="Initial roll rate">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-200.0" max="200.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="q0" valueReference="230" causality="parameter" variability="fixed" initial="exact" description="Initial pitch rate">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-200.0" max="200.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="r0" valueReference="231" causality="parameter" variability="fixed" initial="exact" description="Initial yaw rate">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-200.0" max="200.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -243,7 +243,7 @@ fn declared_initial_dependencies_cover_what_really_changes() {
             if *a != b {
                 let out = iface.table.by_name(name).unwrap();
                 assert!(
-                    out.initial_dependencies.contains(&knob.name),
+                    iface.table.initial_dependencies(out).contains(&knob.name),
                     "{name} changes with {} but does not declare it",
                     knob.name
                 );
@@ -425,7 +425,7 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
             if *a != b {
                 let out = iface.table.by_name(name).unwrap();
                 assert!(
-                    out.initial_dependencies.contains(&knob.name),
+                    iface.table.initial_dependencies(out).contains(&knob.name),
                     "{name} changes with {} but does not declare it",
                     knob.name
                 );
@@ -581,6 +581,14 @@ const RANGES: &[(&str, &str, Option<f64>, Option<f64>)] = &[
     ("Autopilot", "max_yaw_command", Some(0.0), None),
     ("Autopilot", "k_gamma", Some(0.0), None),
     ("Autopilot", "washout_time_constant", Some(0.0), None),
+    // the envelope of the initial state, per component (|v| ≤ 250 m/s,
+    // |ω| ≤ 200 rad/s)
+    ("Quadrotor", "u0", Some(-250.0), Some(250.0)),
+    ("Quadrotor", "v0", Some(-250.0), Some(250.0)),
+    ("Quadrotor", "w0", Some(-250.0), Some(250.0)),
+    ("Quadrotor", "p0", Some(-200.0), Some(200.0)),
+    ("Quadrotor", "q0", Some(-200.0), Some(200.0)),
+    ("Quadrotor", "r0", Some(-200.0), Some(200.0)),
 ];
 
 #[test]
@@ -723,7 +731,7 @@ fn guid_changes_with_the_description() {
             max: None,
             description: "n",
             access,
-            initial_dependencies: &[],
+            initial_dependencies: fmi_export::variables::Dependencies::NONE,
         }])
     };
     let iface = Quadrotor::interface();

@@ -73,7 +73,7 @@ fn boolean(
         max: None,
         description,
         access: Access::Boolean { get, set: Some(set) },
-        initial_dependencies: &[],
+        initial_dependencies: fmi_export::variables::Dependencies::NONE,
     }
 }
 
@@ -151,7 +151,7 @@ fn variables() -> Vec<Variable<A>> {
                 Ok(())
             }),
         },
-        initial_dependencies: &[],
+        initial_dependencies: fmi_export::variables::Dependencies::NONE,
     });
     macro_rules! opin {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident) => {

@@ -199,9 +199,43 @@ pub struct Variable<M> {
     pub description: &'static str,
     /// Getter and setter.
     pub access: Access<M>,
-    /// Names of the inputs and exact parameters that this output's value
-    /// after initialization depends on (ModelStructure/InitialUnknowns).
-    pub initial_dependencies: &'static [&'static str],
+    /// The inputs and exact parameters that this output's value after
+    /// initialization depends on (ModelStructure/InitialUnknowns); resolved
+    /// to names by [`VariableTable::initial_dependencies`].
+    pub initial_dependencies: Dependencies,
+}
+
+/// What an output's initial value depends on, declared once per output.
+///
+/// An output that depends on nearly everything (a force that sums every
+/// load) declares what it does *not* depend on: a parameter added later is
+/// then a dependency without anyone copying its name into a list. Declaring
+/// a known that in fact has no effect is the safe error (an importer only
+/// re-evaluates more often); missing one is not, and a test of each model
+/// perturbs every known to check that the declarations cover what changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dependencies {
+    /// Exactly these inputs and exact parameters.
+    On(&'static [&'static str]),
+    /// Every input and exact parameter of the table but these.
+    AllKnownsExcept(&'static [&'static str]),
+}
+
+impl Dependencies {
+    /// No dependency.
+    pub const NONE: Dependencies = Dependencies::On(&[]);
+}
+
+impl From<&'static [&'static str]> for Dependencies {
+    fn from(names: &'static [&'static str]) -> Self {
+        Dependencies::On(names)
+    }
+}
+
+impl<const N: usize> From<&'static [&'static str; N]> for Dependencies {
+    fn from(names: &'static [&'static str; N]) -> Self {
+        Dependencies::On(names)
+    }
 }
 
 impl<M> Variable<M> {
@@ -336,6 +370,46 @@ impl<M> VariableTable<M> {
         types
     }
 
+    /// The knowns (inputs, and parameters with `initial="exact"`) that `v`'s
+    /// initial value depends on, in table order. Panics on a name that is
+    /// not a known of the table (a programming error every test catches).
+    pub fn initial_dependencies(&self, v: &Variable<M>) -> Vec<&'static str> {
+        let is_known = |k: &Variable<M>| {
+            k.causality == Causality::Input
+                || (k.causality == Causality::Parameter && k.effective_initial() == Some(Initial::Exact))
+        };
+        let check = |names: &[&str]| {
+            for n in names {
+                assert!(
+                    self.by_name(n).is_some_and(is_known),
+                    "{}: initial dependency {n} is not an input or exact parameter of the table",
+                    v.name
+                );
+            }
+        };
+        match v.initial_dependencies {
+            Dependencies::On(names) => {
+                check(names);
+                let mut out: Vec<&'static str> = self
+                    .variables
+                    .iter()
+                    .filter(|k| names.contains(&k.name))
+                    .map(|k| k.name)
+                    .collect();
+                out.dedup();
+                out
+            }
+            Dependencies::AllKnownsExcept(names) => {
+                check(names);
+                self.variables
+                    .iter()
+                    .filter(|k| is_known(k) && !names.contains(&k.name))
+                    .map(|k| k.name)
+                    .collect()
+            }
+        }
+    }
+
     /// 1-based index in ModelVariables (what ModelStructure refers to).
     pub fn index_of(&self, name: &str) -> Option<usize> {
         self.variables.iter().position(|v| v.name == name).map(|i| i + 1)
@@ -375,7 +449,7 @@ pub mod row {
             max: None,
             description,
             access: Access::Real { get, set },
-            initial_dependencies: &[],
+            initial_dependencies: Dependencies::NONE,
         }
     }
 
@@ -407,10 +481,10 @@ pub mod row {
         unit: &'static str,
         description: &'static str,
         get: fn(&M) -> f64,
-        deps: &'static [&'static str],
+        deps: impl Into<Dependencies>,
     ) -> Variable<M> {
         Variable {
-            initial_dependencies: deps,
+            initial_dependencies: deps.into(),
             ..real(
                 name,
                 vr,
@@ -435,5 +509,83 @@ pub mod row {
     pub fn rpm<M>(mut v: Variable<M>) -> Variable<M> {
         v.display_unit = Some("rpm");
         v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Default)]
+    struct M {
+        a: f64,
+    }
+
+    fn param(name: &'static str, vr: u32) -> Variable<M> {
+        Variable {
+            initial: Some(Initial::Exact),
+            ..row::real(
+                name,
+                vr,
+                Causality::Parameter,
+                Variability::Fixed,
+                "m",
+                "p",
+                |m: &M| m.a,
+                Some(|m: &mut M, x| {
+                    m.a = x;
+                    Ok(())
+                }),
+            )
+        }
+    }
+
+    fn table(extra: bool, deps: Dependencies) -> VariableTable<M> {
+        let mut v = vec![
+            row::input(
+                "u",
+                1,
+                "m",
+                "input",
+                |m: &M| m.a,
+                |m: &mut M, x| {
+                    m.a = x;
+                    Ok(())
+                },
+            ),
+            param("p", 2),
+            param("q", 3),
+        ];
+        if extra {
+            v.push(param("added_later", 4));
+        }
+        v.push(row::output("y", 10, "m", "output", |m: &M| m.a, deps));
+        VariableTable::new(v)
+    }
+
+    #[test]
+    fn all_knowns_except_takes_in_a_parameter_added_later() {
+        let deps = Dependencies::AllKnownsExcept(&["q"]);
+        let t = table(false, deps);
+        let y = t.by_name("y").unwrap();
+        assert_eq!(t.initial_dependencies(y), ["u", "p"]);
+        let t = table(true, deps);
+        let y = t.by_name("y").unwrap();
+        assert_eq!(t.initial_dependencies(y), ["u", "p", "added_later"]);
+    }
+
+    #[test]
+    fn explicit_dependencies_come_in_table_order() {
+        let t = table(true, Dependencies::On(&["q", "u"]));
+        let y = t.by_name("y").unwrap();
+        assert_eq!(t.initial_dependencies(y), ["u", "q"]);
+    }
+
+    #[test]
+    #[should_panic(expected = "initial dependency nope is not an input or exact parameter")]
+    fn an_unknown_name_is_a_programming_error() {
+        let t = table(false, Dependencies::AllKnownsExcept(&["nope"]));
+        let y = t.by_name("y").unwrap();
+        let _ = t.initial_dependencies(y);
     }
 }

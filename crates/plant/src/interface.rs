@@ -6,9 +6,9 @@
 
 use std::sync::OnceLock;
 
-use super::quadrotor::{Quadrotor, RotorModelKind};
+use super::quadrotor::{Quadrotor, RotorModelKind, MAX_RATE, MAX_SPEED};
 use fmi_export::fmi2::model_description::{DefaultExperiment, UnitDefinition};
-use fmi_export::variables::{row, Access, Causality, Initial, Variability, Variable, VariableTable};
+use fmi_export::variables::{row, Access, Causality, Dependencies, Initial, Variability, Variable, VariableTable};
 use fmi_export::Interface;
 
 type Q = Quadrotor;
@@ -41,40 +41,35 @@ fn param(
     }
 }
 
-const DEPS_ACC: &[&str] = &[
-    "omega_cmd_1",
-    "omega_cmd_2",
-    "omega_cmd_3",
-    "omega_cmd_4",
-    "wind_n",
-    "wind_e",
-    "wind_d",
-    "mass",
-    "omega_max",
-    "rho",
-    "drag_area_x",
-    "drag_area_y",
-    "drag_area_z",
-    "rotor_model",
-    "k_thrust",
-    "arm_length",
-    "six_component_loads",
-    "loadmap_file",
-    "u0",
-    "v0",
-    "w0",
-    "phi0",
-    "theta0",
-    "psi0",
-    "p0",
-    "q0",
-    "r0",
+/// What the specific force does not depend on at initialization: the
+/// inertias, the motor lag and the rotor inertia (the rotors start at their
+/// commands), gravity (an accelerometer does not sense it), the torque
+/// coefficient, the internal step and the position. Everything else —
+/// including a parameter added later — is a dependency.
+const NOT_ACC: &[&str] = &[
+    "Ixx",
+    "Iyy",
+    "Izz",
+    "rotor_inertia",
+    "motor_time_constant",
+    "g",
+    "k_torque",
+    "max_step",
+    "x0",
+    "y0",
+    "z0",
 ];
 const DEPS_EULER: &[&str] = &["phi0", "theta0", "psi0"];
 const DEPS_VNED: &[&str] = &["u0", "v0", "w0", "phi0", "theta0", "psi0"];
 
+/// The rows of rotor `$i`. Its thrust and torque at initialization depend
+/// on everything that shapes its loads: all knowns but the other rotors'
+/// commands (`$others`) and what acts on the body only (mass, inertias,
+/// motor and rotor inertia, gravity, fuselage drag, the load-component
+/// switch that drops side force and pitching moment after the lookup, the
+/// internal step, the position) and the other quadratic coefficient.
 macro_rules! rotor_rows {
-    ($v:ident, $i:literal, $cmd:literal, $om:literal, $th:literal, $tq:literal, $vr_cmd:literal, $vr_om:literal, $vr_th:literal, $vr_tq:literal) => {{
+    ($v:ident, $i:literal, $cmd:literal, $om:literal, $th:literal, $tq:literal, $vr_cmd:literal, $vr_om:literal, $vr_th:literal, $vr_tq:literal, [$($others:literal),*]) => {{
         $v.push(rpm::<Q>(input::<Q>(
             $cmd,
             $vr_cmd,
@@ -100,27 +95,25 @@ macro_rules! rotor_rows {
             "N",
             concat!("Thrust of rotor ", $i, " along -z_body"),
             |m| m.out.thrust[$i - 1],
-            &[
-                $cmd,
-                "omega_max",
-                "k_thrust",
-                "rotor_model",
-                "rho",
-                "wind_n",
-                "wind_e",
-                "wind_d",
-                "arm_length",
-                "loadmap_file",
-                "u0",
-                "v0",
-                "w0",
-                "phi0",
-                "theta0",
-                "psi0",
-                "p0",
-                "q0",
-                "r0",
-            ],
+            Dependencies::AllKnownsExcept(&[
+                $($others,)*
+                "mass",
+                "Ixx",
+                "Iyy",
+                "Izz",
+                "rotor_inertia",
+                "motor_time_constant",
+                "g",
+                "drag_area_x",
+                "drag_area_y",
+                "drag_area_z",
+                "six_component_loads",
+                "k_torque",
+                "max_step",
+                "x0",
+                "y0",
+                "z0",
+            ]),
         ));
         $v.push(output::<Q>(
             $tq,
@@ -128,27 +121,25 @@ macro_rules! rotor_rows {
             "N.m",
             concat!("Shaft torque of rotor ", $i, " (its reaction yaws the body)"),
             |m| m.out.torque[$i - 1],
-            &[
-                $cmd,
-                "omega_max",
-                "k_torque",
-                "rotor_model",
-                "rho",
-                "wind_n",
-                "wind_e",
-                "wind_d",
-                "arm_length",
-                "loadmap_file",
-                "u0",
-                "v0",
-                "w0",
-                "phi0",
-                "theta0",
-                "psi0",
-                "p0",
-                "q0",
-                "r0",
-            ],
+            Dependencies::AllKnownsExcept(&[
+                $($others,)*
+                "mass",
+                "Ixx",
+                "Iyy",
+                "Izz",
+                "rotor_inertia",
+                "motor_time_constant",
+                "g",
+                "drag_area_x",
+                "drag_area_y",
+                "drag_area_z",
+                "six_component_loads",
+                "k_thrust",
+                "max_step",
+                "x0",
+                "y0",
+                "z0",
+            ]),
         ));
     }};
 }
@@ -156,10 +147,58 @@ macro_rules! rotor_rows {
 fn variables() -> Vec<Variable<Q>> {
     let mut v = Vec::new();
     // Inputs and the per-rotor outputs, grouped so that the XML reads well.
-    rotor_rows!(v, 1, "omega_cmd_1", "omega_1", "thrust_1", "torque_1", 1, 116, 120, 124);
-    rotor_rows!(v, 2, "omega_cmd_2", "omega_2", "thrust_2", "torque_2", 2, 117, 121, 125);
-    rotor_rows!(v, 3, "omega_cmd_3", "omega_3", "thrust_3", "torque_3", 3, 118, 122, 126);
-    rotor_rows!(v, 4, "omega_cmd_4", "omega_4", "thrust_4", "torque_4", 4, 119, 123, 127);
+    rotor_rows!(
+        v,
+        1,
+        "omega_cmd_1",
+        "omega_1",
+        "thrust_1",
+        "torque_1",
+        1,
+        116,
+        120,
+        124,
+        ["omega_cmd_2", "omega_cmd_3", "omega_cmd_4"]
+    );
+    rotor_rows!(
+        v,
+        2,
+        "omega_cmd_2",
+        "omega_2",
+        "thrust_2",
+        "torque_2",
+        2,
+        117,
+        121,
+        125,
+        ["omega_cmd_1", "omega_cmd_3", "omega_cmd_4"]
+    );
+    rotor_rows!(
+        v,
+        3,
+        "omega_cmd_3",
+        "omega_3",
+        "thrust_3",
+        "torque_3",
+        3,
+        118,
+        122,
+        126,
+        ["omega_cmd_1", "omega_cmd_2", "omega_cmd_4"]
+    );
+    rotor_rows!(
+        v,
+        4,
+        "omega_cmd_4",
+        "omega_4",
+        "thrust_4",
+        "torque_4",
+        4,
+        119,
+        123,
+        127,
+        ["omega_cmd_1", "omega_cmd_2", "omega_cmd_3"]
+    );
     v.push(input::<Q>(
         "wind_n",
         5,
@@ -328,7 +367,7 @@ fn variables() -> Vec<Variable<Q>> {
         "m/s2",
         "Specific force along body x (accelerometer)",
         |m| m.out.specific_force[0],
-        DEPS_ACC,
+        Dependencies::AllKnownsExcept(NOT_ACC),
     ));
     v.push(output::<Q>(
         "acc_y",
@@ -336,7 +375,7 @@ fn variables() -> Vec<Variable<Q>> {
         "m/s2",
         "Specific force along body y (accelerometer)",
         |m| m.out.specific_force[1],
-        DEPS_ACC,
+        Dependencies::AllKnownsExcept(NOT_ACC),
     ));
     v.push(output::<Q>(
         "acc_z",
@@ -344,7 +383,7 @@ fn variables() -> Vec<Variable<Q>> {
         "m/s2",
         "Specific force along body z (accelerometer; -g in hover)",
         |m| m.out.specific_force[2],
-        DEPS_ACC,
+        Dependencies::AllKnownsExcept(NOT_ACC),
     ));
     v.push(output::<Q>(
         "inclination",
@@ -461,7 +500,7 @@ fn variables() -> Vec<Variable<Q>> {
                 Ok(())
             }),
         },
-        initial_dependencies: &[],
+        initial_dependencies: Dependencies::NONE,
     });
     v.push(Variable {
         name: "six_component_loads",
@@ -482,7 +521,7 @@ fn variables() -> Vec<Variable<Q>> {
                 Ok(())
             }),
         },
-        initial_dependencies: &[],
+        initial_dependencies: Dependencies::NONE,
     });
     v.push(param!(
         "k_thrust",
@@ -517,7 +556,7 @@ fn variables() -> Vec<Variable<Q>> {
                 Ok(())
             }),
         },
-        initial_dependencies: &[],
+        initial_dependencies: Dependencies::NONE,
     });
     v.push(param!(
         "max_step",
@@ -526,9 +565,13 @@ fn variables() -> Vec<Variable<Q>> {
         "Largest internal RK4 step; each communication step is split into equal sub-steps",
         max_step
     ));
+    // An initial condition; `$bound` is the envelope limit a component
+    // cannot exceed (the model refuses |v| > MAX_SPEED and |ω| > MAX_RATE at
+    // fmi2ExitInitializationMode; the table states the per-axis bound).
     macro_rules! ic {
-        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident, $k:literal) => {
-            v.push(param(
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident, $k:literal $(, $bound:expr)?) => {{
+            #[allow(unused_mut)]
+            let mut row = param(
                 $name,
                 $vr,
                 $unit,
@@ -539,21 +582,50 @@ fn variables() -> Vec<Variable<Q>> {
                     m.initial.$field[$k] = x;
                     Ok(())
                 },
-            ));
-        };
+            );
+            $(
+                row.min = Some(-$bound);
+                row.max = Some($bound);
+            )?
+            v.push(row);
+        }};
     }
     ic!("x0", 220, "m", "Initial position north (NED)", position, 0);
     ic!("y0", 221, "m", "Initial position east (NED)", position, 1);
     ic!("z0", 222, "m", "Initial position down (NED; -altitude)", position, 2);
-    ic!("u0", 223, "m/s", "Initial velocity along body x", velocity, 0);
-    ic!("v0", 224, "m/s", "Initial velocity along body y", velocity, 1);
-    ic!("w0", 225, "m/s", "Initial velocity along body z", velocity, 2);
+    ic!(
+        "u0",
+        223,
+        "m/s",
+        "Initial velocity along body x",
+        velocity,
+        0,
+        MAX_SPEED
+    );
+    ic!(
+        "v0",
+        224,
+        "m/s",
+        "Initial velocity along body y",
+        velocity,
+        1,
+        MAX_SPEED
+    );
+    ic!(
+        "w0",
+        225,
+        "m/s",
+        "Initial velocity along body z",
+        velocity,
+        2,
+        MAX_SPEED
+    );
     ic!("phi0", 226, "rad", "Initial roll angle", euler, 0);
     ic!("theta0", 227, "rad", "Initial pitch angle", euler, 1);
     ic!("psi0", 228, "rad", "Initial yaw angle", euler, 2);
-    ic!("p0", 229, "rad/s", "Initial roll rate", rates, 0);
-    ic!("q0", 230, "rad/s", "Initial pitch rate", rates, 1);
-    ic!("r0", 231, "rad/s", "Initial yaw rate", rates, 2);
+    ic!("p0", 229, "rad/s", "Initial roll rate", rates, 0, MAX_RATE);
+    ic!("q0", 230, "rad/s", "Initial pitch rate", rates, 1, MAX_RATE);
+    ic!("r0", 231, "rad/s", "Initial yaw rate", rates, 2, MAX_RATE);
     v
 }
 

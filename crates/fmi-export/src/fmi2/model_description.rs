@@ -255,14 +255,10 @@ fn document<M: FmuModel>(
         if v.causality == Causality::Output
             && matches!(v.effective_initial(), Some(Initial::Calculated | Initial::Approx))
         {
-            let mut deps: Vec<usize> = v
-                .initial_dependencies
+            let mut deps: Vec<usize> = table
+                .initial_dependencies(v)
                 .iter()
-                .map(|n| {
-                    table
-                        .index_of(n)
-                        .unwrap_or_else(|| panic!("{}: unknown initial dependency {n}", v.name))
-                })
+                .map(|n| table.index_of(n).expect("resolved from the table"))
                 .collect();
             deps.sort_unstable();
             deps.dedup();
