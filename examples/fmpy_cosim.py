@@ -9,7 +9,7 @@
         # any scenario file of examples/scenarios/, one run, a CSV
 
 It reads the same scenario files as `cargo xtask demo` and makes the same
-FMI calls in the same order as the project's master (src/cosim/system.rs),
+FMI calls in the same order as the project's master (crates/cosim/src/system.rs),
 so the two agree to the last bit (fmu-tests/test_master_agreement.py):
 
   initialization, slave by slave in the file's order: fmi2SetupExperiment(t0,

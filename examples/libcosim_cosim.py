@@ -37,7 +37,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def evaluate(points, t: float, linear: bool = True) -> float:
-    """A series at t, as the master computes it (src/cosim/scenario.rs)."""
+    """A series at t, as the master computes it (crates/cosim/src/scenario.rs)."""
     after = bisect.bisect_right([p[0] for p in points], t)
     if after == 0:
         return float(points[0][1])

@@ -6,8 +6,9 @@ At each communication point t = k*h: the plant's outputs
 same names, the autopilot steps (its commands computed from the measurements
 at t), its `omega_cmd_1..4` go to the plant's inputs of the same names
 (plus an optional disturbance offset), and the plant steps over [t, t+h].
-This is the same order as the in-process co-simulation behind
-`cargo xtask evaluate` (src/autopilot/evaluation.rs).
+This is the same order as the in-process closed loop of the two models,
+`cosim::closed_loop` (crates/cosim/src/closed_loop.rs), and as our master with
+`algorithm = "gauss-seidel"` and the autopilot first.
 """
 from __future__ import annotations
 

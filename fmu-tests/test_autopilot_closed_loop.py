@@ -2,7 +2,7 @@
 1 ms by a hand-written master (autopilot_pair.Pair), against the issue's
 specifications. Each scenario runs once (module-scoped fixture) and several
 tests read its record. The same scenarios run in-process in
-tests/autopilot_closed_loop.rs.
+crates/cosim/tests/autopilot_closed_loop.rs.
 
 Every run uses the default gains of the basic autopilot unless it says
 otherwise; the enhanced runs differ only by the two switches.
@@ -16,6 +16,13 @@ from autopilot_pair import Pair, ap_col, col, step_figures, wrap
 
 H = 1e-3
 DEG = math.pi / 180
+
+
+def ise_trapezoid(e, h):
+    """Integral of e(t)^2 by the trapezoid rule, e sampled after each step of
+    h from t0 on, with e(t0) = 0 (the run starts on its references)."""
+    e2 = np.concatenate([[0.0], np.asarray(e) ** 2])
+    return float(np.sum(0.5 * (e2[1:] + e2[:-1])) * h)
 
 
 def fly(unzipdir, md, ap_unzipdir, ap_md, seconds, plant_start=None, ap_start=None, schedule=None,
@@ -216,9 +223,10 @@ def manoeuvre(unzipdir, md, ap_unzipdir, ap_md, enhanced):
     epsi = wrap(rec[:, col("psi")])
     return {
         "t": t, "rec": rec, "rec_ap": rec_ap, "hold": hold,
-        # rectangle rule over the 1 ms steps, as `cargo xtask evaluate`
-        "ise_h": float(np.sum(eh ** 2) * H),
-        "ise_psi": float(np.sum(epsi ** 2) * H),
+        # trapezoid rule over every 1 ms point, as cosim::metrics::ise_trapezoid;
+        # the run starts in trim on the held altitude at psi = 0: e(t0) = 0
+        "ise_h": ise_trapezoid(eh, H),
+        "ise_psi": ise_trapezoid(epsi, H),
         "max_dh": float(np.abs(eh).max()),
         "max_dpsi": float(np.abs(epsi).max()),
         "peak_speed": float(np.hypot(rec[:, col("v_n")], rec[:, col("v_e")]).max()),

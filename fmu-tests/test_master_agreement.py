@@ -1,4 +1,4 @@
-"""The same co-simulation through the project's master (src/cosim, run by
+"""The same co-simulation through the project's master (crates/cosim, run by
 `cargo xtask cosim`), fmpy (examples/fmpy_cosim.py: FMU2Slave driven in the
 master's call order), libcosim and Ecos (examples/libcosim_cosim.py and
 examples/ecos_cosim.py, from the SSP archive `cargo xtask ssp` builds).

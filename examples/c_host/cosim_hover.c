@@ -18,7 +18,7 @@
  * (mode = 0) with every demand zero.
  *
  * Then, every 1 ms step (Jacobi, the call order of the project's master,
- * src/cosim/system.rs): read the plant's measured outputs and the
+ * crates/cosim/src/system.rs): read the plant's measured outputs and the
  * autopilot's rotor commands at t_k, write them to the other side's inputs,
  * fmi2DoStep(t_k, h) on the plant, then on the autopilot.
  *

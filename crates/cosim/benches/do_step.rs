@@ -37,7 +37,7 @@ fn library() -> PathBuf {
 
 type SetInteger = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const c_int) -> fmi2Status;
 
-/// Value reference of `rotor_model` (src/plant/interface.rs).
+/// Value reference of `rotor_model` (crates/plant/src/interface.rs).
 const VR_ROTOR_MODEL: u32 = 213;
 
 /// The load map `cargo xtask package` generated (target/loadmap/).
