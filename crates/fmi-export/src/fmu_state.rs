@@ -25,7 +25,7 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 /// Magic bytes at the start of every serialized state.
-pub const MAGIC: &[u8; 8] = b"QFMUSTAT";
+const MAGIC: &[u8; 8] = b"QFMUSTAT";
 /// Bump when the layout or a model's state changes incompatibly; other
 /// versions are refused with a message naming both.
 pub const FORMAT_VERSION: u32 = 2;

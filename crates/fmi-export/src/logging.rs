@@ -60,7 +60,7 @@ impl Category {
     }
 
     /// Look a category up by its declared name.
-    pub fn from_name(name: &str) -> Option<Category> {
+    pub(crate) fn from_name(name: &str) -> Option<Category> {
         Category::ALL.into_iter().find(|c| c.name() == name)
     }
 
@@ -160,7 +160,7 @@ impl Logger {
 }
 
 /// A CString with interior NULs replaced (a message is never lost to them).
-pub fn to_c_string(s: &str) -> CString {
+pub(crate) fn to_c_string(s: &str) -> CString {
     CString::new(s.replace('\0', "\\0")).expect("NULs were replaced")
 }
 

@@ -37,7 +37,7 @@ impl std::fmt::Display for UriError {
 }
 
 /// Decode `%XX` escapes into UTF-8 text.
-pub fn percent_decode(s: &str) -> Result<String, UriError> {
+fn percent_decode(s: &str) -> Result<String, UriError> {
     let bytes = s.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;

@@ -167,7 +167,7 @@ impl BaseType {
 
     /// The suffix of the fmi2Get*/fmi2Set* functions that access it
     /// (an Enumeration goes through Integer's).
-    pub fn api(self) -> &'static str {
+    pub(crate) fn api(self) -> &'static str {
         match self {
             BaseType::Enumeration => "Integer",
             t => t.name(),
@@ -268,7 +268,7 @@ impl<M> Variable<M> {
     }
 
     /// Why setting this variable in `phase` is forbidden, if it is.
-    pub fn set_forbidden(&self, phase: SetPhase) -> Option<&'static str> {
+    pub(crate) fn set_forbidden(&self, phase: SetPhase) -> Option<&'static str> {
         let writable = match self.access {
             Access::Real { set, .. } => set.is_some(),
             Access::Integer { set, .. } | Access::Enumeration { set, .. } => set.is_some(),
@@ -294,7 +294,7 @@ impl<M> Variable<M> {
 
 /// When a set happens, which decides what the standard allows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SetPhase {
+pub(crate) enum SetPhase {
     /// Instantiated state.
     BeforeInitialization,
     /// Initialization mode.

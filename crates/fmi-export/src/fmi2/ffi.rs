@@ -8,7 +8,7 @@
 //! after the call.
 
 use std::ffi::CStr;
-use std::os::raw::{c_char, c_int, c_void};
+use std::os::raw::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::fmi2::instance::{CallResult, Instance, Snapshot};
@@ -708,6 +708,3 @@ pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, _kind: c_int, val
         Ok(fmi2Discard)
     })
 }
-
-/// Keep `c_void` in scope for the entry-point file.
-pub type Opaque = c_void;

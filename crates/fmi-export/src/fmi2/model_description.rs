@@ -86,7 +86,7 @@ fn initial(i: Initial) -> &'static str {
 }
 
 /// The start value of a variable as XML attribute text, read from `defaults`.
-pub fn start_text<M>(access: &Access<M>, defaults: &M) -> String {
+pub(crate) fn start_text<M>(access: &Access<M>, defaults: &M) -> String {
     match access {
         Access::Real { get, .. } => real(get(defaults)),
         Access::Integer { get, .. } | Access::Enumeration { get, .. } => get(defaults).to_string(),

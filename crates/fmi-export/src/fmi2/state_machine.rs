@@ -46,12 +46,12 @@ impl MachineState {
     }
 
     /// A stable tag for serialized FMU states.
-    pub fn to_tag(self) -> u8 {
+    pub(crate) fn to_tag(self) -> u8 {
         self as u8
     }
 
     /// Inverse of [`MachineState::to_tag`].
-    pub fn from_tag(tag: u8) -> Option<Self> {
+    pub(crate) fn from_tag(tag: u8) -> Option<Self> {
         Self::ALL.get(tag as usize).copied()
     }
 }
@@ -174,7 +174,7 @@ impl Function {
     }
 
     /// The state after a *successful* call made in `state` (None: unchanged).
-    pub fn next_state(self, _state: MachineState) -> Option<MachineState> {
+    pub(crate) fn next_state(self, _state: MachineState) -> Option<MachineState> {
         match self {
             Function::EnterInitializationMode => Some(MachineState::InitializationMode),
             Function::ExitInitializationMode => Some(MachineState::StepComplete),
@@ -189,7 +189,7 @@ impl Function {
 /// §2.1.3: after fmi2Error the instance needs fmi2Reset, fmi2SetFMUstate or
 /// fmi2FreeInstance; after fmi2Fatal only fmi2FreeInstance; fmi2Discard from
 /// fmi2DoStep leaves the slave in StepFailed).
-pub fn state_after_status(
+pub(crate) fn state_after_status(
     current: MachineState,
     function: Function,
     status: crate::fmi2::types::fmi2Status,
