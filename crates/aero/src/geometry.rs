@@ -8,7 +8,7 @@
 //! station (the hub cut-out) and ends at r/R = 1.
 
 /// Station columns read from a file: r/R, c/R, β \[deg\].
-pub type StationTables = (Vec<f64>, Vec<f64>, Vec<f64>);
+pub(crate) type StationTables = (Vec<f64>, Vec<f64>, Vec<f64>);
 
 /// One span-wise section with a constant airfoil.
 #[derive(Debug, Clone, PartialEq)]
@@ -45,7 +45,7 @@ pub struct PropellerGeometry {
 
 impl PropellerGeometry {
     /// Parse a UIUC geometry file (header line, then rows `r/R c/R beta`).
-    pub fn parse_uiuc(name: &str, text: &str) -> Result<StationTables, String> {
+    pub(crate) fn parse_uiuc(name: &str, text: &str) -> Result<StationTables, String> {
         let (mut r, mut c, mut b) = (Vec::new(), Vec::new(), Vec::new());
         for (n, line) in text.lines().enumerate() {
             let f: Vec<&str> = line.split_whitespace().collect();

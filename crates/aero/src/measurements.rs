@@ -57,7 +57,7 @@ fn rows(name: &str, text: &str, columns: usize) -> Result<Vec<Vec<f64>>, String>
 }
 
 /// Parse a UIUC static file (`RPM CT CP`).
-pub fn parse_static(name: &str, text: &str) -> Result<Vec<StaticPoint>, String> {
+fn parse_static(name: &str, text: &str) -> Result<Vec<StaticPoint>, String> {
     Ok(rows(name, text, 3)?
         .into_iter()
         .map(|r| StaticPoint {
@@ -69,7 +69,7 @@ pub fn parse_static(name: &str, text: &str) -> Result<Vec<StaticPoint>, String> 
 }
 
 /// Parse a UIUC J-sweep file (`J CT CP eta`) measured at `rpm`.
-pub fn parse_sweep(name: &str, rpm: f64, text: &str) -> Result<Sweep, String> {
+fn parse_sweep(name: &str, rpm: f64, text: &str) -> Result<Sweep, String> {
     let points = rows(name, text, 3)?
         .into_iter()
         .map(|r| SweepPoint {
@@ -95,7 +95,7 @@ pub struct BenchPoint {
 
 /// Parse `motor_14inch_prop.txt` (columns: ESC µs, torque N·m, thrust N,
 /// rpm, current A).
-pub fn parse_bench(name: &str, text: &str) -> Result<Vec<BenchPoint>, String> {
+fn parse_bench(name: &str, text: &str) -> Result<Vec<BenchPoint>, String> {
     Ok(rows(name, text, 5)?
         .into_iter()
         .map(|r| BenchPoint {

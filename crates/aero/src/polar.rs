@@ -80,7 +80,7 @@ impl PolarTable {
 
     /// Parse a NeuralFoil-style table (`# ...` comments, rows `alpha CL CD
     /// ...`) at a given Reynolds number.
-    pub fn parse_columns(name: &str, reynolds: f64, text: &str) -> Result<PolarTable, String> {
+    pub(crate) fn parse_columns(name: &str, reynolds: f64, text: &str) -> Result<PolarTable, String> {
         let mut rows = Vec::new();
         for (n, line) in text.lines().enumerate() {
             let line = line.trim();

@@ -72,13 +72,13 @@ pub fn clark_y() -> Airfoil {
 }
 
 /// The two airfoils, in the order the sections index them.
-pub fn apc_airfoils() -> Vec<Airfoil> {
+fn apc_airfoils() -> Vec<Airfoil> {
     vec![eppler_e63(), clark_y()]
 }
 
 /// The four sections (see the module documentation), from hub cut-out
 /// `hub` to the tip.
-pub fn apc_sections(hub: f64) -> Vec<Section> {
+fn apc_sections(hub: f64) -> Vec<Section> {
     let edges = [hub, 0.35, 0.55, 0.75, 1.0];
     (0..4)
         .map(|i| Section {
