@@ -96,7 +96,7 @@ pub struct Events {
 
 impl Events {
     /// Fold in the events of a later evaluation (the first excursion stays).
-    pub fn merge(&mut self, later: Events) {
+    pub(crate) fn merge(&mut self, later: Events) {
         if self.excursion.is_none() {
             self.excursion = later.excursion;
         }

@@ -68,7 +68,7 @@ impl RotorModelKind {
     }
 
     /// Does this model need the load-map file?
-    pub fn needs_map(self) -> bool {
+    pub(crate) fn needs_map(self) -> bool {
         self != RotorModelKind::Quadratic
     }
 }
@@ -216,7 +216,7 @@ impl Default for Quadrotor {
 /// Is `file` a valid `loadmap_file`: a non-empty path inside the FMU's
 /// resources (relative, without `..`)? Checked by the setter and on the
 /// restore of a serialized FMU state.
-pub fn check_loadmap_file(file: &str) -> Result<(), String> {
+pub(crate) fn check_loadmap_file(file: &str) -> Result<(), String> {
     let p = Path::new(file);
     if file.is_empty() || p.is_absolute() || p.components().any(|c| matches!(c, std::path::Component::ParentDir)) {
         return Err(format!(
