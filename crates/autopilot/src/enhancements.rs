@@ -71,7 +71,7 @@ pub struct AzimuthCoupling {
 
 impl AzimuthCoupling {
     /// WoF(Φ·Θ) at this sample \[rad²\].
-    pub fn washout_output(&mut self, phi: f64, theta: f64) -> f64 {
+    pub(crate) fn washout_output(&mut self, phi: f64, theta: f64) -> f64 {
         self.washout.output(phi * theta)
     }
 

@@ -61,7 +61,7 @@ impl Pid {
 /// Anti-windup by conditional integration for an output limited to
 /// [−limit, limit]: the increment is refused when the unlimited output is
 /// beyond the limit and the increment would push it further out.
-pub fn increment_allowed_by_limit(unlimited: f64, limit: f64, increment: f64) -> bool {
+pub(crate) fn increment_allowed_by_limit(unlimited: f64, limit: f64, increment: f64) -> bool {
     !((unlimited > limit && increment > 0.0) || (unlimited < -limit && increment < 0.0))
 }
 
