@@ -175,11 +175,13 @@ def test_model_structure_lists_every_output(md):
 # ---- ranges, interface type (FMI 2.0 §2.2.1) ----
 # parameters with a range the model enforces: name -> (min, max) as written
 PARAMETER_RANGES = {
-    **{name: ("0.0", None) for name in [
-        "mass", "Ixx", "Iyy", "Izz", "arm_length", "rotor_inertia", "motor_time_constant",
-        "omega_max", "rho", "g", "drag_area_x", "drag_area_y", "drag_area_z",
-        "k_thrust", "k_torque", "max_step",
-    ]},
+    # physical ranges (crates/plant/src/interface.rs, PARAMETER_RANGES), as written
+    "mass": ("0.001", "10000.0"), "Ixx": ("1e-9", "10000.0"), "Iyy": ("1e-9", "10000.0"),
+    "Izz": ("1e-9", "10000.0"), "arm_length": ("0.001", "10.0"), "rotor_inertia": ("0.0", "1.0"),
+    "motor_time_constant": ("0.0", "10.0"), "omega_max": ("1.0", "10000.0"), "rho": ("0.001", "10.0"),
+    "g": ("0.0", "100.0"), "drag_area_x": ("0.0", "100.0"), "drag_area_y": ("0.0", "100.0"),
+    "drag_area_z": ("0.0", "100.0"), "k_thrust": ("1e-12", "1.0"), "k_torque": ("0.0", "1.0"),
+    "max_step": ("1e-6", "1.0"),
     # the initial state's envelope per component: |v| <= 250 m/s, |omega| <= 200 rad/s
     **{name: ("-250.0", "250.0") for name in ["u0", "v0", "w0"]},
     **{name: ("-200.0", "200.0") for name in ["p0", "q0", "r0"]},

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{12119a36-5654-5ee6-b5ab-bb002226aae6}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{bf78e527-5478-5854-a694-39b9c5f48235}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -122,15 +122,15 @@
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="wind_n" valueReference="5" causality="input" variability="continuous" description="Wind velocity, north component (NED: where the air moves to)">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="wind_e" valueReference="6" causality="input" variability="continuous" description="Wind velocity, east component (NED)">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="wind_d" valueReference="7" causality="input" variability="continuous" description="Wind velocity, down component (NED)">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="x" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Position north (NED)">
@@ -214,55 +214,55 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="mass" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Vehicle mass">
-      <Real unit="kg" min="0.0" start="7.711171"/>
+      <Real unit="kg" min="0.001" max="10000.0" start="7.711171"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="Ixx" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body x">
-      <Real unit="kg.m2" min="0.0" start="0.077"/>
+      <Real unit="kg.m2" min="1e-9" max="10000.0" start="0.077"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="Iyy" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body y">
-      <Real unit="kg.m2" min="0.0" start="0.077"/>
+      <Real unit="kg.m2" min="1e-9" max="10000.0" start="0.077"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="Izz" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Principal moment of inertia about body z">
-      <Real unit="kg.m2" min="0.0" start="0.142"/>
+      <Real unit="kg.m2" min="1e-9" max="10000.0" start="0.142"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="arm_length" valueReference="204" causality="parameter" variability="fixed" initial="exact" description="Distance from the centre of mass to each rotor axis">
-      <Real unit="m" min="0.0" start="0.3"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="rotor_inertia" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Spin inertia of one rotor with its motor bell">
-      <Real unit="kg.m2" min="0.0" start="0.00035"/>
+      <Real unit="kg.m2" min="0.0" max="1.0" start="0.00035"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="motor_time_constant" valueReference="206" causality="parameter" variability="fixed" initial="exact" description="First-order motor lag time constant (0 = ideal motor)">
-      <Real unit="s" min="0.0" start="0.03"/>
+      <Real unit="s" min="0.0" max="10.0" start="0.03"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="omega_max" valueReference="207" causality="parameter" variability="fixed" initial="exact" description="Upper limit of rotor speed">
-      <Real unit="rad/s" displayUnit="rpm" min="0.0" start="1200.0"/>
+      <Real unit="rad/s" displayUnit="rpm" min="1.0" max="10000.0" start="1200.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="rho" valueReference="208" causality="parameter" variability="fixed" initial="exact" description="Air density">
-      <Real unit="kg/m3" min="0.0" start="1.225"/>
+      <Real unit="kg/m3" min="0.001" max="10.0" start="1.225"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="g" valueReference="209" causality="parameter" variability="fixed" initial="exact" description="Gravitational acceleration (along +z NED)">
-      <Real unit="m/s2" min="0.0" start="9.80665"/>
+      <Real unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="drag_area_x" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body x">
-      <Real unit="m2" min="0.0" start="0.5"/>
+      <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="drag_area_y" valueReference="211" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body y">
-      <Real unit="m2" min="0.0" start="0.5"/>
+      <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="drag_area_z" valueReference="212" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body z">
-      <Real unit="m2" min="0.0" start="0.5"/>
+      <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="rotor_model" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (trilinear in loadmap_file), 3 blade-element model solved at every evaluation (slow)">
@@ -274,11 +274,11 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="k_thrust" valueReference="215" causality="parameter" variability="fixed" initial="exact" description="Quadratic thrust coefficient (rotor_model = 1)">
-      <Real unit="N.s2/rad2" min="0.0" start="5.251441325496528e-5"/>
+      <Real unit="N.s2/rad2" min="1e-12" max="1.0" start="5.251441325496528e-5"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="k_torque" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Quadratic torque coefficient (rotor_model = 1)">
-      <Real unit="N.m.s2/rad2" min="0.0" start="9.640108333333333e-7"/>
+      <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="9.640108333333333e-7"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3)">
@@ -286,7 +286,7 @@
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="max_step" valueReference="218" causality="parameter" variability="fixed" initial="exact" description="Largest internal RK4 step; each communication step is split into equal sub-steps">
-      <Real unit="s" min="0.0" start="0.001"/>
+      <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="x0" valueReference="220" causality="parameter" variability="fixed" initial="exact" description="Initial position north (NED)">

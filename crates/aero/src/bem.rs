@@ -95,6 +95,14 @@ pub struct Discretization {
     pub azimuth: usize,
 }
 
+impl Discretization {
+    /// Most radial stations a model (or a load-map file's metadata) may ask
+    /// for: 50× the default, far finer than the polars' resolution.
+    pub const MAX_RADIAL: usize = 1000;
+    /// Most azimuth stations: a tenth of a degree.
+    pub const MAX_AZIMUTH: usize = 3600;
+}
+
 impl Default for Discretization {
     /// 20 radial × 36 azimuth stations: the minimum; against a 4×
     /// finer integration in both directions thrust and torque agree within
@@ -210,6 +218,17 @@ impl BladeElementRotor {
         }
         if discretization.radial < 2 || discretization.azimuth < 4 {
             return Err("blade-element discretization needs at least 2 radial and 4 azimuth stations".to_owned());
+        }
+        // Sizes that come from a file are bounded before anything is
+        // allocated from them (an allocation failure aborts the host).
+        if discretization.radial > Discretization::MAX_RADIAL || discretization.azimuth > Discretization::MAX_AZIMUTH {
+            return Err(format!(
+                "blade-element discretization of {} radial × {} azimuth stations exceeds the limits {} × {}",
+                discretization.radial,
+                discretization.azimuth,
+                Discretization::MAX_RADIAL,
+                Discretization::MAX_AZIMUTH
+            ));
         }
         let n = discretization.radial;
         let hub = geometry.r[0];

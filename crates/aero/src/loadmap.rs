@@ -115,9 +115,13 @@ pub struct Axes {
 }
 
 impl Axes {
-    /// Number of nodes.
+    /// Number of nodes (saturating: axes from a file whose product does not
+    /// fit are reported by the size check, never wrapped).
     pub fn len(&self) -> usize {
-        self.omega.len() * self.v_inplane.len() * self.v_axial.len()
+        self.omega
+            .len()
+            .saturating_mul(self.v_inplane.len())
+            .saturating_mul(self.v_axial.len())
     }
 
     /// Is any axis empty?

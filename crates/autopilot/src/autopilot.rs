@@ -340,7 +340,10 @@ impl FmuModel for Autopilot {
         Ok(Autopilot::default())
     }
 
+    /// Every input and parameter within the ranges of the table (the same
+    /// check a restored FMU state gets), then [`Autopilot::initialize`].
     fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+        Self::interface().table.check_values(self)?;
         self.initialize()
     }
 

@@ -410,6 +410,48 @@ impl<M> VariableTable<M> {
         }
     }
 
+    /// Check a whole model against the table: every Real input and parameter
+    /// finite and within its declared min/max, every Integer within its
+    /// min/max and (Enumeration) one of its items, every Real output finite.
+    /// What fmi2SetReal checks value by value, for a model that did not come
+    /// through the setters (a restored FMU state), and what a model's
+    /// fmi2ExitInitializationMode checks before it trusts its parameters.
+    /// The message names the variable, its value and its range.
+    pub fn check_values(&self, m: &M) -> Result<(), String> {
+        let range = |v: &Variable<M>| match (v.min, v.max) {
+            (Some(a), Some(b)) => format!(" (range [{a}, {b}])"),
+            (Some(a), None) => format!(" (minimum {a})"),
+            (None, Some(b)) => format!(" (maximum {b})"),
+            (None, None) => String::new(),
+        };
+        let within = |v: &Variable<M>, x: f64| v.min.is_none_or(|a| x >= a) && v.max.is_none_or(|b| x <= b);
+        for v in &self.variables {
+            let known = matches!(v.causality, Causality::Input | Causality::Parameter);
+            match &v.access {
+                Access::Real { get, .. } => {
+                    let x = get(m);
+                    if !x.is_finite() || (known && !within(v, x)) {
+                        return Err(format!("{} = {x} is out of its range{}", v.name, range(v)));
+                    }
+                }
+                Access::Integer { get, .. } if known => {
+                    let x = get(m);
+                    if !within(v, f64::from(x)) {
+                        return Err(format!("{} = {x} is out of its range{}", v.name, range(v)));
+                    }
+                }
+                Access::Enumeration { ty, get, .. } if known => {
+                    let x = get(m);
+                    if ty.item(x).is_none() {
+                        return Err(format!("{} = {x} is not an item of {}", v.name, ty.name));
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
     /// 1-based index in ModelVariables (what ModelStructure refers to).
     pub fn index_of(&self, name: &str) -> Option<usize> {
         self.variables.iter().position(|v| v.name == name).map(|i| i + 1)

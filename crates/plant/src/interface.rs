@@ -41,6 +41,46 @@ fn param(
     }
 }
 
+/// The range of every physical parameter \[unit of the parameter\]: wide
+/// enough for any multirotor from a 1 g micro vehicle to a 10 t machine,
+/// narrow enough that no product of parameters the model forms overflows
+/// (k_thrust·omega_max² ≤ 10⁸ N, thrust/mass ≤ 10¹¹ m/s²) and that the
+/// cost of a step is bounded (max_step ≥ 1 µs). Lower bounds of quantities
+/// that must be strictly positive are small positive numbers, since FMI 2.0
+/// has no exclusive bounds. Declared here once: the table writes them as
+/// min/max, fmi2SetReal refuses values outside them, and
+/// fmi2ExitInitializationMode and a restored FMU state are checked against
+/// them (`VariableTable::check_values`).
+pub const PARAMETER_RANGES: &[(&str, f64, f64)] = &[
+    ("mass", 1e-3, 1e4),
+    ("Ixx", 1e-9, 1e4),
+    ("Iyy", 1e-9, 1e4),
+    ("Izz", 1e-9, 1e4),
+    ("arm_length", 1e-3, 10.0),
+    ("rotor_inertia", 0.0, 1.0),
+    ("motor_time_constant", 0.0, 10.0),
+    ("omega_max", 1.0, 1e4),
+    ("rho", 1e-3, 10.0),
+    ("g", 0.0, 100.0),
+    ("drag_area_x", 0.0, 100.0),
+    ("drag_area_y", 0.0, 100.0),
+    ("drag_area_z", 0.0, 100.0),
+    ("k_thrust", 1e-12, 1.0),
+    ("k_torque", 0.0, 1.0),
+    ("max_step", 1e-6, 1.0),
+];
+
+/// Range of the wind components \[m/s\]: the model's speed envelope.
+pub const WIND_RANGE: f64 = MAX_SPEED;
+
+fn range_of(name: &str) -> (f64, f64) {
+    PARAMETER_RANGES
+        .iter()
+        .find(|r| r.0 == name)
+        .map(|r| (r.1, r.2))
+        .unwrap_or_else(|| panic!("parameter {name} has no entry in PARAMETER_RANGES"))
+}
+
 /// What the specific force does not depend on at initialization: the
 /// inertias, the motor lag and the rotor inertia (the rotors start at their
 /// commands), gravity (an accelerometer does not sense it), the torque
@@ -199,39 +239,51 @@ fn variables() -> Vec<Variable<Q>> {
         127,
         ["omega_cmd_1", "omega_cmd_2", "omega_cmd_3"]
     );
-    v.push(input::<Q>(
-        "wind_n",
-        5,
-        "m/s",
-        "Wind velocity, north component (NED: where the air moves to)",
-        |m| m.wind_ned[0],
-        |m, x| {
-            m.wind_ned[0] = x;
-            Ok(())
-        },
-    ));
-    v.push(input::<Q>(
-        "wind_e",
-        6,
-        "m/s",
-        "Wind velocity, east component (NED)",
-        |m| m.wind_ned[1],
-        |m, x| {
-            m.wind_ned[1] = x;
-            Ok(())
-        },
-    ));
-    v.push(input::<Q>(
-        "wind_d",
-        7,
-        "m/s",
-        "Wind velocity, down component (NED)",
-        |m| m.wind_ned[2],
-        |m, x| {
-            m.wind_ned[2] = x;
-            Ok(())
-        },
-    ));
+    v.push(Variable {
+        min: Some(-WIND_RANGE),
+        max: Some(WIND_RANGE),
+        ..input::<Q>(
+            "wind_n",
+            5,
+            "m/s",
+            "Wind velocity, north component (NED: where the air moves to)",
+            |m| m.wind_ned[0],
+            |m, x| {
+                m.wind_ned[0] = x;
+                Ok(())
+            },
+        )
+    });
+    v.push(Variable {
+        min: Some(-WIND_RANGE),
+        max: Some(WIND_RANGE),
+        ..input::<Q>(
+            "wind_e",
+            6,
+            "m/s",
+            "Wind velocity, east component (NED)",
+            |m| m.wind_ned[1],
+            |m, x| {
+                m.wind_ned[1] = x;
+                Ok(())
+            },
+        )
+    });
+    v.push(Variable {
+        min: Some(-WIND_RANGE),
+        max: Some(WIND_RANGE),
+        ..input::<Q>(
+            "wind_d",
+            7,
+            "m/s",
+            "Wind velocity, down component (NED)",
+            |m| m.wind_ned[2],
+            |m, x| {
+                m.wind_ned[2] = x;
+                Ok(())
+            },
+        )
+    });
 
     v.push(output::<Q>(
         "x",
@@ -395,13 +447,19 @@ fn variables() -> Vec<Variable<Q>> {
     ));
 
     // A positive, fixed Real parameter stored at `m.<field>`.
+    // A fixed Real parameter stored at `m.<field>`, with the range of
+    // `PARAMETER_RANGES` (docs/ARCHITECTURE.md §5.3).
     macro_rules! param {
-        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
-            param($name, $vr, $unit, Some(0.0), $desc, |m| m.$($field)+, |m, x| {
-                m.$($field)+ = x;
-                Ok(())
-            })
-        };
+        ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {{
+            let (min, max) = range_of($name);
+            Variable {
+                max: Some(max),
+                ..param($name, $vr, $unit, Some(min), $desc, |m| m.$($field)+, |m, x| {
+                    m.$($field)+ = x;
+                    Ok(())
+                })
+            }
+        }};
     }
     v.push(param!("mass", 200, "kg", "Vehicle mass", params.mass));
     v.push(param!(

@@ -35,6 +35,11 @@ use rotor_aero::loadmap::{LoadMap, LoadMapFile};
 /// Largest air-relative speed the model accepts [m/s]: the aerodynamics are
 /// incompressible, so the envelope ends well below Mach 1.
 pub const MAX_SPEED: f64 = 250.0;
+/// Most RK4 sub-steps one fmi2DoStep takes (about a second of computing
+/// with the load-map rotors): a larger communication step is refused with a
+/// message, so that no call can hang the host (1 s steps at the default
+/// 1 ms `max_step` take 1,000).
+pub const MAX_SUBSTEPS: usize = 1_000_000;
 /// Largest body rate the model accepts [rad/s] (≈ 30 rev/s: far past any
 /// manoeuvre; beyond it the state is taken as diverged).
 pub const MAX_RATE: f64 = 200.0;
@@ -437,7 +442,10 @@ impl FmuModel for Quadrotor {
         Ok(m)
     }
 
+    /// Every input and parameter within the ranges of the table (the same
+    /// check a restored FMU state gets), then [`Quadrotor::initialize`].
     fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+        Self::interface().table.check_values(self)?;
         self.initialize()
     }
 
@@ -446,6 +454,14 @@ impl FmuModel for Quadrotor {
     /// succeeded; a rotor leaving the load map's envelope is warned about
     /// once per instance.
     fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String> {
+        let step = internal_step(self.max_step, self.params.motor_time_constant);
+        let n = (h / step).ceil();
+        if n > MAX_SUBSTEPS as f64 {
+            return Err(format!(
+                "a communication step of {h} s needs {n:e} RK4 sub-steps of at most {step:e} s (max_step = {} s, motor_time_constant = {} s), more than the {MAX_SUBSTEPS} one fmi2DoStep may take; use a shorter communication step or a larger max_step",
+                self.max_step, self.params.motor_time_constant
+            ));
+        }
         let refused = |t: f64, e: Fault| format!("at t = {t} s: {e}; the step was not taken");
         let (x, mut events) = self.integrate(h).map_err(|e| refused(time, e))?;
         self.check_envelope(&x, time + h)?;

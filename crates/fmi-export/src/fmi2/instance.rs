@@ -181,7 +181,18 @@ impl<M: FmuModel> Instance<M> {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = self.variable(*vr)?;
             match v.access {
-                Access::Real { get, .. } => *slot = get(&self.model),
+                Access::Real { get, .. } => {
+                    let x = get(&self.model);
+                    // never a non-finite value with fmi2OK, whatever the
+                    // model computed
+                    if !x.is_finite() {
+                        return Err(format!(
+                            "'{}' (vr {}) is {x}: the model produced a non-finite value; the instance cannot go on (fmi2Reset or fmi2SetFMUstate recovers it)",
+                            v.name, v.vr
+                        ));
+                    }
+                    *slot = x;
+                }
                 _ => return Err(type_mismatch(v, "Real")),
             }
         }
@@ -467,6 +478,12 @@ impl<M: FmuModel> Instance<M> {
         let mut model = self.pristine.clone();
         model
             .restore_state(e.model)
+            .map_err(|m| format!("the FMU state cannot be restored: {m}"))?;
+        // checked like a parameter set: every input and parameter within its
+        // declared range, every Real output finite
+        M::interface()
+            .table
+            .check_values(&model)
             .map_err(|m| format!("the FMU state cannot be restored: {m}"))?;
         Ok(Snapshot {
             magic: magic_of::<M>(2),
