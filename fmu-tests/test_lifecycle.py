@@ -1,0 +1,115 @@
+"""Memory and threads of one loaded FMU binary (c_host/lifecycle.c, plain C
+against the official FMI 2.0 headers), for both FMUs:
+
+* many instances flown in parallel threads from one loaded .so give results
+  bit-identical to the same flights in sequence (instances share nothing);
+* repeated life cycles (instantiate, fly, FMU state round trip, reset, free)
+  keep the resident memory flat;
+* under valgrind (Debian's package, on every machine of this project), life
+  cycles make no invalid access and lose no byte per cycle. The number of
+  cycles is $QUADROTOR_VALGRIND_CYCLES (default 20 and 40: valgrind runs the
+  plant ~50x slower, mostly the load-map parse of every fmi2Instantiate).
+"""
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import fmpy
+import pytest
+
+HERE = Path(__file__).resolve().parent
+SOURCE = HERE / "c_host" / "lifecycle.c"
+FMI_HEADERS = Path(fmpy.__file__).resolve().parent / "c-code"
+
+
+@pytest.fixture(scope="module")
+def lifecycle_binary(tmp_path_factory):
+    gcc = shutil.which("gcc")
+    assert gcc, "gcc is needed to build the C host"
+    exe = tmp_path_factory.mktemp("lifecycle") / "lifecycle"
+    cmd = [gcc, "-std=c11", "-O1", "-g", "-Wall", "-Wextra", "-Werror", "-pthread", f"-I{FMI_HEADERS}",
+           "-o", str(exe), str(SOURCE), "-ldl", "-lm"]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, f"{' '.join(cmd)}\n{proc.stdout}{proc.stderr}"
+    return exe
+
+
+def models(md, unzipdir, ap_md, ap_unzipdir):
+    """(unzip dir, model description, the input offset per thread) per FMU."""
+    return {
+        "Quadrotor": (unzipdir, md, "omega_cmd_1"),
+        "Autopilot": (ap_unzipdir, ap_md, "altitude"),
+    }
+
+
+def args_for(binary, mode, count, steps, unzip, md, input_name):
+    by_name = {v.name: v for v in md.modelVariables}
+    outputs = [v.valueReference for v in md.modelVariables
+               if v.causality == "output" and v.type == "Real"]
+    return [str(binary), mode, str(count), str(unzip), md.coSimulation.modelIdentifier, md.guid,
+            str(steps), str(by_name[input_name].valueReference), ",".join(map(str, outputs))]
+
+
+@pytest.fixture(params=["Quadrotor", "Autopilot"])
+def model(request, md, unzipdir, ap_md, ap_unzipdir):
+    return request.param, models(md, unzipdir, ap_md, ap_unzipdir)[request.param]
+
+
+def test_threads_from_one_loaded_binary_are_bit_identical_to_sequential_runs(lifecycle_binary, model):
+    name, (unzip, md, input_name) = model
+    proc = subprocess.run(args_for(lifecycle_binary, "threads", 16, 500, unzip, md, input_name),
+                          capture_output=True, text=True, timeout=300)
+    print(proc.stdout, proc.stderr)
+    assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{proc.stdout}{proc.stderr}"
+    assert "0 flights differ" in proc.stdout and proc.stdout.rstrip().endswith("LIFECYCLE PASS")
+
+
+def rss(stdout):
+    return [int(line.rsplit(":", 1)[1]) for line in stdout.splitlines() if line.startswith("rss_kib after")]
+
+
+def test_resident_memory_stays_flat_over_many_life_cycles(lifecycle_binary, model):
+    name, (unzip, md, input_name) = model
+    cycles = 200 if name == "Quadrotor" else 2000  # the plant parses its 4 MB map per instance
+    proc = subprocess.run(args_for(lifecycle_binary, "cycles", cycles, 20, unzip, md, input_name),
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{proc.stdout}{proc.stderr}"
+    early, late = rss(proc.stdout)
+    print(f"{name}: resident {early} KiB after {cycles // 10} cycles, {late} KiB after {cycles}")
+    # the allocator keeps some pages, and a map instance is ~12 MB while it
+    # parses: 2 MiB of growth over 90 % of the cycles would be a leak of
+    # more than 10 KiB per cycle for the plant, 1 KiB for the autopilot
+    assert late - early < 2048, f"{name}: resident memory grew from {early} to {late} KiB"
+
+
+def lost_bytes(stderr):
+    """valgrind's 'definitely lost' and 'indirectly lost' totals [bytes]."""
+    total = 0
+    for line in stderr.splitlines():
+        for kind in ("definitely lost:", "indirectly lost:"):
+            if kind in line:
+                total += int(line.split(kind)[1].split("bytes")[0].replace(",", "").strip())
+    return total
+
+
+@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
+def test_life_cycles_under_valgrind_lose_nothing(lifecycle_binary, model):
+    """No invalid access, and no byte lost per life cycle: the loss with 2N
+    cycles equals the loss with N. What valgrind does count as lost is the
+    per-process interface cache (variable table, modelDescription text, a
+    few tens of kB, built once per loaded library), unreachable once the
+    host dlclose()s the library: once per load, never per instance."""
+    name, (unzip, md, input_name) = model
+    cycles = int(os.environ.get("QUADROTOR_VALGRIND_CYCLES", "20"))
+    lost = []
+    for n in (cycles, 2 * cycles):
+        cmd = ["valgrind", "--leak-check=full", "--errors-for-leak-kinds=none", "--error-exitcode=3"] + \
+            args_for(lifecycle_binary, "cycles", n, 20, unzip, md, input_name)
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+        assert proc.returncode == 0, f"{name}: valgrind exit {proc.returncode}\n{proc.stderr[-4000:]}"
+        assert proc.stdout.rstrip().endswith("LIFECYCLE PASS")
+        assert "ERROR SUMMARY: 0 errors" in proc.stderr, proc.stderr[-4000:]
+        lost.append(lost_bytes(proc.stderr))
+    print(f"{name}: lost {lost[0]} bytes after {cycles} cycles, {lost[1]} after {2 * cycles}")
+    assert lost[0] == lost[1], f"{name}: {lost[1] - lost[0]} bytes lost per {cycles} life cycles"
