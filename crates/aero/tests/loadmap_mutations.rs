@@ -107,7 +107,7 @@ fn mutated_map_files_are_refused_or_accepted_never_a_panic() {
     let base = serde_json::to_value(small_map()).unwrap();
     let mut all = Vec::new();
     paths(&base, Vec::new(), &mut all);
-    let seed = 0x5eed_15;
+    let seed = 0x005e_ed15;
     let mut rng = Rng(seed);
     let (mut accepted, mut refused) = (0, 0);
     for case in 0..3000 {
