@@ -5,8 +5,8 @@
 //!   `modelDescription/<Model>.xml` and `include/quadrotor_fmu_fmi2.h`.
 //! * `check` — the crate graph obeys the crate map (docs/ARCHITECTURE.md §7).
 //! * `test` — every test: the crate graph, the generated files, formatting, clippy, cargo doc
-//!   (warnings are errors), Rust tests, packaging, and the importer tests of `fmu-tests/` in a
-//!   virtual environment it creates.
+//!   (warnings are errors), Rust tests, packaging, 60 s of `fuzz`, and the importer tests of
+//!   `fmu-tests/` in a virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
 //! * `loadmap` — generate the default load map into `target/loadmap/`.
 //! * `rotor-report` — the rotor model's validation against measurements.
@@ -16,10 +16,14 @@
 //!   scenario through the co-simulation master.
 //! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
 //!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
+//! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I]` — call-sequence
+//!   fuzzing of the packaged FMUs' C API in child processes (see `fuzz.rs`);
+//!   `--case` replays one case with every call traced.
 
 use std::process::ExitCode;
 
 mod demo;
+mod fuzz;
 mod loadmap;
 mod package;
 mod pytests;
@@ -64,7 +68,7 @@ enum Command {
     },
     /// Check that the crate graph obeys the crate map (docs/ARCHITECTURE.md §7).
     Check,
-    /// Every test: crate graph, generated files, fmt, clippy, cargo doc, Rust tests, importer tests.
+    /// Every test: crate graph, generated files, fmt, clippy, cargo doc, Rust tests, fuzzing, importer tests.
     Test,
     /// The benchmarks (criterion), with their ratios to the targets.
     Bench,
@@ -78,6 +82,11 @@ enum Command {
     Loadmap,
     /// The rotor model against the UIUC measurements (tables).
     RotorReport,
+    /// Call-sequence fuzzing of the packaged FMUs' C API (issue #15).
+    Fuzz(fuzz::FuzzArgs),
+    /// One batch of fuzz cases (started by `fuzz`).
+    #[command(hide = true)]
+    FuzzChild(fuzz::ChildArgs),
 }
 
 fn main() -> ExitCode {
@@ -93,6 +102,8 @@ fn main() -> ExitCode {
         Command::Ssp(args) => ssp::ssp(args),
         Command::Loadmap => loadmap::loadmap().map(|_| ()),
         Command::RotorReport => loadmap::rotor_report(),
+        Command::Fuzz(args) => fuzz::fuzz(args),
+        Command::FuzzChild(args) => fuzz::child(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -127,6 +138,9 @@ fn test() -> Result<(), String> {
         t,
         "cargo test (unit, physics, export layer, generated files, co-simulation master)",
     )?;
+    // Call-sequence fuzzing of both packaged FMUs' C API (issue #15), 60 s
+    // split between them; any finding fails the test.
+    fuzz::fuzz(fuzz::FuzzArgs::for_test(60))?;
     pytests::run_pytests(&fmus)
 }
 

@@ -106,6 +106,9 @@ pub struct ScalarVariable {
     pub causality: Causality,
     /// `variability`.
     pub variability: Variability,
+    /// `initial`, as written (None: the attribute is absent and the
+    /// standard's default for the causality and variability applies).
+    pub initial: Option<String>,
     /// `start`, as written.
     pub start: Option<String>,
     /// `unit` of a Real, if any.
@@ -142,6 +145,9 @@ pub struct ModelDescription {
     pub can_handle_variable_step: bool,
     /// `<DefaultExperiment>`, if present.
     pub default_experiment: Option<DefaultExperiment>,
+    /// Every attribute of `<CoSimulation>` as written (the capability
+    /// flags: `canGetAndSetFMUstate`, `providesDirectionalDerivative`, …).
+    pub co_simulation: std::collections::BTreeMap<String, String>,
     /// The scalar variables in document order.
     pub variables: Vec<ScalarVariable>,
     by_name: HashMap<String, usize>,
@@ -440,6 +446,7 @@ fn parse_model_description(xml: &str, origin: &Path) -> Result<ModelDescription>
             .get("canHandleVariableCommunicationStepSize")
             .is_some_and(|v| v == "true" || v == "1"),
         default_experiment,
+        co_simulation: cs.into_iter().collect(),
         variables,
         by_name,
     })
@@ -489,6 +496,7 @@ fn scalar_variable(
         kind,
         causality,
         variability,
+        initial: sv.get("initial").cloned(),
         start: t.get("start").cloned(),
         unit: t.get("unit").cloned(),
         description: sv.get("description").cloned(),

@@ -14,6 +14,8 @@
 //! * [`scenario`] — scenario files (TOML) and running them.
 //! * [`recorder`] — recording and CSV.
 //! * [`metrics`] — integral square errors and peaks.
+//! * [`fuzz`] — a call-sequence fuzzer over an FMU's C API, its oracles and
+//!   its own model of the FMI 2.0 state machine (`cargo xtask fuzz`).
 //! * [`closed_loop`] — two FMU models (plant and controller) co-simulated
 //!   in-process, wired through their variable tables by name; the
 //!   evaluation manoeuvre.
@@ -31,6 +33,7 @@
 pub mod closed_loop;
 pub mod error;
 pub mod fmu_archive;
+pub mod fuzz;
 pub mod library;
 pub mod metrics;
 pub mod recorder;

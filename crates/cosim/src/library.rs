@@ -247,6 +247,20 @@ impl FmiLibrary {
     pub fn path(&self) -> &Path {
         &self.path
     }
+
+    /// Resolve a further exported function by name (`fmi2GetFMUstate`, …,
+    /// which the master itself does not call); None when the library does
+    /// not export it.
+    ///
+    /// # Safety
+    /// `T` must be the function-pointer type `fmi2FunctionTypes.h` declares
+    /// for `name` (with statuses as `c_int`); the pointer is valid while
+    /// this library is loaded.
+    pub unsafe fn symbol<T: Copy>(&self, name: &str) -> Option<T> {
+        let mut bytes = name.as_bytes().to_vec();
+        bytes.push(0);
+        self._lib.get::<T>(&bytes).ok().map(|s| *s)
+    }
 }
 
 /// `fmi2Status` as text; an out-of-range value is shown as a number.
