@@ -401,11 +401,42 @@ impl LoadMapFile {
         serde_json::from_str(text).map_err(|e| format!("load map {source}: not a valid load-map file: {e}"))
     }
 
+    /// The largest load-map file read \[bytes\]: 64 × the default map
+    /// (4.2 MB), far more than any envelope needs. The file's size is
+    /// checked before it is read, so a huge or endless file in the
+    /// resources cannot exhaust the host's memory.
+    pub const MAX_FILE_BYTES: u64 = 256 << 20;
+
     /// Read and parse a file (not yet validated: [`LoadMap::from_file`]
     /// does that); messages name the path.
     pub fn read(path: &std::path::Path) -> Result<LoadMapFile, String> {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
+        use std::io::Read;
+        let file =
+            std::fs::File::open(path).map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
+        let len = file
+            .metadata()
+            .map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?
+            .len();
+        if len > Self::MAX_FILE_BYTES {
+            return Err(format!(
+                "load map {}: {len} bytes, more than the {} a load-map file may have",
+                path.display(),
+                Self::MAX_FILE_BYTES
+            ));
+        }
+        // `take` also bounds a file that grows (or a device that never
+        // ends) after the size was read
+        let mut text = String::with_capacity(len as usize);
+        file.take(Self::MAX_FILE_BYTES + 1)
+            .read_to_string(&mut text)
+            .map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
+        if text.len() as u64 > Self::MAX_FILE_BYTES {
+            return Err(format!(
+                "load map {}: more than the {} bytes a load-map file may have",
+                path.display(),
+                Self::MAX_FILE_BYTES
+            ));
+        }
         LoadMapFile::from_json(&text, &path.display().to_string())
     }
 

@@ -175,3 +175,25 @@ fn huge_counts_are_refused_before_allocation() {
     file.azimuth_stations = 1 << 40;
     assert!(file.rotor().unwrap_err().contains("exceeds"));
 }
+
+/// A load-map file larger than `MAX_FILE_BYTES` is refused from its size,
+/// before a byte of it is read (a sparse file: nothing is written to disk).
+#[test]
+fn an_oversized_file_is_refused_before_it_is_read() {
+    let dir = std::env::temp_dir().join(format!("loadmap-oversized-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("huge.json");
+    let f = std::fs::File::create(&path).unwrap();
+    f.set_len(LoadMapFile::MAX_FILE_BYTES + 1).unwrap();
+    drop(f);
+    let e = LoadMapFile::read(&path).unwrap_err();
+    std::fs::remove_file(&path).unwrap();
+    assert!(e.contains("huge.json") && e.contains("more than"), "{e}");
+    // the bounded reader still reads an ordinary map, byte for byte
+    let small = dir.join("small.json");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(&small, small_map().to_json()).unwrap();
+    let back = LoadMapFile::read(&small);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(back.unwrap().to_json(), small_map().to_json());
+}
