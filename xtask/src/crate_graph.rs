@@ -24,6 +24,11 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("rotor-aero", &["flight-conventions"]),
     ("quadrotor-plant", &["flight-conventions", "fmi-export", "rotor-aero"]),
     ("quadrotor-autopilot", &["flight-conventions", "fmi-export"]),
+    // derived from the plant (its trim and linearization), never the reverse
+    (
+        "quadrotor-linear",
+        &["flight-conventions", "fmi-export", "rotor-aero", "quadrotor-plant"],
+    ),
     (
         "cosim",
         &[
@@ -43,6 +48,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "rotor-aero",
             "quadrotor-plant",
             "quadrotor-autopilot",
+            "quadrotor-linear",
             "cosim",
         ],
     ),
@@ -165,6 +171,8 @@ impl Graph {
         for (a, b) in [
             ("quadrotor-plant", "quadrotor-autopilot"),
             ("quadrotor-autopilot", "quadrotor-plant"),
+            ("quadrotor-linear", "quadrotor-autopilot"),
+            ("quadrotor-autopilot", "quadrotor-linear"),
         ] {
             if self.closure(a).contains(b) {
                 v.push(format!(

@@ -16,6 +16,8 @@
 //!   scenario through the co-simulation master.
 //! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
 //!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
+//! * `linearize [--condition C] [--track DEG] [--wind N,E,D] [--rotor-model K]` — trim,
+//!   linearization and modes of the plant (`quadrotor_linear`), matrices into `target/linear/`.
 //! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I]` — call-sequence
 //!   fuzzing of the packaged FMUs' C API in child processes (see `fuzz.rs`);
 //!   `--case` replays one case with every call traced.
@@ -24,6 +26,7 @@ use std::process::ExitCode;
 
 mod demo;
 mod fuzz;
+mod linearize;
 mod loadmap;
 mod package;
 mod pytests;
@@ -82,6 +85,9 @@ enum Command {
     Loadmap,
     /// The rotor model against the UIUC measurements (tables).
     RotorReport,
+    /// Trim and linearize the plant for a flight condition; the mode table
+    /// and the matrices (target/linear/).
+    Linearize(linearize::LinearizeArgs),
     /// Call-sequence fuzzing of the packaged FMUs' C API (issue #15).
     Fuzz(fuzz::FuzzArgs),
     /// One batch of fuzz cases (started by `fuzz`).
@@ -103,6 +109,7 @@ fn main() -> ExitCode {
         Command::Loadmap => loadmap::loadmap().map(|_| ()),
         Command::RotorReport => loadmap::rotor_report(),
         Command::Fuzz(args) => fuzz::fuzz(args),
+        Command::Linearize(args) => linearize::linearize_command(args),
         Command::FuzzChild(args) => fuzz::child(args),
     };
     match result {

@@ -322,14 +322,14 @@ pub enum Call {
     Reset {
         slot: Slot,
     },
-    /// fmi2Get<kind> of these references.
+    /// `fmi2Get<kind>` of these references.
     Get {
         slot: Slot,
         kind: VarType,
         vrs: Vec<u32>,
         null: NullArg,
     },
-    /// fmi2Set<kind>.
+    /// `fmi2Set<kind>`.
     Set {
         slot: Slot,
         vrs: Vec<u32>,

@@ -1,0 +1,35 @@
+//! The paper's "simplified linear" quadrotor model, derived from the
+//! nonlinear plant (docs/ARCHITECTURE.md §12): a trim of the plant for a
+//! steady flight condition, the state-space matrices A, B, C, D of its
+//! linearization there, and the modes of A named in words.
+//!
+//! * [`condition`] — a steady flight condition (hover, level flight, climb,
+//!   steady wind) and its text form (`hover`, `level:15`, `climb:2`).
+//! * [`state`] — the linear model's state (position, body velocity, Euler
+//!   angles, body rates, rotor speeds), inputs and outputs, and the
+//!   nonlinear derivative written in those coordinates.
+//! * [`mod@trim`] — attitude and rotor speeds that balance forces and moments
+//!   (Newton's method on the plant's own derivative).
+//! * [`mod@linearize`] — A, B, C, D by central differences, with a check that
+//!   halving every step changes nothing beyond a stated tolerance.
+//! * [`mod@modes`] — eigenvalues and eigenvectors of A, frequency, damping and a
+//!   name in words for each mode.
+//!
+//! Everything here calls the plant's pure derivative and its FMU output
+//! table (`quadrotor_plant::interface`): the linear model cannot drift from
+//! the nonlinear one, and its outputs carry the names and units of
+//! Quadrotor.fmu's.
+
+pub mod condition;
+pub mod linearize;
+pub mod modes;
+pub mod state;
+pub mod trim;
+
+pub use condition::FlightCondition;
+pub use linearize::{linearize, LinearModel};
+pub use modes::{modes, Mode};
+pub use trim::{trim, Trim};
+
+/// The matrix type of A, B, C, D.
+pub use nalgebra::DMatrix;

@@ -1,0 +1,324 @@
+//! Modes of the linear model (docs/ARCHITECTURE.md §12.5): the eigenvalues
+//! of A with their eigenvectors, frequency, damping and a name in words.
+//!
+//! Eigenvalues come from nalgebra's real Schur decomposition; each
+//! eigenvector from inverse iteration on (A − λ̃ I) in complex arithmetic,
+//! λ̃ a hair off λ. A mode is named after the group of states that carries
+//! most of its eigenvector — horizontal translation (x, y, u, v), heave
+//! (z, w), roll (φ, p), pitch (θ, q), yaw (ψ, r), the motors (Ω_1…Ω_4) —
+//! each component measured against a scale of its kind (1 m, 1 m/s,
+//! 0.1 rad, 0.1 rad/s, 10 rad/s), and after the eigenvalue's kind: an
+//! integrator (λ = 0), a subsidence (real, negative), a divergence (real,
+//! positive) or an oscillation (a complex pair; one entry per pair).
+
+use nalgebra::{Complex, DMatrix, DVector};
+use serde::Serialize;
+
+/// Eigenvalues closer to 0 than this (times 1 + ‖A‖) are integrators.
+pub const ZERO: f64 = 1e-9;
+
+/// One mode.
+#[derive(Debug, Clone, Serialize)]
+pub struct Mode {
+    /// Its name in words (`heave subsidence`, `motor lag`, …).
+    pub name: String,
+    /// Real part of the eigenvalue \[1/s\].
+    pub re: f64,
+    /// Imaginary part, ≥ 0 (the pair's other member is implied) \[rad/s\].
+    pub im: f64,
+    /// Natural frequency |λ| \[rad/s\].
+    pub frequency: f64,
+    /// Damping ratio −Re λ / |λ| (1 for a subsidence, NaN for λ = 0).
+    pub damping: f64,
+    /// Time constant −1/λ of a real mode \[s\] (infinite for λ = 0, NaN for
+    /// a pair).
+    pub time_constant: f64,
+    /// The largest scaled eigenvector components: (state, share of the
+    /// vector's squared norm), largest first, shares ≥ 1 %.
+    pub participation: Vec<(String, f64)>,
+}
+
+const GROUPS: [(&str, &[usize]); 6] = [
+    ("horizontal translation", &[0, 1, 3, 4]),
+    ("heave", &[2, 5]),
+    ("roll", &[6, 9]),
+    ("pitch", &[7, 10]),
+    ("yaw", &[8, 11]),
+    ("motor", &[12, 13, 14, 15]),
+];
+
+fn scale(k: usize) -> f64 {
+    match k {
+        0..=5 => 1.0,
+        6..=11 => 0.1,
+        _ => 10.0,
+    }
+}
+
+/// The eigenvector of `a` for `lambda` by inverse iteration.
+fn eigenvector(a: &DMatrix<f64>, lambda: Complex<f64>) -> DVector<Complex<f64>> {
+    let n = a.nrows();
+    let shift = lambda + Complex::new(1e-10 * (1.0 + lambda.norm()), 1e-10 * (1.0 + lambda.norm()));
+    let m: DMatrix<Complex<f64>> = DMatrix::from_fn(n, n, |i, j| {
+        Complex::new(a[(i, j)], 0.0) - if i == j { shift } else { Complex::new(0.0, 0.0) }
+    });
+    let lu = m.lu();
+    let mut v = DVector::from_fn(n, |i, _| Complex::new(1.0 + 0.1 * i as f64, 0.05 * i as f64));
+    for _ in 0..4 {
+        match lu.solve(&v) {
+            Some(w) if w.iter().all(|c| c.re.is_finite() && c.im.is_finite()) => {
+                let norm = w.norm();
+                if norm == 0.0 {
+                    break;
+                }
+                v = w.unscale(norm);
+            }
+            _ => break,
+        }
+    }
+    v
+}
+
+/// What a state is, in words.
+fn phrase(state: usize) -> &'static str {
+    [
+        "north position",
+        "east position",
+        "altitude",
+        "forward speed",
+        "lateral speed",
+        "vertical speed",
+        "roll angle",
+        "pitch angle",
+        "heading",
+        "roll rate",
+        "pitch rate",
+        "yaw rate",
+    ]
+    .get(state)
+    .copied()
+    .unwrap_or("rotor speed")
+}
+
+/// The mode's name from its eigenvalue, the shares of the state groups
+/// (largest first), its dominant state and the motors' pole −1/τ if any.
+fn name_of(
+    lambda: Complex<f64>,
+    zero: f64,
+    groups: &[(&str, f64)],
+    dominant: usize,
+    motor_pole: Option<f64>,
+) -> String {
+    let (first, share) = groups[0];
+    if lambda.norm() < zero {
+        return format!("{} (integrator)", phrase(dominant));
+    }
+    let kind = if lambda.im.abs() > zero {
+        if lambda.re > zero {
+            "unstable oscillation"
+        } else {
+            "oscillation"
+        }
+    } else if lambda.re > 0.0 {
+        "divergence"
+    } else {
+        "subsidence"
+    };
+    let motor_share = groups.iter().find(|g| g.0 == "motor").map_or(0.0, |g| g.1);
+    let is_motor_pole = motor_pole.is_some_and(|m| lambda.im == 0.0 && (lambda.re - m).abs() <= 1e-6 * m.abs());
+    let motor = (is_motor_pole && motor_share >= 0.05) || (first == "motor" && kind == "subsidence");
+    let (base, main) = if motor {
+        ("motor lag".to_owned(), "motor")
+    } else {
+        (format!("{first} {kind}"), first)
+    };
+    let second = groups.iter().find(|g| g.0 != main);
+    match second {
+        Some(&(second, s2)) if s2 > 0.25 && s2 > 0.4 * share.max(motor_share) => format!("{base}, with {second}"),
+        _ => base,
+    }
+}
+
+/// A basis of the generalized eigenspace of the real eigenvalue `lambda`
+/// of multiplicity `k`: the null space of (A − λI)^k from its singular
+/// value decomposition, turned by a pivoted Gram–Schmidt so that each
+/// vector is dominated by one state (in its typical size): a repeated
+/// eigenvalue (the integrators of hover, four equal motors) then gives one
+/// nameable mode per state instead of k copies of an arbitrary mixture.
+fn eigenspace(a: &DMatrix<f64>, lambda: f64, k: usize) -> Vec<DVector<f64>> {
+    let n = a.nrows();
+    let shifted = a - DMatrix::identity(n, n) * lambda;
+    let mut p = DMatrix::identity(n, n);
+    for _ in 0..k {
+        p = &p * &shifted;
+    }
+    let svd = p.svd(false, true);
+    let vt = svd.v_t.expect("requested");
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| svd.singular_values[i].total_cmp(&svd.singular_values[j]));
+    // columns: the k right singular vectors of the smallest singular values,
+    // in scaled coordinates
+    let mut basis = DMatrix::from_fn(n, k, |r, c| vt[(order[c], r)] / scale(r));
+    let mut out = Vec::new();
+    for _ in 0..k {
+        let (row, _) = (0..n)
+            .map(|r| (r, basis.row(r).norm()))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .expect("n > 0");
+        let coeff = basis.row(row).transpose();
+        let norm = coeff.norm();
+        if norm < 1e-12 {
+            break;
+        }
+        let v = &basis * &coeff / norm;
+        let unit = v.normalize();
+        // project the direction out of the basis
+        let proj = &unit * (unit.transpose() * &basis);
+        basis -= proj;
+        out.push(DVector::from_fn(n, |r, _| unit[r] * scale(r)));
+    }
+    out
+}
+
+/// The modes of `a` whose states are `names` (the first 12 or 16 of
+/// [`crate::state::STATES`]), slowest first.
+pub fn modes(a: &DMatrix<f64>, names: &[String]) -> Vec<Mode> {
+    let zero = ZERO * (1.0 + a.norm());
+    // the motors' lag −1/τ: the diagonal of the rotor-speed rows
+    let motor_pole = (a.nrows() == 16).then(|| a[(12, 12)]).filter(|&m| m < 0.0);
+    let eigenvalues: Vec<Complex<f64>> = a.clone().complex_eigenvalues().iter().copied().collect();
+    // clusters of (numerically) equal eigenvalues; one entry per complex pair
+    let same = |x: Complex<f64>, y: Complex<f64>| (x - y).norm() <= 1e-6 * (1.0 + x.norm()) + zero;
+    let mut clusters: Vec<(Complex<f64>, usize)> = Vec::new();
+    for &l in &eigenvalues {
+        if l.im < -zero {
+            continue;
+        }
+        let l = if l.im.abs() <= zero { Complex::new(l.re, 0.0) } else { l };
+        match clusters.iter_mut().find(|c| same(c.0, l)) {
+            Some(c) => c.1 += 1,
+            None => clusters.push((l, 1)),
+        }
+    }
+    let mut out = Vec::new();
+    for (lambda, k) in clusters {
+        let vectors: Vec<DVector<Complex<f64>>> = if lambda.im == 0.0 && k > 1 {
+            eigenspace(a, lambda.re, k)
+                .into_iter()
+                .map(|v| v.map(|x| Complex::new(x, 0.0)))
+                .collect()
+        } else {
+            vec![eigenvector(a, lambda); k]
+        };
+        for v in vectors {
+            out.push(mode(lambda, &v, names, zero, motor_pole));
+        }
+    }
+    out.sort_by(|x, y| x.frequency.total_cmp(&y.frequency).then(x.name.cmp(&y.name)));
+    out
+}
+
+fn mode(lambda: Complex<f64>, v: &DVector<Complex<f64>>, names: &[String], zero: f64, motor_pole: Option<f64>) -> Mode {
+    let n = v.len();
+    let weights: Vec<f64> = (0..n).map(|k| (v[k] / scale(k)).norm_sqr()).collect();
+    let total: f64 = weights.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    let mut groups: Vec<(&str, f64)> = GROUPS
+        .iter()
+        .map(|(g, idx)| {
+            (
+                *g,
+                idx.iter().filter(|&&k| k < n).map(|&k| weights[k]).sum::<f64>() / total,
+            )
+        })
+        .collect();
+    groups.sort_by(|x, y| y.1.total_cmp(&x.1));
+    let mut participation: Vec<(String, f64)> = (0..n)
+        .map(|k| (names[k].clone(), weights[k] / total))
+        .filter(|p| p.1 >= 0.01)
+        .collect();
+    participation.sort_by(|x, y| y.1.total_cmp(&x.1));
+    let dominant = (0..n).max_by(|&i, &j| weights[i].total_cmp(&weights[j])).unwrap_or(0);
+    let frequency = lambda.norm();
+    let integrator = frequency < zero;
+    Mode {
+        name: name_of(lambda, zero, &groups, dominant, motor_pole),
+        re: lambda.re,
+        im: lambda.im,
+        frequency,
+        damping: if integrator { f64::NAN } else { -lambda.re / frequency },
+        time_constant: if integrator {
+            f64::INFINITY
+        } else if lambda.im == 0.0 {
+            -1.0 / lambda.re
+        } else {
+            f64::NAN
+        },
+        participation,
+    }
+}
+
+/// The mode table as text, one line per mode.
+pub fn table(modes: &[Mode]) -> String {
+    let mut s = format!(
+        "{:<44} {:>12} {:>11} {:>10} {:>8} {:>9}  {}\n",
+        "mode", "Re λ [1/s]", "Im λ [rad/s]", "ω_n [rad/s]", "ζ", "τ [s]", "largest components"
+    );
+    for m in modes {
+        let part: Vec<String> = m
+            .participation
+            .iter()
+            .take(3)
+            .map(|(n, w)| format!("{n} {:.0}%", 100.0 * w))
+            .collect();
+        let fmt = |x: f64| {
+            if x.is_nan() {
+                "-".to_owned()
+            } else if x.is_infinite() {
+                "inf".to_owned()
+            } else {
+                format!("{x:.4}")
+            }
+        };
+        s.push_str(&format!(
+            "{:<44} {:>12.5} {:>11.5} {:>10.5} {:>8} {:>9}  {}\n",
+            m.name,
+            m.re,
+            m.im,
+            m.frequency,
+            fmt(m.damping),
+            fmt(m.time_constant),
+            part.join(", ")
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator in (φ, p) and a first-order lag in Ω_1, the rest
+    /// integrators: the names and figures follow from the matrix by hand.
+    #[test]
+    fn a_hand_built_matrix_gives_its_modes() {
+        let mut a = DMatrix::zeros(16, 16);
+        // φ̇ = p, ṗ = −4 φ − 0.8 p: ω_n = 2, ζ = 0.2
+        a[(6, 9)] = 1.0;
+        a[(9, 6)] = -4.0;
+        a[(9, 9)] = -0.8;
+        // Ω̇_1 = −Ω_1 / 0.03
+        a[(12, 12)] = -1.0 / 0.03;
+        let names: Vec<String> = crate::state::STATES.iter().map(|s| s.0.to_owned()).collect();
+        let m = modes(&a, &names);
+        assert_eq!(m.len(), 15, "16 eigenvalues, one pair listed once");
+        let roll = m.iter().find(|m| m.im > 0.0).unwrap();
+        assert!(roll.name.starts_with("roll oscillation"), "{}", roll.name);
+        assert!((roll.frequency - 2.0).abs() < 1e-9 && (roll.damping - 0.2).abs() < 1e-9);
+        let lag = m.iter().find(|m| m.name == "motor lag").unwrap();
+        assert!((lag.time_constant - 0.03).abs() < 1e-12);
+        assert_eq!(m.iter().filter(|m| m.name.contains("integrator")).count(), 13);
+        // one integrator per free state, each named after it
+        assert!(m.iter().any(|m| m.name == "altitude (integrator)"));
+        assert!(m.iter().any(|m| m.name == "heading (integrator)"));
+    }
+}

@@ -1,0 +1,159 @@
+//! `cargo xtask linearize`: trim the plant for a flight condition, linearize
+//! it there, print the trim and the mode table, and write the matrices
+//! (docs/ARCHITECTURE.md §12).
+//!
+//! Files, in `target/linear/` (or `--out`), named after the condition
+//! (`hover`, `level15`, `climb2` …):
+//! * `<stem>.json` — the condition, the trim (state, inputs, residuals), the
+//!   names, units and trim values of the states, inputs and outputs, A, B,
+//!   C, D as arrays of rows, the step check and the modes. One line reads
+//!   it: Python `json.load(open(f))`, MATLAB `jsondecode(fileread(f))`.
+//! * `<stem>_A.csv` … `<stem>_D.csv` — the bare matrices, for
+//!   `numpy.loadtxt(f, delimiter=",")` or MATLAB `readmatrix(f)`.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use quadrotor_linear::{linearize, modes, trim, FlightCondition};
+use quadrotor_plant::quadrotor::{Quadrotor, RotorAero, RotorModelKind};
+
+use crate::repo_root;
+
+/// `cargo xtask linearize`.
+#[derive(clap::Args, Debug)]
+pub struct LinearizeArgs {
+    /// The flight condition: hover, level:V (m/s over the ground), climb:R
+    /// or descent:R (m/s), joined by + (level:10+climb:2).
+    #[arg(long, default_value = "hover")]
+    condition: String,
+    /// Track over the ground and heading [deg from north].
+    #[arg(long, default_value_t = 0.0)]
+    track: f64,
+    /// Steady wind N,E,D [m/s] (where the air moves to).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_values_t = [0.0, 0.0, 0.0])]
+    wind: Vec<f64>,
+    /// Rotor model: 1 quadratic, 2 load map, 3 blade element (the plant's
+    /// rotor_model codes).
+    #[arg(long, default_value_t = 2)]
+    rotor_model: i32,
+    /// Output directory [default: target/linear].
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn matrix_rows(m: &quadrotor_linear::DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
+}
+
+fn csv(m: &quadrotor_linear::DMatrix<f64>) -> String {
+    let mut s = String::new();
+    for i in 0..m.nrows() {
+        let row: Vec<String> = m.row(i).iter().map(|x| format!("{x:e}")).collect();
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// The JSON form of a mode: non-finite figures as null.
+fn finite(x: f64) -> serde_json::Value {
+    if x.is_finite() {
+        serde_json::json!(x)
+    } else {
+        serde_json::Value::Null
+    }
+}
+
+/// Run the command.
+pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
+    let wind: [f64; 3] = args
+        .wind
+        .clone()
+        .try_into()
+        .map_err(|_| "--wind takes three numbers N,E,D".to_owned())?;
+    let condition = FlightCondition::parse(&args.condition)?
+        .with_track(args.track.to_radians())
+        .with_wind(wind);
+    let kind = RotorModelKind::from_code(args.rotor_model).map_err(|e| format!("--rotor-model: {e}"))?;
+    let map = crate::loadmap::loadmap_cached()?;
+    let aero = RotorAero::read(
+        map.parent().expect("a file in a directory"),
+        rotor_aero::DEFAULT_LOADMAP_FILE,
+    )?;
+    let mut plant = Quadrotor::with_aero(Arc::new(aero));
+    plant.rotor_model = kind;
+    let t = trim(&plant, &condition)?;
+    let l = linearize(&plant, &t)?;
+    let state_names: Vec<String> = l.states.iter().map(|s| s.name.clone()).collect();
+    let m = modes::modes(&l.a, &state_names);
+
+    println!("Trim: {condition}, rotor model {kind:?}");
+    let e = t.euler();
+    println!(
+        "  phi = {:.6} deg, theta = {:.6} deg, psi = {:.6} deg",
+        e[0].to_degrees(),
+        e[1].to_degrees(),
+        e[2].to_degrees()
+    );
+    let o = t.omega();
+    println!(
+        "  omega_1..4 = {:.4}, {:.4}, {:.4}, {:.4} rad/s (omega_max {} rad/s)",
+        o[0], o[1], o[2], o[3], plant.params.omega_max
+    );
+    println!(
+        "  residuals: force {:.2e} of the weight, moment {:.2e} of the mean rotor torque ({:.4} N.m); {} Newton iterations",
+        t.force_residual, t.moment_residual, t.rotor_torque, t.iterations
+    );
+    println!(
+        "Linearization: {} states, {} inputs, {} outputs; halving the steps changes at most {:.2e} ({}; tolerance {:e})",
+        l.states.len(),
+        l.inputs.len(),
+        l.outputs.len(),
+        l.step_check.worst,
+        l.step_check.at,
+        l.step_check.tolerance
+    );
+    println!("Modes:");
+    print!("{}", modes::table(&m));
+
+    let dir = args.out.unwrap_or_else(|| repo_root().join("target/linear"));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let stem = condition.file_stem();
+    let modes_json: Vec<serde_json::Value> = m
+        .iter()
+        .map(|m| {
+            serde_json::json!({
+                "name": m.name, "re": m.re, "im": m.im, "frequency": m.frequency,
+                "damping": finite(m.damping), "time_constant": finite(m.time_constant),
+                "participation": m.participation,
+            })
+        })
+        .collect();
+    let json = serde_json::json!({
+        "description": "Linear model of Quadrotor.fmu about a trim: dx/dt = A dx + B du, dy = C dx + D du, deviations from the trim values (docs/ARCHITECTURE.md section 12)",
+        "condition": condition,
+        "rotor_model": args.rotor_model,
+        "trim": t,
+        "states": l.states,
+        "inputs": l.inputs,
+        "outputs": l.outputs,
+        "A": matrix_rows(&l.a),
+        "B": matrix_rows(&l.b),
+        "C": matrix_rows(&l.c),
+        "D": matrix_rows(&l.d),
+        "step_check": l.step_check,
+        "modes": modes_json,
+    });
+    let path = dir.join(format!("{stem}.json"));
+    std::fs::write(&path, serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    for (name, mat) in [("A", &l.a), ("B", &l.b), ("C", &l.c), ("D", &l.d)] {
+        let p = dir.join(format!("{stem}_{name}.csv"));
+        std::fs::write(&p, csv(mat)).map_err(|e| format!("{}: {e}", p.display()))?;
+    }
+    eprintln!(
+        "xtask: wrote {} and {stem}_A.csv … {stem}_D.csv beside it",
+        path.display()
+    );
+    Ok(())
+}
