@@ -130,11 +130,17 @@ fn quadratic_hover_is_integrators_and_motor_lags() {
     assert_eq!((zeros, lags), (12, 4), "{ev}");
     // the chain's entries themselves are exact: u̇ = −g θ, v̇ = g φ
     let (u, v, phi, theta) = (3, 4, 6, 7);
+    // and each of the twelve rigid-body states is one named integrator
+    let named_first = modes::modes(&l.a, &names(&l));
+    for state in ["north position", "altitude", "forward speed", "pitch angle", "pitch rate", "heading", "yaw rate"] {
+        let name = format!("{state} (integrator)");
+        assert!(named_first.iter().any(|m| m.name == name), "{name}\n{}", modes::table(&named_first));
+    }
     assert!((l.a[(u, theta)] + m.params.g).abs() < 1e-9);
     assert!((l.a[(v, phi)] - m.params.g).abs() < 1e-9);
     let named = modes::modes(&l.a, &names(&l));
     assert_eq!(
-        named.iter().filter(|m| m.name == "motor lag").count(),
+        named.iter().filter(|m| m.name.starts_with("motor lag")).count(),
         4,
         "{}",
         modes::table(&named)
