@@ -132,9 +132,21 @@ fn quadratic_hover_is_integrators_and_motor_lags() {
     let (u, v, phi, theta) = (3, 4, 6, 7);
     // and each of the twelve rigid-body states is one named integrator
     let named_first = modes::modes(&l.a, &names(&l));
-    for state in ["north position", "altitude", "forward speed", "pitch angle", "pitch rate", "heading", "yaw rate"] {
+    for state in [
+        "north position",
+        "altitude",
+        "forward speed",
+        "pitch angle",
+        "pitch rate",
+        "heading",
+        "yaw rate",
+    ] {
         let name = format!("{state} (integrator)");
-        assert!(named_first.iter().any(|m| m.name == name), "{name}\n{}", modes::table(&named_first));
+        assert!(
+            named_first.iter().any(|m| m.name == name),
+            "{name}\n{}",
+            modes::table(&named_first)
+        );
     }
     assert!((l.a[(u, theta)] + m.params.g).abs() < 1e-9);
     assert!((l.a[(v, phi)] - m.params.g).abs() < 1e-9);
