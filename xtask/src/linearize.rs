@@ -41,6 +41,20 @@ pub struct LinearizeArgs {
     out: Option<PathBuf>,
 }
 
+impl LinearizeArgs {
+    /// Hover with the load-map rotors into `target/linear/` (what
+    /// `cargo xtask test` writes for the importer-side tests).
+    pub fn hover() -> Self {
+        LinearizeArgs {
+            condition: "hover".to_owned(),
+            track: 0.0,
+            wind: vec![0.0; 3],
+            rotor_model: 2,
+            out: None,
+        }
+    }
+}
+
 fn matrix_rows(m: &quadrotor_linear::DMatrix<f64>) -> Vec<Vec<f64>> {
     (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
 }

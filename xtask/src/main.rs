@@ -148,6 +148,8 @@ fn test() -> Result<(), String> {
     // Call-sequence fuzzing of both packaged FMUs' C API (issue #15), 60 s
     // split between them; any finding fails the test.
     fuzz::fuzz(fuzz::FuzzArgs::for_test(60))?;
+    // the linear model's files, read by fmu-tests/test_linear_lqr.py
+    linearize::linearize_command(linearize::LinearizeArgs::hover())?;
     pytests::run_pytests(&fmus)
 }
 
