@@ -235,7 +235,15 @@ fn spawn_child(
         }
         tail.join("\n")
     });
-    let deadline = Instant::now() + budget + hang;
+    // A child hangs when it has used more CPU time than its budget plus the
+    // hang timeout (a loop that never ends); the wall clock is only a
+    // backstop, four times as long, for a child that blocks without
+    // computing. Counting CPU time keeps a loaded machine (other builds,
+    // a niced run) from turning a slow case into a "hang".
+    let limit = budget + hang;
+    let started = Instant::now();
+    let backstop = started + limit * 4;
+    let pid = child.id();
     let mut report = ChildReport::default();
     let mut done = false;
     let mut hung = false;
@@ -267,12 +275,13 @@ fn spawn_child(
     };
     loop {
         let now = Instant::now();
-        if now >= deadline {
+        let cpu = cpu_time(pid).unwrap_or_else(|| now - started);
+        if now >= backstop || (now - started >= limit && cpu >= limit) {
             hung = true;
             let _ = child.kill();
             break;
         }
-        match rx.recv_timeout((deadline - now).min(Duration::from_millis(200))) {
+        match rx.recv_timeout(Duration::from_millis(200)) {
             Ok(line) => take(line, &mut report, &mut done),
             Err(mpsc::RecvTimeoutError::Timeout) => {}
             Err(mpsc::RecvTimeoutError::Disconnected) => break,
@@ -299,6 +308,28 @@ fn spawn_child(
         })
     };
     Ok(Child { report, ending })
+}
+
+/// CPU time (user + system, all threads) of process `pid` so far, from
+/// `/proc/<pid>/stat` (fields 14 and 15, in clock ticks of `getconf
+/// CLK_TCK`); None where there is no such file.
+fn cpu_time(pid: u32) -> Option<Duration> {
+    static TICKS: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+    let ticks = *TICKS.get_or_init(|| {
+        Command::new("getconf")
+            .arg("CLK_TCK")
+            .output()
+            .ok()
+            .and_then(|o| String::from_utf8_lossy(&o.stdout).trim().parse().ok())
+            .filter(|&t: &u64| t > 0)
+            .unwrap_or(100)
+    });
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // the command name (field 2) is in parentheses and may hold spaces
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let used: u64 = f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?;
+    Some(Duration::from_millis(used * 1000 / ticks))
 }
 
 fn signal_name(s: i32) -> &'static str {
@@ -416,7 +447,10 @@ fn fuzz_one(fmu: &str, path: &Path, args: &FuzzArgs, budget: Duration) -> Result
             Ending::Died(_) | Ending::Hung => {
                 let suspect = r.unfinished.unwrap_or(last.map_or(next, |l| l + 1));
                 let (category, how) = match &child.ending {
-                    Ending::Hung => (Category::Hang, format!("no end after {} s", (slice + hang).as_secs())),
+                    Ending::Hung => (
+                        Category::Hang,
+                        format!("no end after {} s of CPU time", (slice + hang).as_secs()),
+                    ),
                     Ending::Died(how) => (Category::Abort, how.clone()),
                     Ending::Done => unreachable!(),
                 };
