@@ -47,13 +47,7 @@ const GROUPS: [(&str, &[usize]); 6] = [
     ("motor", &[12, 13, 14, 15]),
 ];
 
-fn scale(k: usize) -> f64 {
-    match k {
-        0..=5 => 1.0,
-        6..=11 => 0.1,
-        _ => 10.0,
-    }
-}
+use crate::state::typical_size as scale;
 
 /// The eigenvector of `a` for `lambda` by inverse iteration.
 fn eigenvector(a: &DMatrix<f64>, lambda: Complex<f64>) -> DVector<Complex<f64>> {

@@ -54,10 +54,16 @@ pub const INPUTS: [(&str, &str); 7] = [
     ("wind_d", "m/s"),
 ];
 
-/// Index of φ in the state.
-pub const PHI: usize = 6;
-/// Index of the first rotor speed in the state.
-pub const OMEGA: usize = 12;
+/// The typical excursion of state `k` of [`STATES`], in its unit: 1 m,
+/// 1 m/s, 0.1 rad, 0.1 rad/s, 10 rad/s for a rotor speed. Used to compare
+/// components of different units (mode names, test tolerances).
+pub fn typical_size(k: usize) -> f64 {
+    match k {
+        0..=5 => 1.0,
+        6..=11 => 0.1,
+        _ => 10.0,
+    }
+}
 
 /// The nonlinear plant seen in the linear model's coordinates: a
 /// configured [`Quadrotor`] (parameters, rotor model, map loaded).
@@ -113,18 +119,22 @@ impl<'a> Coordinates<'a> {
         PlantState { body, omega }
     }
 
+    /// The plant's derivative and events at `x`, `u`.
+    fn evaluate(&self, x: &[f64], u: &[f64; 7]) -> Result<(dynamics::PlantDerivative, dynamics::Events), String> {
+        let s = self.plant_state(x, u);
+        let uu = inputs(u);
+        self.plant
+            .with_plant(|p| dynamics::derivative(p, &s, &uu))
+            .map_err(|e| e.to_string())
+    }
+
     /// ẋ = f(x, u) in these coordinates: the plant's derivative
     /// (`quadrotor_plant::dynamics::derivative`), its quaternion rate
     /// replaced by the Euler-angle rates of the ZYX kinematics
     /// φ̇ = p + tan θ (q sin φ + r cos φ), θ̇ = q cos φ − r sin φ,
     /// ψ̇ = (q sin φ + r cos φ) / cos θ.
     pub fn derivative(&self, x: &[f64], u: &[f64; 7]) -> Result<Vec<f64>, String> {
-        let s = self.plant_state(x, u);
-        let uu = inputs(u);
-        let (d, _) = self
-            .plant
-            .with_plant(|p| dynamics::derivative(p, &s, &uu))
-            .map_err(|e| e.to_string())?;
+        let (d, _) = self.evaluate(x, u)?;
         let (sphi, cphi) = x[6].sin_cos();
         let (p, q, r) = (x[9], x[10], x[11]);
         let qr = q * sphi + r * cphi;
@@ -151,12 +161,7 @@ impl<'a> Coordinates<'a> {
     /// The first rotor outside the rotor model's envelope at `x`, `u` (its
     /// loads clamped to the envelope's edge), as a sentence; None inside.
     pub fn excursion(&self, x: &[f64], u: &[f64; 7]) -> Result<Option<String>, String> {
-        let s = self.plant_state(x, u);
-        let uu = inputs(u);
-        let (_, events) = self
-            .plant
-            .with_plant(|p| dynamics::derivative(p, &s, &uu))
-            .map_err(|e| e.to_string())?;
+        let (_, events) = self.evaluate(x, u)?;
         Ok(events.excursion.map(|e| {
             format!(
                 "rotor {} at {:.1} rad/s with {:.2} m/s in-plane and {:.2} m/s axial inflow is outside the load map's envelope",

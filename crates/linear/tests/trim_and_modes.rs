@@ -5,7 +5,7 @@
 
 use std::sync::{Arc, OnceLock};
 
-use quadrotor_linear::state::Coordinates;
+use quadrotor_linear::state::{typical_size as typical, Coordinates};
 use quadrotor_linear::{linearize, modes, trim, FlightCondition, LinearModel};
 use quadrotor_plant::frames::euler_from_quaternion;
 use quadrotor_plant::inflow::RotorInflow;
@@ -261,15 +261,6 @@ fn responses(m: &Quadrotor, l: &LinearModel, du: [f64; 7], seconds: f64) -> (Vec
         lin.push(dx.clone());
     }
     (nl, lin)
-}
-
-/// A state's typical size (1 m, 1 m/s, 0.1 rad, 0.1 rad/s, 10 rad/s).
-fn typical(k: usize) -> f64 {
-    match k {
-        0..=5 => 1.0,
-        6..=11 => 0.1,
-        _ => 10.0,
-    }
 }
 
 /// For each state that responds to first order — its peak, measured in its
