@@ -5,7 +5,8 @@ The FMU under test is the file named by $QUADROTOR_FMU, by default
 <repo>/target/fmu/Quadrotor.fmu (repo = the parent of fmu-tests/), as written
 by `cargo xtask package`. A missing FMU FAILS every test that needs it: it
 never turns into a skip. Autopilot.fmu likewise comes from $AUTOPILOT_FMU,
-by default <repo>/target/fmu/Autopilot.fmu (fixtures `ap_*`).
+by default <repo>/target/fmu/Autopilot.fmu (fixtures `ap_*`), and
+QuadrotorLinear.fmu from $QUADROTOR_LINEAR_FMU (fixtures `lin_*`).
 """
 import importlib
 import json
@@ -23,45 +24,70 @@ import quadfmu
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_FMU = REPO / "target" / "fmu" / "Quadrotor.fmu"
 DEFAULT_AUTOPILOT_FMU = REPO / "target" / "fmu" / "Autopilot.fmu"
+DEFAULT_LINEAR_FMU = REPO / "target" / "fmu" / "QuadrotorLinear.fmu"
 
 
-def _fmu_path() -> Path:
-    return Path(os.environ.get("QUADROTOR_FMU") or DEFAULT_FMU).resolve()
+def _private_copy(tmp_path_factory, variable: str, default: Path, name: str) -> Path:
+    """A private copy of the FMU named by $variable (default `default`),
+    taken once per session, so that a `cargo xtask package` rewriting the
+    original mid-run cannot mix two builds in one test run. Missing FAILS,
+    never skips."""
+    path = Path(os.environ.get(variable) or default).resolve()
+    if not path.is_file():
+        pytest.fail(
+            f"{name} not found at {path} "
+            f"(set {variable} or run `cargo xtask package` in {REPO})",
+            pytrace=False,
+        )
+    copy = tmp_path_factory.mktemp(name.replace(".", "_")) / name
+    shutil.copyfile(path, copy)
+    print(f"testing {path} (copied to {copy})")
+    return copy
 
 
 @pytest.fixture(scope="session")
 def fmu_path(tmp_path_factory) -> Path:
-    """A private copy of the FMU under test, taken once per session, so that
-    a `cargo xtask package` rewriting the original mid-run cannot mix two
-    builds in one test run."""
-    path = _fmu_path()
-    if not path.is_file():
-        pytest.fail(
-            f"Quadrotor.fmu not found at {path} "
-            f"(set QUADROTOR_FMU or run `cargo xtask package` in {REPO})",
-            pytrace=False,
-        )
-    copy = tmp_path_factory.mktemp("fmu_under_test") / "Quadrotor.fmu"
-    shutil.copyfile(path, copy)
-    print(f"testing {path} (copied to {copy})")
-    return copy
+    """Quadrotor.fmu ($QUADROTOR_FMU, by default <repo>/target/fmu/Quadrotor.fmu)."""
+    return _private_copy(tmp_path_factory, "QUADROTOR_FMU", DEFAULT_FMU, "Quadrotor.fmu")
 
 
 @pytest.fixture(scope="session")
 def ap_fmu_path(tmp_path_factory) -> Path:
-    """A private copy of Autopilot.fmu ($AUTOPILOT_FMU, by default
-    <repo>/target/fmu/Autopilot.fmu); missing FAILS, never skips."""
-    path = Path(os.environ.get("AUTOPILOT_FMU") or DEFAULT_AUTOPILOT_FMU).resolve()
-    if not path.is_file():
-        pytest.fail(
-            f"Autopilot.fmu not found at {path} "
-            f"(set AUTOPILOT_FMU or run `cargo xtask package` in {REPO})",
-            pytrace=False,
-        )
-    copy = tmp_path_factory.mktemp("ap_fmu_under_test") / "Autopilot.fmu"
-    shutil.copyfile(path, copy)
-    print(f"testing {path} (copied to {copy})")
-    return copy
+    """Autopilot.fmu ($AUTOPILOT_FMU, by default <repo>/target/fmu/Autopilot.fmu)."""
+    return _private_copy(tmp_path_factory, "AUTOPILOT_FMU", DEFAULT_AUTOPILOT_FMU, "Autopilot.fmu")
+
+
+@pytest.fixture(scope="session")
+def lin_fmu_path(tmp_path_factory) -> Path:
+    """QuadrotorLinear.fmu ($QUADROTOR_LINEAR_FMU, by default
+    <repo>/target/fmu/QuadrotorLinear.fmu)."""
+    return _private_copy(tmp_path_factory, "QUADROTOR_LINEAR_FMU", DEFAULT_LINEAR_FMU, "QuadrotorLinear.fmu")
+
+
+@pytest.fixture(scope="session")
+def lin_md(lin_fmu_path):
+    """QuadrotorLinear.fmu's parsed modelDescription.xml."""
+    from fmpy import read_model_description
+
+    return read_model_description(str(lin_fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def lin_unzipdir(lin_fmu_path, tmp_path_factory) -> Path:
+    """QuadrotorLinear.fmu extracted once per session."""
+    from fmpy import extract
+
+    return Path(extract(str(lin_fmu_path), tmp_path_factory.mktemp("linear_fmu")))
+
+
+@pytest.fixture(params=["Quadrotor", "QuadrotorLinear"])
+def plant_fmu(request):
+    """(path, modelDescription) of each plant FMU in turn: the importer
+    tests that fly a hover run on Quadrotor.fmu and on QuadrotorLinear.fmu,
+    which has the same variables."""
+    if request.param == "Quadrotor":
+        return request.getfixturevalue("fmu_path"), request.getfixturevalue("md")
+    return request.getfixturevalue("lin_fmu_path"), request.getfixturevalue("lin_md")
 
 
 @pytest.fixture(scope="session")

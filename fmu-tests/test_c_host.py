@@ -1,6 +1,7 @@
 """A plain C host (c_host/hover.c), compiled with gcc against the official
-FMI 2.0 headers shipped with fmpy, loads binaries/linux64/Quadrotor.so with
-dlopen, resolves every fmi2* symbol and flies the 10 s hover at 50 m.
+FMI 2.0 headers shipped with fmpy, loads binaries/linux64/Quadrotor.so (and
+QuadrotorLinear.so, which has the same variables) with dlopen, resolves every
+fmi2* symbol and flies the 10 s hover at 50 m.
 See hover.c for what it checks; exit status 0 means all of it passed."""
 import shutil
 import subprocess
@@ -31,13 +32,15 @@ def hover_binary(tmp_path_factory):
 
 
 @pytest.mark.parametrize("subdir", ["plain", "with space/ünïcode"])
-def test_c_host_hovers(hover_binary, fmu_path, md, tmp_path, subdir):
+def test_c_host_hovers(hover_binary, plant_fmu, tmp_path, subdir):
+    fmu_path, md = plant_fmu
     target = tmp_path / subdir
     target.mkdir(parents=True)
     extract(str(fmu_path), target)
     vars_ = {v.name: v for v in md.modelVariables}
     args = [str(hover_binary), str(target), md.guid] + \
-           [f"{name}={vars_[name].valueReference}" for name in VR_ARGS]
+           [f"{name}={vars_[name].valueReference}" for name in VR_ARGS] + \
+           [f"model={md.coSimulation.modelIdentifier}"]
     proc = subprocess.run(args, capture_output=True, text=True, timeout=120)
     print(proc.stdout, proc.stderr)
     assert proc.returncode == 0, f"hover exited {proc.returncode}:\n{proc.stdout}{proc.stderr}"

@@ -1,7 +1,7 @@
-"""Two independent co-simulation engines load and run the FMU:
-libcosim (OSP, through libcosimpy; parses the FMU with FMI Library) and Ecos
-(through ecospy; parses it with fmi4c). Each: load, z0 = -50, 1 s of 1 ms
-steps, read the altitude."""
+"""Two independent co-simulation engines load and run each plant FMU
+(Quadrotor.fmu and QuadrotorLinear.fmu): libcosim (OSP, through libcosimpy;
+parses the FMU with FMI Library) and Ecos (through ecospy; parses it with
+fmi4c). Each: load, z0 = -50, 1 s of 1 ms steps, read the altitude."""
 import math
 import re
 
@@ -24,7 +24,8 @@ def error_lines(text):
     return [line for line in text.splitlines() if ERROR_LINE.search(line)]
 
 
-def test_libcosimpy_runs_the_fmu(fmu_path, md, capfd):
+def test_libcosimpy_runs_the_fmu(plant_fmu, capfd):
+    fmu_path, md = plant_fmu
     from libcosimpy.CosimEnums import CosimErrorCode
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -68,7 +69,8 @@ def test_libcosimpy_runs_the_fmu(fmu_path, md, capfd):
     assert error_lines(out + err) == [], "libcosim logged errors"
 
 
-def test_ecospy_runs_the_fmu(fmu_path, md, capfd):
+def test_ecospy_runs_the_fmu(plant_fmu, capfd):
+    fmu_path, md = plant_fmu
     from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
 
     EcosLib.set_log_level("warn")

@@ -22,7 +22,8 @@ def fmutool_command():
     return found
 
 
-def test_fmutool_check_passes(fmu_path):
+def test_fmutool_check_passes(plant_fmu):
+    fmu_path, _ = plant_fmu
     proc = subprocess.run(
         [fmutool_command(), "-input", str(fmu_path), "-check"],
         capture_output=True, text=True, timeout=120,

@@ -1,5 +1,5 @@
 """Memory and threads of one loaded FMU binary (c_host/lifecycle.c, plain C
-against the official FMI 2.0 headers), for both FMUs:
+against the official FMI 2.0 headers), for each FMU:
 
 * many instances flown in parallel threads from one loaded .so give results
   bit-identical to the same flights in sequence (instances share nothing);
@@ -35,11 +35,13 @@ def lifecycle_binary(tmp_path_factory):
     return exe
 
 
-def models(md, unzipdir, ap_md, ap_unzipdir):
+def models(request):
     """(unzip dir, model description, the input offset per thread) per FMU."""
+    get = request.getfixturevalue
     return {
-        "Quadrotor": (unzipdir, md, "omega_cmd_1"),
-        "Autopilot": (ap_unzipdir, ap_md, "altitude"),
+        "Quadrotor": lambda: (get("unzipdir"), get("md"), "omega_cmd_1"),
+        "QuadrotorLinear": lambda: (get("lin_unzipdir"), get("lin_md"), "omega_cmd_1"),
+        "Autopilot": lambda: (get("ap_unzipdir"), get("ap_md"), "altitude"),
     }
 
 
@@ -51,9 +53,9 @@ def args_for(binary, mode, count, steps, unzip, md, input_name):
             str(steps), str(by_name[input_name].valueReference), ",".join(map(str, outputs))]
 
 
-@pytest.fixture(params=["Quadrotor", "Autopilot"])
-def model(request, md, unzipdir, ap_md, ap_unzipdir):
-    return request.param, models(md, unzipdir, ap_md, ap_unzipdir)[request.param]
+@pytest.fixture(params=["Quadrotor", "QuadrotorLinear", "Autopilot"])
+def model(request):
+    return request.param, models(request)[request.param]()
 
 
 def test_threads_from_one_loaded_binary_are_bit_identical_to_sequential_runs(lifecycle_binary, model):
@@ -71,7 +73,8 @@ def rss(stdout):
 
 def test_resident_memory_stays_flat_over_many_life_cycles(lifecycle_binary, model):
     name, (unzip, md, input_name) = model
-    cycles = 200 if name == "Quadrotor" else 2000  # the plant parses its 4 MB map per instance
+    # the plants parse their 4 MB map per instance
+    cycles = 2000 if name == "Autopilot" else 200
     proc = subprocess.run(args_for(lifecycle_binary, "cycles", cycles, 20, unzip, md, input_name),
                           capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{proc.stdout}{proc.stderr}"
@@ -102,6 +105,10 @@ def test_life_cycles_under_valgrind_lose_nothing(lifecycle_binary, model):
     host dlclose()s the library: once per load, never per instance."""
     name, (unzip, md, input_name) = model
     cycles = int(os.environ.get("QUADROTOR_VALGRIND_CYCLES", "20"))
+    if name == "QuadrotorLinear":
+        # the plant's map parse plus a trim and a linearization per instance
+        # under valgrind: half the cycles (a loss per cycle shows at any N)
+        cycles = max(1, cycles // 2)
     lost = []
     for n in (cycles, 2 * cycles):
         cmd = ["valgrind", "--leak-check=full", "--errors-for-leak-kinds=none", "--error-exitcode=3"] + \

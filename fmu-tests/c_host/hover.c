@@ -23,8 +23,10 @@
  *
  * usage: hover UNZIPDIR GUID z0=VR altitude=VR phi=VR theta=VR
  *              rotor_model=VR six_component_loads=VR loadmap_file=VR
+ *              [model=MODEL_IDENTIFIER]
  * (value references are looked up by name from modelDescription.xml by the
- * caller). Exit status 0 and a final "HOVER PASS" line on success.
+ * caller; the model identifier is Quadrotor unless given: QuadrotorLinear
+ * has the same variables and flies the same hover). Exit status 0 and a final "HOVER PASS" line on success.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <dlfcn.h>
@@ -291,7 +293,10 @@ int main(int argc, char **argv) {
         !vr_arg(argc, argv, "loadmap_file", &vr_loadmap))
         return 2;
 
-    snprintf(so_path, sizeof so_path, "%s/binaries/linux64/Quadrotor.so", argv[1]);
+    const char *model = "Quadrotor";
+    for (int i = 3; i < argc; i++)
+        if (strncmp(argv[i], "model=", 6) == 0) model = argv[i] + 6;
+    snprintf(so_path, sizeof so_path, "%s/binaries/linux64/%s.so", argv[1], model);
     snprintf(res_path, sizeof res_path, "%s/resources", argv[1]);
     uri = file_uri(res_path);
     if (!uri) return 2;

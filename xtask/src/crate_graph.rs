@@ -40,6 +40,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
         ],
     ),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
+    ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),
     (
         "xtask",

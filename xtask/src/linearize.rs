@@ -39,6 +39,12 @@ pub struct LinearizeArgs {
     /// Output directory [default: target/linear].
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Also fly this scenario file through the packaged FMUs twice, on
+    /// Quadrotor.fmu and on QuadrotorLinear.fmu trimmed for the condition,
+    /// and report where the two flights part (e.g.
+    /// examples/scenarios/evaluation.toml, the 45°/45° manoeuvre).
+    #[arg(long)]
+    compare: Option<PathBuf>,
 }
 
 impl LinearizeArgs {
@@ -51,6 +57,7 @@ impl LinearizeArgs {
             wind: vec![0.0; 3],
             rotor_model: 2,
             out: None,
+            compare: None,
         }
     }
 }
@@ -168,6 +175,60 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
     eprintln!(
         "xtask: wrote {} and {stem}_A.csv … {stem}_D.csv beside it",
         path.display()
+    );
+    if let Some(scenario) = &args.compare {
+        compare(scenario, &condition, args.rotor_model, &dir)?;
+    }
+    Ok(())
+}
+
+/// Fly `scenario` on both plants (QuadrotorLinear.fmu trimmed for
+/// `condition`) and print where the flights part; both recordings go to
+/// `dir` as CSV.
+fn compare(
+    scenario: &std::path::Path,
+    condition: &FlightCondition,
+    rotor_model: i32,
+    dir: &std::path::Path,
+) -> Result<(), String> {
+    use cosim::metrics::{parting_table, partings, FLIGHT_SIGNALS};
+    use cosim::{FmuArchive, Scenario, Simulation};
+    crate::package::package()?;
+    let fmu_dir = repo_root().join("target/fmu");
+    let mut base = Scenario::load(scenario).map_err(|e| e.to_string())?;
+    base.set_start("plant", "rotor_model", rotor_model as i64)
+        .map_err(|e| e.to_string())?;
+    let linear_model = FmuArchive::open(fmu_dir.join("QuadrotorLinear.fmu"))
+        .map_err(|e| e.to_string())?
+        .model;
+    let mut linear = base
+        .with_fmu("plant", "QuadrotorLinear.fmu", &linear_model)
+        .map_err(|e| e.to_string())?;
+    for (name, value) in [
+        ("trim_speed", condition.ground_speed),
+        ("trim_climb_rate", condition.climb_rate),
+        ("trim_track", condition.track),
+    ] {
+        linear.set_start("plant", name, value).map_err(|e| e.to_string())?;
+    }
+    let mut recordings = Vec::new();
+    for (what, s) in [("nonlinear", &base), ("linear", &linear)] {
+        let rec = Simulation::new(s, &fmu_dir)
+            .and_then(|sim| sim.run(|_, _| {}))
+            .map_err(|e| format!("{} on the {what} plant: {e}", base.name))?;
+        let path = dir.join(format!("compare_{}_{what}.csv", base.name));
+        rec.write_csv(&path, Simulation::csv_every(s))
+            .map_err(|e| e.to_string())?;
+        eprintln!("xtask: wrote {}", path.display());
+        recordings.push(rec);
+    }
+    println!(
+        "Where {} parts on QuadrotorLinear.fmu (trimmed for {condition}) from Quadrotor.fmu:",
+        base.name
+    );
+    print!(
+        "{}",
+        parting_table(&partings(&recordings[0], &recordings[1], &FLIGHT_SIGNALS))
     );
     Ok(())
 }

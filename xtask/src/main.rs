@@ -158,6 +158,10 @@ fn bench() -> Result<(), String> {
     let mut b = cargo();
     b.args(["bench", "--package", "cosim", "--bench", "do_step", "--", "--noplot"]);
     b.env("QUADROTOR_SO", repo_root().join("target/release/libQuadrotor.so"));
+    b.env(
+        "QUADROTOR_LINEAR_SO",
+        repo_root().join("target/release/libQuadrotorLinear.so"),
+    );
     run(b, "cargo bench (target: one 1 ms Quadrotor doStep <= 1 us)")?;
     let mut b = cargo();
     b.args([
@@ -189,6 +193,7 @@ fn print_ratios() -> Result<(), String> {
     let quadratic = estimate_ns("plant/doStep_1ms_quadratic")?;
     let map = estimate_ns("plant/doStep_1ms_loadmap")?;
     let bem = estimate_ns("plant/doStep_1ms_blade_element")?;
+    let linear = estimate_ns("plant/doStep_1ms_linear")?;
     println!("benchmark figures (criterion means, one 1 ms fmi2DoStep through the C ABI):");
     println!(
         "  quadratic rotors      {quadratic:10.0} ns   target 1000 ns   ratio {:.2}",
@@ -202,6 +207,11 @@ fn print_ratios() -> Result<(), String> {
         "  direct blade element  {bem:10.0} ns   {:.0}x the load map (the paper's reason for the maps); real time x{:.1}",
         bem / map,
         1e6 / bem
+    );
+    println!(
+        "  QuadrotorLinear       {linear:10.0} ns   target: 3x faster than the load-map plant   speed-up {:.1}x{}",
+        map / linear,
+        if map / linear >= 3.0 { "" } else { "  (TARGET MISSED)" }
     );
     Ok(())
 }

@@ -63,6 +63,9 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
         if f.file_name().is_some_and(|n| n == "Autopilot.fmu") {
             pytest.env("AUTOPILOT_FMU", f);
         }
+        if f.file_name().is_some_and(|n| n == "QuadrotorLinear.fmu") {
+            pytest.env("QUADROTOR_LINEAR_FMU", f);
+        }
     }
     run(pytest, "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host)")
 }

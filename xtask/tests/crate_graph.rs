@@ -12,6 +12,7 @@ fn the_workspace_obeys_the_crate_map() {
     for (fmu, model, other) in [
         ("quadrotor-fmu-plant", "quadrotor-plant", "quadrotor-autopilot"),
         ("quadrotor-fmu-autopilot", "quadrotor-autopilot", "quadrotor-plant"),
+        ("quadrotor-fmu-linear", "quadrotor-linear", "quadrotor-autopilot"),
     ] {
         let linked = g.closure(fmu);
         assert!(

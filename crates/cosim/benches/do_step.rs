@@ -4,7 +4,10 @@
 //! (which builds the library and the load map first). Targets: ≤ 1 µs per
 //! step with the quadratic rotors (issue #2), ≤ 1.5 µs with the load-map
 //! rotors (issue #3); the direct blade-element rotors are measured to show
-//! the ratio that is the paper's reason for the maps.
+//! the ratio that is the paper's reason for the maps. QuadrotorLinear.fmu's
+//! step (`libQuadrotorLinear.so`, trimmed for hover on the same map) is
+//! timed in the same run: the target of issue #11 is at least 3× faster
+//! than the plant's with the load-map rotors.
 
 use std::ffi::CString;
 use std::os::raw::{c_char, c_int, c_void};
@@ -13,6 +16,7 @@ use std::path::PathBuf;
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmi_export::fmi2::types::{fmi2CallbackFunctions, fmi2Component, fmi2Status};
 use fmi_export::FmuModel;
+use quadrotor_linear::QuadrotorLinear;
 use quadrotor_plant::Quadrotor;
 
 type Instantiate = unsafe extern "C" fn(
@@ -29,10 +33,12 @@ type Setup = unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) ->
 type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
 type Free = unsafe extern "C" fn(fmi2Component);
 
-fn library() -> PathBuf {
-    std::env::var_os("QUADROTOR_SO")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/release/libQuadrotor.so"))
+fn library(var: &str, file: &str) -> PathBuf {
+    std::env::var_os(var).map(PathBuf::from).unwrap_or_else(|| {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../target/release")
+            .join(file)
+    })
 }
 
 type SetInteger = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const c_int) -> fmi2Status;
@@ -46,10 +52,11 @@ fn resources_uri() -> CString {
     CString::new(format!("file://{}", dir.display())).unwrap()
 }
 
-fn bench(c: &mut Criterion) {
-    let path = library();
+/// Time fmi2DoStep of 1 ms of the library `path` (GUID `guid`), its
+/// `rotor_model` set to `model`, as `plant/<label>`.
+fn bench_library(c: &mut Criterion, path: &PathBuf, guid: &str, model: c_int, label: &str) {
     // SAFETY: loading our own library, whose initialisers are Rust's.
-    let lib = unsafe { libloading::Library::new(&path) }
+    let lib = unsafe { libloading::Library::new(path) }
         .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask bench`, which builds it)", path.display()));
     let cb = fmi2CallbackFunctions {
         logger: None,
@@ -59,49 +66,58 @@ fn bench(c: &mut Criterion) {
         componentEnvironment: std::ptr::null_mut::<c_void>(),
     };
     let name = CString::new("bench").unwrap();
-    let guid = CString::new(Quadrotor::interface().guid.as_str()).unwrap();
+    let guid = CString::new(guid).unwrap();
     let resources = resources_uri();
+    // SAFETY: the symbols have the FMI 2.0 signatures (checked against the
+    // official headers by the C host test).
+    unsafe {
+        let instantiate: libloading::Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
+        let setup: libloading::Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
+        let enter: libloading::Symbol<Simple> = lib.get(b"fmi2EnterInitializationMode").unwrap();
+        let exit: libloading::Symbol<Simple> = lib.get(b"fmi2ExitInitializationMode").unwrap();
+        let set_integer: libloading::Symbol<SetInteger> = lib.get(b"fmi2SetInteger").unwrap();
+        let do_step: libloading::Symbol<DoStep> = lib.get(b"fmi2DoStep").unwrap();
+        let free: libloading::Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
+        let inst = instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &cb, 0, 0);
+        assert!(
+            !inst.is_null(),
+            "fmi2Instantiate failed (stale build, or no target/loadmap: run `cargo xtask bench`)"
+        );
+        assert_eq!(set_integer(inst, &VR_ROTOR_MODEL, 1, &model), fmi2Status::fmi2OK);
+        assert_eq!(setup(inst, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
+        assert_eq!(enter(inst), fmi2Status::fmi2OK);
+        assert_eq!(exit(inst), fmi2Status::fmi2OK);
+        let mut t = 0.0;
+        let h = 1e-3;
+        let mut group = c.benchmark_group("plant");
+        if model == 3 {
+            group.sample_size(10);
+        }
+        group.bench_function(label, |b| {
+            b.iter(|| {
+                let s = do_step(inst, t, h, 1);
+                t += h;
+                std::hint::black_box(s)
+            })
+        });
+        group.finish();
+        free(inst);
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let plant = library("QUADROTOR_SO", "libQuadrotor.so");
+    let guid = &Quadrotor::interface().guid;
     for (model, label) in [
         (1, "doStep_1ms_quadratic"),
         (2, "doStep_1ms_loadmap"),
         (3, "doStep_1ms_blade_element"),
     ] {
-        // SAFETY: the symbols have the FMI 2.0 signatures (checked against
-        // the official headers by the C host test).
-        unsafe {
-            let instantiate: libloading::Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
-            let setup: libloading::Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
-            let enter: libloading::Symbol<Simple> = lib.get(b"fmi2EnterInitializationMode").unwrap();
-            let exit: libloading::Symbol<Simple> = lib.get(b"fmi2ExitInitializationMode").unwrap();
-            let set_integer: libloading::Symbol<SetInteger> = lib.get(b"fmi2SetInteger").unwrap();
-            let do_step: libloading::Symbol<DoStep> = lib.get(b"fmi2DoStep").unwrap();
-            let free: libloading::Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
-            let inst = instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &cb, 0, 0);
-            assert!(
-                !inst.is_null(),
-                "fmi2Instantiate failed (stale build, or no target/loadmap: run `cargo xtask bench`)"
-            );
-            assert_eq!(set_integer(inst, &VR_ROTOR_MODEL, 1, &model), fmi2Status::fmi2OK);
-            assert_eq!(setup(inst, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
-            assert_eq!(enter(inst), fmi2Status::fmi2OK);
-            assert_eq!(exit(inst), fmi2Status::fmi2OK);
-            let mut t = 0.0;
-            let h = 1e-3;
-            let mut group = c.benchmark_group("plant");
-            if model == 3 {
-                group.sample_size(10);
-            }
-            group.bench_function(label, |b| {
-                b.iter(|| {
-                    let s = do_step(inst, t, h, 1);
-                    t += h;
-                    std::hint::black_box(s)
-                })
-            });
-            group.finish();
-            free(inst);
-        }
+        bench_library(c, &plant, guid, model, label);
     }
+    // the same value reference: QuadrotorLinear.fmu has the plant's variables
+    let linear = library("QUADROTOR_LINEAR_SO", "libQuadrotorLinear.so");
+    bench_library(c, &linear, &QuadrotorLinear::interface().guid, 2, "doStep_1ms_linear");
 }
 
 criterion_group!(benches, bench);

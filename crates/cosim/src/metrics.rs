@@ -28,10 +28,114 @@ pub fn peak_norm(x: &[f64], y: &[f64]) -> f64 {
 
 pub use conventions::wrap_angle;
 
+/// Where two runs of one scenario part in one signal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parting {
+    /// The first time \[s\] at which |a − b| exceeds the threshold (None:
+    /// never).
+    pub first: Option<f64>,
+    /// The largest |a − b|, in the signal's unit.
+    pub largest: f64,
+    /// When it occurs \[s\].
+    pub at: f64,
+}
+
+/// Where the samples a_i and b_i at times t_i part: the first time
+/// |a − b| > `threshold` and the largest |a − b|. For an angle pass
+/// `angle = true`: the difference is wrapped to (−π, π] first, so ψ = π
+/// and ψ = −π do not part.
+pub fn parting(t: &[f64], a: &[f64], b: &[f64], threshold: f64, angle: bool) -> Parting {
+    assert!(
+        t.len() == a.len() && a.len() == b.len(),
+        "one sample of each run per time"
+    );
+    let mut p = Parting {
+        first: None,
+        largest: 0.0,
+        at: t.first().copied().unwrap_or(0.0),
+    };
+    for ((&t, &a), &b) in t.iter().zip(a).zip(b) {
+        let d = if angle { wrap_angle(a - b) } else { a - b }.abs();
+        if p.first.is_none() && d > threshold {
+            p.first = Some(t);
+        }
+        if d > p.largest {
+            p.largest = d;
+            p.at = t;
+        }
+    }
+    p
+}
+
+/// The signals of a comparison of two flights and where each counts as
+/// parted: (column, threshold in its unit, is an angle). 0.01 rad (0.6°),
+/// 0.1 m, 0.1 m/s: a tenth of what the autopilot's tests call on target.
+pub const FLIGHT_SIGNALS: [(&str, f64, bool); 7] = [
+    ("plant.phi", 0.01, true),
+    ("plant.theta", 0.01, true),
+    ("plant.psi", 0.01, true),
+    ("plant.altitude", 0.1, false),
+    ("plant.v_n", 0.1, false),
+    ("plant.v_e", 0.1, false),
+    ("plant.v_d", 0.1, false),
+];
+
+/// Where the recordings `a` and `b` of one scenario part in each of
+/// `signals` that both recorded ([`parting`]).
+pub fn partings(
+    a: &crate::Recording,
+    b: &crate::Recording,
+    signals: &[(&'static str, f64, bool)],
+) -> Vec<(&'static str, f64, Parting)> {
+    assert_eq!(a.time, b.time, "two runs of one scenario");
+    signals
+        .iter()
+        .filter_map(|&(name, threshold, angle)| {
+            let (x, y) = (a.column(name)?, b.column(name)?);
+            Some((name, threshold, parting(&a.time, &x, &y, threshold, angle)))
+        })
+        .collect()
+}
+
+/// [`partings`] as a text table.
+pub fn parting_table(rows: &[(&str, f64, Parting)]) -> String {
+    let mut s = format!(
+        "{:<16} {:>10} {:>12} {:>14} {:>9}\n",
+        "signal", "threshold", "parts at", "largest diff.", "at"
+    );
+    for (name, threshold, p) in rows {
+        s.push_str(&format!(
+            "{name:<16} {threshold:>10} {:>12} {:>14.4} {:>7.2} s\n",
+            p.first.map_or("never".to_owned(), |t| format!("{t:.2} s")),
+            p.largest,
+            p.at
+        ));
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    #[test]
+    fn runs_part_where_the_difference_first_exceeds_the_threshold() {
+        let t = [0.0, 1.0, 2.0, 3.0];
+        let p = parting(&t, &[0.0, 0.05, 0.3, 0.1], &[0.0; 4], 0.1, false);
+        assert_eq!(
+            p,
+            Parting {
+                first: Some(2.0),
+                largest: 0.3,
+                at: 2.0
+            }
+        );
+        // across the ±π cut an angle has not moved
+        let p = parting(&t[..2], &[PI, PI], &[-PI + 1e-3, PI], 0.01, true);
+        assert!(p.first.is_none() && p.largest < 2e-3, "{p:?}");
+        assert!(parting(&t, &[1.0; 4], &[1.0; 4], 0.0, false).first.is_none());
+    }
 
     #[test]
     fn trapezoid_rule_on_samples() {

@@ -49,7 +49,7 @@ use std::sync::Arc;
 use serde::Deserialize;
 
 use super::error::{Error, Result};
-use super::fmu_archive::{ScalarVariable, VarType};
+use super::fmu_archive::{ModelDescription, ScalarVariable, VarType};
 use super::recorder::{Recorder, Recording};
 use super::slave::{Fmu, InstantiateOptions, Slave, Value};
 use super::system::{Algorithm, Endpoint, System};
@@ -241,6 +241,44 @@ impl Scenario {
             .ok_or_else(|| Error::scenario(&source, format!("no instance '{instance}'")))?;
         entry.start.insert(variable.to_string(), value.into());
         Ok(())
+    }
+
+    /// The same scenario with instance `instance` played by the FMU `file`
+    /// whose description is `model` — a plant for another plant, say
+    /// QuadrotorLinear.fmu for Quadrotor.fmu. A start value of a variable
+    /// the new FMU does not have is dropped when it is 0 (the default of
+    /// every initial condition, which a model that starts in a trim
+    /// replaces) and refused otherwise, naming it: no setting is lost
+    /// silently.
+    pub fn with_fmu(&self, instance: &str, file: impl Into<PathBuf>, model: &ModelDescription) -> Result<Scenario> {
+        let mut s = self.clone();
+        let source = s.source.clone();
+        let entry = s
+            .fmu_mut(instance)
+            .ok_or_else(|| Error::scenario(&source, format!("no instance '{instance}'")))?;
+        entry.file = file.into();
+        let mut refused = Vec::new();
+        entry.start.retain(|name, value| {
+            if model.variable(name).is_some() {
+                return true;
+            }
+            let zero = value.as_float().or_else(|| value.as_integer().map(|i| i as f64)) == Some(0.0);
+            if !zero {
+                refused.push(format!("{name} = {value:?}"));
+            }
+            false
+        });
+        if !refused.is_empty() {
+            return Err(Error::scenario(
+                &source,
+                format!(
+                    "{instance}: {} has no variable for the start value(s) {}",
+                    model.model_name,
+                    refused.join(", ")
+                ),
+            ));
+        }
+        Ok(s)
     }
 
     /// The series of `instance.variable`, mutably.

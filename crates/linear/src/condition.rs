@@ -8,7 +8,7 @@ use serde::Serialize;
 /// The vehicle's nose points along the track (ψ = `track`); in hover the
 /// track is the heading. The air-relative velocity, the only velocity the
 /// rotors and the fuselage feel, is v_ned − wind_ned.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct FlightCondition {
     /// Horizontal speed over the ground \[m/s\], ≥ 0.
     pub ground_speed: f64,

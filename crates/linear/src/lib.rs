@@ -14,6 +14,8 @@
 //!   halving every step changes nothing beyond a stated tolerance.
 //! * [`mod@modes`] — eigenvalues and eigenvectors of A, frequency, damping and a
 //!   name in words for each mode.
+//! * [`fmu`] — QuadrotorLinear.fmu's model: the trim and linearization
+//!   computed at initialization, exact steps, Quadrotor.fmu's variables.
 //!
 //! Everything here calls the plant's pure derivative and its FMU output
 //! table (`quadrotor_plant::interface`): the linear model cannot drift from
@@ -21,12 +23,14 @@
 //! Quadrotor.fmu's.
 
 pub mod condition;
+pub mod fmu;
 pub mod linearize;
 pub mod modes;
 pub mod state;
 pub mod trim;
 
 pub use condition::FlightCondition;
+pub use fmu::QuadrotorLinear;
 pub use linearize::{linearize, LinearModel};
 pub use modes::{modes, Mode};
 pub use trim::{trim, Trim};

@@ -3,22 +3,15 @@
 //! in a headwind = level flight in still air), hand derivations of the hover
 //! eigenvalues, and the nonlinear plant's own response to small steps.
 
-use std::sync::{Arc, OnceLock};
+mod common;
 
 use quadrotor_linear::state::{typical_size as typical, Coordinates};
 use quadrotor_linear::{linearize, modes, trim, FlightCondition, LinearModel};
 use quadrotor_plant::frames::euler_from_quaternion;
 use quadrotor_plant::inflow::RotorInflow;
-use quadrotor_plant::quadrotor::{Quadrotor, RotorAero, RotorModelKind};
+use quadrotor_plant::quadrotor::{Quadrotor, RotorModelKind};
 
-/// The plant with the default load map (generated once per test process).
-fn map_plant() -> Quadrotor {
-    static AERO: OnceLock<Arc<RotorAero>> = OnceLock::new();
-    let aero = AERO
-        .get_or_init(|| Arc::new(RotorAero::generate_default().expect("the default map generates")))
-        .clone();
-    Quadrotor::with_aero(aero)
-}
+use common::map_plant;
 
 fn quadratic_plant_without_drag() -> Quadrotor {
     let mut m = Quadrotor::default();

@@ -11,20 +11,40 @@ use fmi_export::fmi2::model_description::{DefaultExperiment, UnitDefinition};
 use fmi_export::variables::{row, Access, Causality, Dependencies, Initial, Variability, Variable, VariableTable};
 use fmi_export::Interface;
 
-type Q = Quadrotor;
-type Setter = fn(&mut Q, f64) -> Result<(), String>;
+type Setter<M> = fn(&mut M, f64) -> Result<(), String>;
+
+/// A model that presents the plant's variables under the plant's names:
+/// Quadrotor.fmu's own model, or one that stands in for it (the linear model
+/// of `quadrotor-linear`, which keeps its parameters, inputs and outputs in
+/// an embedded [`Quadrotor`]). The table's getters and setters reach the
+/// plant's fields through it, so both FMUs are generated from one table.
+pub trait PlantVariables: Sized + 'static {
+    /// The plant whose fields the variables read.
+    fn plant(&self) -> &Quadrotor;
+    /// The plant whose fields the variables write.
+    fn plant_mut(&mut self) -> &mut Quadrotor;
+}
+
+impl PlantVariables for Quadrotor {
+    fn plant(&self) -> &Quadrotor {
+        self
+    }
+    fn plant_mut(&mut self) -> &mut Quadrotor {
+        self
+    }
+}
 
 use fmi_export::variables::row::{input, output, rpm};
 
-fn param(
+fn param<M>(
     name: &'static str,
     vr: u32,
     unit: &'static str,
     min: Option<f64>,
     description: &'static str,
-    get: fn(&Q) -> f64,
-    set: Setter,
-) -> Variable<Q> {
+    get: fn(&M) -> f64,
+    set: Setter<M>,
+) -> Variable<M> {
     Variable {
         initial: Some(Initial::Exact),
         min,
@@ -110,31 +130,31 @@ const DEPS_VNED: &[&str] = &["u0", "v0", "w0", "phi0", "theta0", "psi0"];
 /// internal step, the position) and the other quadratic coefficient.
 macro_rules! rotor_rows {
     ($v:ident, $i:literal, $cmd:literal, $om:literal, $th:literal, $tq:literal, $vr_cmd:literal, $vr_om:literal, $vr_th:literal, $vr_tq:literal, [$($others:literal),*]) => {{
-        $v.push(rpm::<Q>(input::<Q>(
+        $v.push(rpm::<M>(input::<M>(
             $cmd,
             $vr_cmd,
             "rad/s",
             concat!("Commanded speed of rotor ", $i, " (clamped to [0, omega_max])"),
-            |m| m.omega_cmd[$i - 1],
+            |m| m.plant().omega_cmd[$i - 1],
             |m, x| {
-                m.omega_cmd[$i - 1] = x;
+                m.plant_mut().omega_cmd[$i - 1] = x;
                 Ok(())
             },
         )));
-        $v.push(rpm::<Q>(output::<Q>(
+        $v.push(rpm::<M>(output::<M>(
             $om,
             $vr_om,
             "rad/s",
             concat!("Speed of rotor ", $i, " (first-order motor lag)"),
-            |m| m.omega[$i - 1],
+            |m| m.plant().omega[$i - 1],
             &[$cmd, "omega_max"],
         )));
-        $v.push(output::<Q>(
+        $v.push(output::<M>(
             $th,
             $vr_th,
             "N",
             concat!("Thrust of rotor ", $i, " along -z_body"),
-            |m| m.out.thrust[$i - 1],
+            |m| m.plant().out.thrust[$i - 1],
             Dependencies::AllKnownsExcept(&[
                 $($others,)*
                 "mass",
@@ -155,12 +175,12 @@ macro_rules! rotor_rows {
                 "z0",
             ]),
         ));
-        $v.push(output::<Q>(
+        $v.push(output::<M>(
             $tq,
             $vr_tq,
             "N.m",
             concat!("Shaft torque of rotor ", $i, " (its reaction yaws the body)"),
-            |m| m.out.torque[$i - 1],
+            |m| m.plant().out.torque[$i - 1],
             Dependencies::AllKnownsExcept(&[
                 $($others,)*
                 "mass",
@@ -184,7 +204,9 @@ macro_rules! rotor_rows {
     }};
 }
 
-fn variables() -> Vec<Variable<Q>> {
+/// Every variable of Quadrotor.fmu, for any model that presents the plant's
+/// fields ([`PlantVariables`]).
+pub fn variables<M: PlantVariables>() -> Vec<Variable<M>> {
     let mut v = Vec::new();
     // Inputs and the per-rotor outputs, grouped so that the XML reads well.
     rotor_rows!(
@@ -242,14 +264,14 @@ fn variables() -> Vec<Variable<Q>> {
     v.push(Variable {
         min: Some(-WIND_RANGE),
         max: Some(WIND_RANGE),
-        ..input::<Q>(
+        ..input::<M>(
             "wind_n",
             5,
             "m/s",
             "Wind velocity, north component (NED: where the air moves to)",
-            |m| m.wind_ned[0],
+            |m| m.plant().wind_ned[0],
             |m, x| {
-                m.wind_ned[0] = x;
+                m.plant_mut().wind_ned[0] = x;
                 Ok(())
             },
         )
@@ -257,14 +279,14 @@ fn variables() -> Vec<Variable<Q>> {
     v.push(Variable {
         min: Some(-WIND_RANGE),
         max: Some(WIND_RANGE),
-        ..input::<Q>(
+        ..input::<M>(
             "wind_e",
             6,
             "m/s",
             "Wind velocity, east component (NED)",
-            |m| m.wind_ned[1],
+            |m| m.plant().wind_ned[1],
             |m, x| {
-                m.wind_ned[1] = x;
+                m.plant_mut().wind_ned[1] = x;
                 Ok(())
             },
         )
@@ -272,177 +294,177 @@ fn variables() -> Vec<Variable<Q>> {
     v.push(Variable {
         min: Some(-WIND_RANGE),
         max: Some(WIND_RANGE),
-        ..input::<Q>(
+        ..input::<M>(
             "wind_d",
             7,
             "m/s",
             "Wind velocity, down component (NED)",
-            |m| m.wind_ned[2],
+            |m| m.plant().wind_ned[2],
             |m, x| {
-                m.wind_ned[2] = x;
+                m.plant_mut().wind_ned[2] = x;
                 Ok(())
             },
         )
     });
 
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "x",
         100,
         "m",
         "Position north (NED)",
-        |m| m.body.position.x,
+        |m| m.plant().body.position.x,
         &["x0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "y",
         101,
         "m",
         "Position east (NED)",
-        |m| m.body.position.y,
+        |m| m.plant().body.position.y,
         &["y0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "z",
         102,
         "m",
         "Position down (NED)",
-        |m| m.body.position.z,
+        |m| m.plant().body.position.z,
         &["z0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "altitude",
         103,
         "m",
         "Altitude h = -z",
-        |m| -m.body.position.z,
+        |m| -m.plant().body.position.z,
         &["z0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "u",
         104,
         "m/s",
         "Velocity along body x (FRD, relative to NED)",
-        |m| m.body.velocity.x,
+        |m| m.plant().body.velocity.x,
         &["u0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "v",
         105,
         "m/s",
         "Velocity along body y (FRD)",
-        |m| m.body.velocity.y,
+        |m| m.plant().body.velocity.y,
         &["v0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "w",
         106,
         "m/s",
         "Velocity along body z (FRD)",
-        |m| m.body.velocity.z,
+        |m| m.plant().body.velocity.z,
         &["w0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "p",
         107,
         "rad/s",
         "Roll rate (body x)",
-        |m| m.body.rates.x,
+        |m| m.plant().body.rates.x,
         &["p0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "q",
         108,
         "rad/s",
         "Pitch rate (body y)",
-        |m| m.body.rates.y,
+        |m| m.plant().body.rates.y,
         &["q0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "r",
         109,
         "rad/s",
         "Yaw rate (body z)",
-        |m| m.body.rates.z,
+        |m| m.plant().body.rates.z,
         &["r0"],
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "phi",
         110,
         "rad",
         "Roll angle (ZYX Euler)",
-        |m| m.out.euler[0],
+        |m| m.plant().out.euler[0],
         DEPS_EULER,
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "theta",
         111,
         "rad",
         "Pitch angle (ZYX Euler)",
-        |m| m.out.euler[1],
+        |m| m.plant().out.euler[1],
         DEPS_EULER,
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "psi",
         112,
         "rad",
         "Yaw angle, azimuth (ZYX Euler), in (-pi, pi]",
-        |m| m.out.euler[2],
+        |m| m.plant().out.euler[2],
         DEPS_EULER,
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "v_n",
         113,
         "m/s",
         "Velocity north (NED)",
-        |m| m.out.velocity_ned[0],
+        |m| m.plant().out.velocity_ned[0],
         DEPS_VNED,
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "v_e",
         114,
         "m/s",
         "Velocity east (NED)",
-        |m| m.out.velocity_ned[1],
+        |m| m.plant().out.velocity_ned[1],
         DEPS_VNED,
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "v_d",
         115,
         "m/s",
         "Velocity down (NED)",
-        |m| m.out.velocity_ned[2],
+        |m| m.plant().out.velocity_ned[2],
         DEPS_VNED,
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "acc_x",
         128,
         "m/s2",
         "Specific force along body x (accelerometer)",
-        |m| m.out.specific_force[0],
+        |m| m.plant().out.specific_force[0],
         Dependencies::AllKnownsExcept(NOT_ACC),
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "acc_y",
         129,
         "m/s2",
         "Specific force along body y (accelerometer)",
-        |m| m.out.specific_force[1],
+        |m| m.plant().out.specific_force[1],
         Dependencies::AllKnownsExcept(NOT_ACC),
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "acc_z",
         130,
         "m/s2",
         "Specific force along body z (accelerometer; -g in hover)",
-        |m| m.out.specific_force[2],
+        |m| m.plant().out.specific_force[2],
         Dependencies::AllKnownsExcept(NOT_ACC),
     ));
-    v.push(output::<Q>(
+    v.push(output::<M>(
         "inclination",
         131,
         "rad",
         "Inclination gamma of body z from the vertical: cos(gamma) = cos(phi) cos(theta)",
-        |m| m.out.inclination,
+        |m| m.plant().out.inclination,
         &["phi0", "theta0", "psi0"],
     ));
 
@@ -454,8 +476,8 @@ fn variables() -> Vec<Variable<Q>> {
             let (min, max) = range_of($name);
             Variable {
                 max: Some(max),
-                ..param($name, $vr, $unit, Some(min), $desc, |m| m.$($field)+, |m, x| {
-                    m.$($field)+ = x;
+                ..param($name, $vr, $unit, Some(min), $desc, |m| m.plant().$($field)+, |m, x| {
+                    m.plant_mut().$($field)+ = x;
                     Ok(())
                 })
             }
@@ -504,7 +526,7 @@ fn variables() -> Vec<Variable<Q>> {
         "First-order motor lag time constant (0 = ideal motor)",
         params.motor_time_constant
     ));
-    v.push(rpm::<Q>(param!(
+    v.push(rpm::<M>(param!(
         "omega_max",
         207,
         "rad/s",
@@ -552,9 +574,9 @@ fn variables() -> Vec<Variable<Q>> {
         max: Some(3.0),
         description: "Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (trilinear in loadmap_file), 3 blade-element model solved at every evaluation (slow)",
         access: Access::Integer {
-            get: |m| m.rotor_model as i32,
+            get: |m| m.plant().rotor_model as i32,
             set: Some(|m, x| {
-                m.rotor_model = RotorModelKind::from_code(x)?;
+                m.plant_mut().rotor_model = RotorModelKind::from_code(x)?;
                 Ok(())
             }),
         },
@@ -573,9 +595,9 @@ fn variables() -> Vec<Variable<Q>> {
         description:
             "Use all six rotor loads (true) or the paper's four: thrust, H-force, torque, rolling moment (false)",
         access: Access::Boolean {
-            get: |m| m.six_component_loads,
+            get: |m| m.plant().six_component_loads,
             set: Some(|m, x| {
-                m.six_component_loads = x;
+                m.plant_mut().six_component_loads = x;
                 Ok(())
             }),
         },
@@ -607,10 +629,10 @@ fn variables() -> Vec<Variable<Q>> {
         max: None,
         description: "Load-map file, relative to the FMU's resources directory (rotor_model = 2 and 3)",
         access: Access::String {
-            get: |m| m.loadmap_file.as_str(),
+            get: |m| m.plant().loadmap_file.as_str(),
             set: Some(|m, x| {
                 crate::quadrotor::check_loadmap_file(x)?;
-                m.loadmap_file = x.to_owned();
+                m.plant_mut().loadmap_file = x.to_owned();
                 Ok(())
             }),
         },
@@ -629,15 +651,15 @@ fn variables() -> Vec<Variable<Q>> {
     macro_rules! ic {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident, $k:literal $(, $bound:expr)?) => {{
             #[allow(unused_mut)]
-            let mut row = param(
+            let mut row = param::<M>(
                 $name,
                 $vr,
                 $unit,
                 None,
                 $desc,
-                |m| m.initial.$field[$k],
+                |m| m.plant().initial.$field[$k],
                 |m, x| {
-                    m.initial.$field[$k] = x;
+                    m.plant_mut().initial.$field[$k] = x;
                     Ok(())
                 },
             );
@@ -715,19 +737,23 @@ pub fn units() -> Vec<UnitDefinition> {
     ]
 }
 
+/// The DefaultExperiment of the plant (and of the models that stand in for
+/// it): 10 s at the 1 ms communication step of docs/ARCHITECTURE.md §6.
+pub const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start_time: 0.0,
+    stop_time: 10.0,
+    tolerance: 1e-6,
+    step_size: 1e-3,
+};
+
 /// The model's interface, built once per process (immutable afterwards).
 pub fn interface() -> &'static Interface<Quadrotor> {
     static CELL: OnceLock<Interface<Quadrotor>> = OnceLock::new();
     Interface::cached(&CELL, || {
         Interface::build(
-            VariableTable::new(variables()),
+            VariableTable::new(variables::<Quadrotor>()),
             units(),
-            DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 10.0,
-                tolerance: 1e-6,
-                step_size: 1e-3,
-            },
+            DEFAULT_EXPERIMENT,
             &Quadrotor::default(),
         )
     })

@@ -1,0 +1,177 @@
+//! The exact discretization of the linear model over one communication step
+//! (docs/ARCHITECTURE.md §12.8).
+//!
+//! With the inputs held over the step h (a zero-order hold, as the plant
+//! holds them), ẋ = A x + B u has the exact solution
+//! x(t + h) = Φ x(t) + Γ u with Φ = e^{A h} and Γ = ∫₀ʰ e^{A s} ds B. Both
+//! come from one matrix exponential of the augmented matrix
+//!
+//! ```text
+//!     exp( [A B] h )  =  [Φ Γ]
+//!          [0 0]         [0 I]
+//! ```
+//!
+//! (Van Loan's block form; the exponential is nalgebra's scaling and
+//! squaring with a Padé approximant). Unlike an integrator it has no
+//! step-size limit and no truncation error: a step of any length is exact
+//! for the linear model.
+
+use nalgebra::DMatrix;
+
+/// A matrix stored column by column with the span of each column that
+/// holds its nonzero entries, for y ← y + M x: whole columns are
+/// accumulated (independent sums the compiler vectorizes, not one long
+/// chain of dependent additions per row), and what is exactly zero is not
+/// visited — the linear model's matrices have many structural zeros
+/// (nothing depends on the position; a rotor's loads depend on its own
+/// speed only). Skipping an exact zero changes no bit of a finite result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Columns {
+    rows: usize,
+    data: Vec<f64>,
+    spans: Vec<(usize, usize)>,
+}
+
+impl Columns {
+    /// Rows `rows` of `m` (in that order), all its columns.
+    pub fn of(m: &DMatrix<f64>, rows: &[usize]) -> Columns {
+        let data: Vec<f64> = (0..m.ncols())
+            .flat_map(|j| rows.iter().map(move |&i| m[(i, j)]))
+            .collect();
+        let spans = data
+            .chunks_exact(rows.len().max(1))
+            .map(|c| match c.iter().position(|v| *v != 0.0) {
+                Some(a) => (a, c.len() - c.iter().rev().position(|v| *v != 0.0).unwrap_or(0)),
+                None => (0, 0),
+            })
+            .collect();
+        Columns {
+            rows: rows.len(),
+            data,
+            spans,
+        }
+    }
+
+    /// y ← y + M x, column by column in a fixed order (the same bits on
+    /// every run).
+    pub fn accumulate(&self, y: &mut [f64], x: &[f64]) {
+        debug_assert!(y.len() == self.rows && x.len() >= self.spans.len());
+        for (j, (&(a, b), &xj)) in self.spans.iter().zip(x).enumerate() {
+            let column = &self.data[j * self.rows..(j + 1) * self.rows];
+            axpy(&mut y[a..b], &column[a..b], xj);
+        }
+    }
+}
+
+/// Φ and Γ of one step length ([`Columns`]): a step allocates nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Discrete {
+    /// The step length h \[s\] they belong to.
+    pub h: f64,
+    n: usize,
+    m: usize,
+    phi: Columns,
+    gamma: Columns,
+}
+
+impl Discrete {
+    /// Φ and Γ of ẋ = A x + B u over `h` \[s\] > 0; an error when they are
+    /// not finite (an unstable mode grown past f64 over a very long step).
+    pub fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discrete, String> {
+        let (n, m) = (a.nrows(), b.ncols());
+        assert!(a.is_square() && b.nrows() == n, "A must be n×n and B n×m");
+        let mut aug = DMatrix::<f64>::zeros(n + m, n + m);
+        aug.view_mut((0, 0), (n, n)).copy_from(&(a * h));
+        aug.view_mut((0, n), (n, m)).copy_from(&(b * h));
+        let e = aug.exp();
+        if e.view((0, 0), (n, n + m)).iter().any(|v| !v.is_finite()) {
+            return Err(format!(
+                "the transition matrix of a {h} s step is not finite (an unstable mode of the linear model grows past the range of f64): use a shorter communication step"
+            ));
+        }
+        let rows: Vec<usize> = (0..n).collect();
+        let phi = Columns::of(&e.columns(0, n).into_owned(), &rows);
+        let gamma = Columns::of(&e.columns(n, m).into_owned(), &rows);
+        Ok(Discrete { h, n, m, phi, gamma })
+    }
+
+    /// `next` = Φ `x` + Γ `u`, summed column by column in a fixed order
+    /// (the same bits on every run).
+    pub fn step(&self, x: &[f64], u: &[f64], next: &mut [f64]) {
+        assert!(x.len() == self.n && u.len() == self.m && next.len() == self.n);
+        next.fill(0.0);
+        self.phi.accumulate(next, x);
+        self.gamma.accumulate(next, u);
+    }
+}
+
+/// y ← y + a·x, element by element.
+#[inline]
+pub fn axpy(y: &mut [f64], x: &[f64], a: f64) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += x * a;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DVector;
+
+    /// ẋ = a x + b u: Φ = e^{a h}, Γ = (e^{a h} − 1) b / a. The exponential
+    /// is a Padé approximant accurate to the unit roundoff: a few ulps.
+    #[test]
+    fn a_first_order_lag_is_exact() {
+        let (a, b, h) = (-1.0 / 0.05, 3.0, 0.01);
+        let d = Discrete::new(&DMatrix::from_element(1, 1, a), &DMatrix::from_element(1, 1, b), h).unwrap();
+        let mut next = [0.0];
+        d.step(&[2.0], &[0.5], &mut next);
+        let phi = (a * h).exp();
+        let want = phi * 2.0 + (phi - 1.0) / a * b * 0.5;
+        assert!((next[0] - want).abs() < 1e-14 * want.abs(), "{} vs {want}", next[0]);
+    }
+
+    /// The double integrator (position, velocity; force input): Φ = [1 h; 0 1],
+    /// Γ = [h²/2; h] — the chain of integrators of the hover model.
+    #[test]
+    fn a_double_integrator_is_exact_for_any_step() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
+        let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+        for h in [1e-3, 0.1, 10.0] {
+            let d = Discrete::new(&a, &b, h).unwrap();
+            let mut next = [0.0; 2];
+            d.step(&[1.0, 2.0], &[4.0], &mut next);
+            let want = [1.0 + 2.0 * h + 2.0 * h * h, 2.0 + 4.0 * h];
+            for k in 0..2 {
+                assert!(
+                    (next[k] - want[k]).abs() < 1e-13 * want[k].abs(),
+                    "h = {h}: {next:?} vs {want:?}"
+                );
+            }
+        }
+    }
+
+    /// The spans skip exact zeros only: the product equals nalgebra's.
+    #[test]
+    fn columns_skip_zeros_and_keep_the_product() {
+        let m = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.0]);
+        let c = Columns::of(&m, &[0, 1, 2]);
+        assert_eq!(c.spans, vec![(0, 0), (0, 2), (2, 3)]);
+        let x = [5.0, -1.0, 0.5];
+        let mut y = [1.0; 3];
+        c.accumulate(&mut y, &x);
+        let want = DVector::from_element(3, 1.0) + &m * DVector::from_column_slice(&x);
+        assert_eq!(y.to_vec(), want.as_slice().to_vec());
+        // a subset of rows, in the order given
+        let c = Columns::of(&m, &[2, 0]);
+        let mut y = [0.0; 2];
+        c.accumulate(&mut y, &x);
+        assert_eq!(y, [1.5, -1.0]);
+    }
+
+    #[test]
+    fn a_step_that_overflows_is_refused() {
+        let e = Discrete::new(&DMatrix::from_element(1, 1, 10.0), &DMatrix::zeros(1, 1), 1e3).unwrap_err();
+        assert!(e.contains("not finite"), "{e}");
+    }
+}
