@@ -14,6 +14,13 @@
 //! running the archive (see examples/libcosim_cosim.py and
 //! examples/ecos_cosim.py). By default the evaluation manoeuvre goes to
 //! `target/fmu/QuadrotorSystem.ssp`.
+//!
+//! The system carries OpenModelica's vendor annotation
+//! (`ssc:Annotation type="org.openmodelica"` with
+//! `oms:SimulationInformation/oms:FixedStepMaster` at the scenario's step):
+//! without it OMSimulator cannot tell the system's type and refuses it
+//! ("Unable to add System"). The SSP 1.0 schema admits any content in an
+//! `ssc:Annotation`, and the other tools skip annotations they do not know.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -87,7 +94,8 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
     x.push_str(concat!(
         "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n",
         "    xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n",
-        "    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n"
+        "    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n",
+        "    xmlns:oms=\"https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd\"\n"
     ));
     x.push_str(&format!(
         "    version=\"1.0\" name=\"{}\">\n",
@@ -191,7 +199,12 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
         }
         x.push_str("      </ssd:Component>\n");
     }
-    x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    x.push_str("    </ssd:Elements>\n");
+    // SSP 1.0 wants at least one Connection inside a Connections element:
+    // a system of one FMU has none
+    if !connections.is_empty() {
+        x.push_str("    <ssd:Connections>\n");
+    }
     for (from, to) in &connections {
         x.push_str(&format!(
             "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>\n",
@@ -201,7 +214,24 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
             xml_escape(&to.variable)
         ));
     }
-    x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
+    if !connections.is_empty() {
+        x.push_str("    </ssd:Connections>\n");
+    }
+    x.push_str(&format!(
+        concat!(
+            "    <ssd:Annotations>\n",
+            "      <ssc:Annotation type=\"org.openmodelica\">\n",
+            "        <oms:Annotations>\n",
+            "          <oms:SimulationInformation>\n",
+            "            <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{:?}\"/>\n",
+            "          </oms:SimulationInformation>\n",
+            "        </oms:Annotations>\n",
+            "      </ssc:Annotation>\n",
+            "    </ssd:Annotations>\n",
+            "  </ssd:System>\n"
+        ),
+        scenario.step
+    ));
     x.push_str(&format!(
         "  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\"/>\n</ssd:SystemStructureDescription>\n",
         scenario.start_time,
