@@ -218,6 +218,23 @@ fn level_flight_in_trim_is_steady() {
     assert!(log.warnings.is_empty());
 }
 
+/// A communication step of any length is answered at once: one so long
+/// that no result is finite is refused and nothing is committed (the
+/// exponential's squaring count is bounded before it runs), and the model
+/// steps on afterwards.
+#[test]
+fn an_absurdly_long_step_is_refused_at_once_and_commits_nothing() {
+    let mut l = linear(|_| {});
+    let before = outputs(&l);
+    let mut log = MemoryLog::default();
+    for h in [f64::MAX, 1e300] {
+        let e = l.do_step(0.0, h, &mut log).unwrap_err();
+        assert!(e.contains("too long") || e.contains("not finite"), "{h}: {e}");
+        assert_eq!(outputs(&l), before, "nothing committed");
+    }
+    l.do_step(0.0, 1e-3, &mut log).unwrap();
+}
+
 #[test]
 fn a_condition_that_cannot_be_trimmed_fails_initialization_with_the_reason() {
     let mut m = QuadrotorLinear::with_plant(map_plant());

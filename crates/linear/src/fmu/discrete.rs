@@ -63,6 +63,11 @@ impl Columns {
     }
 }
 
+/// Largest norm of [A B]·h whose exponential is computed: far past any
+/// step whose result is finite (e^{λh} overflows f64 at λh ≈ 710), and it
+/// bounds the exponential's squarings.
+pub const MAX_NORM: f64 = 1e200;
+
 /// Φ and Γ of one step length ([`Columns`]): a step allocates nothing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Discrete {
@@ -83,6 +88,15 @@ impl Discrete {
         let mut aug = DMatrix::<f64>::zeros(n + m, n + m);
         aug.view_mut((0, 0), (n, n)).copy_from(&(a * h));
         aug.view_mut((0, n), (n, m)).copy_from(&(b * h));
+        // The exponential squares its Padé approximant log2(‖M h‖ / 4.25)
+        // times: bounded here (≤ 660 squarings, a few ms), and never run on
+        // an infinite norm, which would make that count unbounded.
+        let norm = aug.iter().fold(0.0f64, |a, v| a.max(v.abs())) * (n + m) as f64;
+        if norm.is_nan() || norm > MAX_NORM {
+            return Err(format!(
+                "a communication step of {h} s is too long for the linear model (‖[A B]·h‖ = {norm:e}, more than {MAX_NORM:e}): use a shorter communication step"
+            ));
+        }
         let e = aug.exp();
         if e.view((0, 0), (n, n + m)).iter().any(|v| !v.is_finite()) {
             return Err(format!(
@@ -167,6 +181,19 @@ mod tests {
         let mut y = [0.0; 2];
         c.accumulate(&mut y, &x);
         assert_eq!(y, [1.5, -1.0]);
+    }
+
+    /// A step so long that [A B]·h overflows is refused at once: the
+    /// exponential is never asked for an infinite norm (its squaring count
+    /// would be unbounded: a hang at the C boundary).
+    #[test]
+    fn a_step_beyond_any_finite_result_is_refused_without_computing() {
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
+        let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+        for h in [1e305, f64::MAX] {
+            let e = Discrete::new(&a, &b, h).unwrap_err();
+            assert!(e.contains("too long"), "{h}: {e}");
+        }
     }
 
     #[test]
