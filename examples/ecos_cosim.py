@@ -7,8 +7,10 @@ the two FMUs.
         [--set instance.variable=VALUE ...]
 
 Ecos loads the archive as is and initializes with its parameter set
-`initialValues`. SSP 1.0 has no time series, so this script drives the
-scenario's operator inputs itself: before every step each input is set
+`initialValues`. The archive `cargo xtask ssp` writes plays the scenario's
+operator inputs from a Manoeuvre.fmu component, and this script only
+records. From an archive written with `--series-outside` (SSP 1.0 alone has
+no time series) it drives them: before every step each input is set
 (`set_real`) to its value at the step's start t_k. `--set` values are set
 right after initialization, so they can be inputs and tunable parameters
 only (FMI 2.0 forbids changing a fixed parameter then); the autopilot's
@@ -45,6 +47,18 @@ def evaluate(points, t: float, linear: bool = True) -> float:
     return v0 + (v1 - v0) * (t - t0) / (t1 - t0)
 
 
+def plays_its_series(ssp: Path) -> bool:
+    """Does the archive carry its input series (Manoeuvre.fmu components, as
+    `cargo xtask ssp` writes by default)? Then there is nothing to drive."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+    return any(c.get("name", "").startswith("manoeuvre") for c in root.iterfind(".//ssd:Component", ns))
+
+
 def run(ssp: Path, scenario: dict, overrides: dict | None = None):
     """Fly the archive with the scenario's step, duration, series and
     outputs; returns (names, times, rows), one row after every step."""
@@ -55,7 +69,7 @@ def run(ssp: Path, scenario: dict, overrides: dict | None = None):
     n = round(scenario["duration"] / h)
     ident = lambda target: target.replace(".", "::", 1)  # noqa: E731 - Ecos names are instance::variable
     columns = scenario.get("output", {}).get("variables", [])
-    drivers = [(ident(s["variable"]), s["points"]) for s in scenario.get("input", [])]
+    drivers = [] if plays_its_series(ssp) else [(ident(s["variable"]), s["points"]) for s in scenario.get("input", [])]
     with EcosSimulation(ssp_path=str(ssp), step_size=h) as sim:
         assert sim.init(parameter_set="initialValues"), EcosLib.get_last_error()
         for target, value in (overrides or {}).items():

@@ -7,11 +7,13 @@ libcosimpy, from the SSP archive of the two FMUs.
         [--set instance.variable=VALUE ...]
 
 libcosim loads the archive as is: the components, the connections and the
-parameter set `initialValues` come from SystemStructure.ssd. SSP 1.0 has no
-time series, so this script drives the scenario's operator inputs (the
-phi_ref / theta_ref ramps of the evaluation) itself: before every step it
-sets each input to its value at the step's start t_k through libcosim's
-override manipulator, which applies it as that step's input. `--set` gives
+parameter set `initialValues` come from SystemStructure.ssd. The archive
+`cargo xtask ssp` writes plays the scenario's operator inputs (the phi_ref /
+theta_ref ramps of the evaluation) itself, from a Manoeuvre.fmu component,
+and this script only records. From an archive written with
+`--series-outside` (SSP 1.0 alone has no time series) it drives them: before
+every step it sets each input to its value at the step's start t_k through
+libcosim's override manipulator, which applies it as that step's input. `--set` gives
 initial values that override the parameter set (e.g. the enhanced
 autopilot: --set autopilot.enhanced_altitude=true --set
 autopilot.enhanced_azimuth=true).
@@ -46,6 +48,18 @@ def evaluate(points, t: float, linear: bool = True) -> float:
         return float(v0)
     t1, v1 = points[after]
     return v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+
+
+def plays_its_series(ssp: Path) -> bool:
+    """Does the archive carry its input series (Manoeuvre.fmu components, as
+    `cargo xtask ssp` writes by default)? Then there is nothing to drive."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
+    return any(c.get("name", "").startswith("manoeuvre") for c in root.iterfind(".//ssd:Component", ns))
 
 
 def run(ssp: Path, scenario: dict, overrides: dict | None = None):
@@ -89,7 +103,7 @@ def run(ssp: Path, scenario: dict, overrides: dict | None = None):
     manipulator = CosimManipulator.create_override()
     assert ex.add_manipulator(manipulator=manipulator)
     drivers = []
-    for s in scenario.get("input", []):
+    for s in [] if plays_its_series(ssp) else scenario.get("input", []):
         i, v = lookup(s["variable"])
         if v.type != CosimVariableType.REAL.value:
             raise TypeError(f"{s['variable']}: this example drives Real inputs only")

@@ -6,7 +6,8 @@ The FMU under test is the file named by $QUADROTOR_FMU, by default
 by `cargo xtask package`. A missing FMU FAILS every test that needs it: it
 never turns into a skip. Autopilot.fmu likewise comes from $AUTOPILOT_FMU,
 by default <repo>/target/fmu/Autopilot.fmu (fixtures `ap_*`), and
-QuadrotorLinear.fmu from $QUADROTOR_LINEAR_FMU (fixtures `lin_*`).
+QuadrotorLinear.fmu from $QUADROTOR_LINEAR_FMU (fixtures `lin_*`) and
+Manoeuvre.fmu from $MANOEUVRE_FMU (fixture `mn_fmu_path`).
 """
 import importlib
 import json
@@ -25,6 +26,7 @@ REPO = Path(__file__).resolve().parent.parent
 DEFAULT_FMU = REPO / "target" / "fmu" / "Quadrotor.fmu"
 DEFAULT_AUTOPILOT_FMU = REPO / "target" / "fmu" / "Autopilot.fmu"
 DEFAULT_LINEAR_FMU = REPO / "target" / "fmu" / "QuadrotorLinear.fmu"
+DEFAULT_MANOEUVRE_FMU = REPO / "target" / "fmu" / "Manoeuvre.fmu"
 
 
 def _private_copy(tmp_path_factory, variable: str, default: Path, name: str) -> Path:
@@ -62,6 +64,12 @@ def lin_fmu_path(tmp_path_factory) -> Path:
     """QuadrotorLinear.fmu ($QUADROTOR_LINEAR_FMU, by default
     <repo>/target/fmu/QuadrotorLinear.fmu)."""
     return _private_copy(tmp_path_factory, "QUADROTOR_LINEAR_FMU", DEFAULT_LINEAR_FMU, "QuadrotorLinear.fmu")
+
+
+@pytest.fixture(scope="session")
+def mn_fmu_path(tmp_path_factory) -> Path:
+    """Manoeuvre.fmu ($MANOEUVRE_FMU, by default <repo>/target/fmu/Manoeuvre.fmu)."""
+    return _private_copy(tmp_path_factory, "MANOEUVRE_FMU", DEFAULT_MANOEUVRE_FMU, "Manoeuvre.fmu")
 
 
 @pytest.fixture(scope="session")

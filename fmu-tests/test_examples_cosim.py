@@ -22,8 +22,8 @@ FMI_HEADERS = Path(fmpy.__file__).resolve().parent / "c-code"
 
 
 @pytest.fixture(scope="module")
-def fmu_dir(fmu_path, tmp_path_factory):
-    return fmu_dir_with(tmp_path_factory.mktemp("fmus"), fmu_path)
+def fmu_dir(fmu_path, mn_fmu_path, tmp_path_factory):
+    return fmu_dir_with(tmp_path_factory.mktemp("fmus"), fmu_path, mn_fmu_path)
 
 
 def run_example(*args, timeout=300):
@@ -45,10 +45,13 @@ def test_fmpy_cosim_example_flies_a_scenario_file(fmu_dir, tmp_path):
     assert phi < 0 < theta, "rotor 1 faster: roll left, pitch up (docs/ARCHITECTURE.md §1)"
 
 
-@pytest.fixture(scope="module")
-def rotor_step_ssp(fmu_dir, tmp_path_factory):
+@pytest.fixture(scope="module", params=["manoeuvre", "series-outside"])
+def rotor_step_ssp(request, fmu_dir, tmp_path_factory):
+    """The plant_rotor_step archive: self-contained (its series played by
+    Manoeuvre.fmu), and with the series left to the script."""
     ssp = tmp_path_factory.mktemp("ssp") / "plant_rotor_step.ssp"
-    xtask("ssp", str(SCENARIOS / "plant_rotor_step.toml"), "--fmu-dir", str(fmu_dir), "--out", str(ssp))
+    flags = ["--series-outside"] if request.param == "series-outside" else []
+    xtask("ssp", str(SCENARIOS / "plant_rotor_step.toml"), "--fmu-dir", str(fmu_dir), "--out", str(ssp), *flags)
     return ssp
 
 
@@ -69,7 +72,8 @@ def test_ssp_examples_fly_an_ssp_archive(script, rotor_step_ssp, tmp_path):
     names, t, rows = read_csv(out)
     assert len(t) == 3000 and math.isclose(t[-1], 3.0), "one row after each of the 3000 steps"
     # the SSP's parameter set reached the FMU (z0 = -50), and the series
-    # driven by the script reached the input (omega_cmd_1 ramps to 605)
+    # (played by Manoeuvre.fmu, or driven by the script) reached the input
+    # (omega_cmd_1 ramps to 605)
     assert abs(rows[0, names.index("plant.altitude")] - 50.0) < 1e-3
     assert rows[-1, names.index("plant.omega_1")] == pytest.approx(605.0, abs=1e-6)
 
@@ -119,8 +123,8 @@ def test_fmpy_cosim_example_evaluation_writes_the_figures(fmu_path, ap_fmu_path,
 
 
 @pytest.mark.parametrize("script", ["libcosim_cosim.py", "ecos_cosim.py"])
-def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, ap_fmu_path, tmp_path):
-    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
+def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, ap_fmu_path, mn_fmu_path, tmp_path):
+    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path)
     ssp = tmp_path / "QuadrotorSystem.ssp"
     xtask("ssp", "--fmu-dir", str(fmus), "--out", str(ssp))
     out = tmp_path / "run.csv"

@@ -1,7 +1,9 @@
 """The same co-simulation through the project's master (crates/cosim, run by
 `cargo xtask cosim`), fmpy (examples/fmpy_cosim.py: FMU2Slave driven in the
 master's call order), libcosim and Ecos (examples/libcosim_cosim.py and
-examples/ecos_cosim.py, from the SSP archive `cargo xtask ssp` builds).
+examples/ecos_cosim.py, from the SSP archive `cargo xtask ssp --series-outside`
+builds, the scripts driving the series; the self-contained archives, whose
+series Manoeuvre.fmu plays, are compared in test_ssp_tools.py).
 
 Call orders (all four are Jacobi: within a step every slave gets the others'
 outputs at t_k, then every slave steps from t_k to t_k + h; operator inputs
@@ -70,7 +72,7 @@ def ssps(fmu_dir, tmp_path_factory):
     built = {}
     for s in PLANT_SCENARIOS:
         built[s.stem] = out / f"{s.stem}.ssp"
-        xtask("ssp", str(s), "--fmu-dir", str(fmu_dir), "--out", str(built[s.stem]))
+        xtask("ssp", str(s), "--fmu-dir", str(fmu_dir), "--out", str(built[s.stem]), "--series-outside")
     return built
 
 
@@ -101,7 +103,7 @@ def test_evaluation_manoeuvre_agrees_across_importers(fmu_path, ap_fmu_path, tmp
     _, _, f_rows = example("fmpy_cosim").run(load_scenario(scenario), fmus)
     _compare("fmpy", names, f_rows[:, keep], rows[:, keep], AGREEMENT)
     ssp = tmp_path / "QuadrotorSystem.ssp"
-    xtask("ssp", str(scenario), "--fmu-dir", str(fmus), "--out", str(ssp))
+    xtask("ssp", str(scenario), "--fmu-dir", str(fmus), "--out", str(ssp), "--series-outside")
     for name in ("libcosim_cosim", "ecos_cosim"):
         _, _, o_rows = example(name).run(ssp, load_scenario(scenario))
         _compare(name, names, o_rows[:, keep], rows[1:, keep], AGREEMENT)

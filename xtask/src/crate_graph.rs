@@ -29,6 +29,8 @@ const ALLOWED: &[(&str, &[&str])] = &[
         "quadrotor-linear",
         &["flight-conventions", "fmi-export", "rotor-aero", "quadrotor-plant"],
     ),
+    // a signal source: knows the names it drives, not the models
+    ("quadrotor-manoeuvre", &["flight-conventions", "fmi-export"]),
     (
         "cosim",
         &[
@@ -42,6 +44,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
     ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),
+    ("quadrotor-fmu-manoeuvre", &["fmi-export", "quadrotor-manoeuvre"]),
     (
         "xtask",
         &[
@@ -50,6 +53,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-plant",
             "quadrotor-autopilot",
             "quadrotor-linear",
+            "quadrotor-manoeuvre",
             "cosim",
         ],
     ),

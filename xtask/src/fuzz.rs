@@ -27,7 +27,7 @@ use xtask::repo_root;
 pub const DEFAULT_SEED: u64 = 0x15F0_22ED_C0DE_0015;
 
 /// The FMUs we ship.
-const FMUS: [&str; 3] = ["Quadrotor", "QuadrotorLinear", "Autopilot"];
+const FMUS: [&str; 4] = ["Quadrotor", "QuadrotorLinear", "Autopilot", "Manoeuvre"];
 
 fn parse_seed(s: &str) -> Result<u64, String> {
     let t = s.trim();
@@ -44,7 +44,7 @@ pub struct FuzzArgs {
     /// Total wall-clock time, split evenly over the FMUs.
     #[arg(long, default_value_t = 60)]
     pub seconds: u64,
-    /// Only this FMU (Quadrotor, QuadrotorLinear or Autopilot).
+    /// Only this FMU (Quadrotor, QuadrotorLinear, Autopilot or Manoeuvre).
     #[arg(long)]
     pub fmu: Option<String>,
     /// The run's seed (decimal or 0x-hex); a case is (seed, index).

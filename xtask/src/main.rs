@@ -14,8 +14,9 @@
 //!   CSVs, figures and the ISE table in `target/demo/` (see `demo.rs`).
 //! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
 //!   scenario through the co-simulation master.
-//! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
-//!   scenario (default: the evaluation → `target/fmu/QuadrotorSystem.ssp`).
+//! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F] [--series-outside]` — an SSP 1.0
+//!   archive of a scenario, its input series played by Manoeuvre.fmu (default:
+//!   the evaluation → `target/fmu/QuadrotorSystem.ssp`).
 //! * `linearize [--condition C] [--track DEG] [--wind N,E,D] [--rotor-model K]` — trim,
 //!   linearization and modes of the plant (`quadrotor_linear`), matrices into `target/linear/`.
 //! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I]` — call-sequence
@@ -28,6 +29,7 @@ mod demo;
 mod fuzz;
 mod linearize;
 mod loadmap;
+mod manoeuvre;
 mod package;
 mod pytests;
 mod ssp;

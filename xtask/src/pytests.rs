@@ -66,6 +66,9 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
         if f.file_name().is_some_and(|n| n == "QuadrotorLinear.fmu") {
             pytest.env("QUADROTOR_LINEAR_FMU", f);
         }
+        if f.file_name().is_some_and(|n| n == "Manoeuvre.fmu") {
+            pytest.env("MANOEUVRE_FMU", f);
+        }
     }
     run(pytest, "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host)")
 }

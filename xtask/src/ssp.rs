@@ -1,6 +1,6 @@
-//! `cargo xtask ssp [SCENARIO.toml] [--fmu-dir DIR] [--out FILE.ssp]`: an SSP 1.0
-//! archive of a scenario, for the tools that import systems as SSP (libcosim,
-//! Ecos).
+//! `cargo xtask ssp [SCENARIO.toml] [--fmu-dir DIR] [--out FILE.ssp] [--series-outside]`:
+//! an SSP 1.0 archive of a scenario, for the tools that import systems as
+//! SSP (OMSimulator, fmpy's `simulate_ssp`, libcosim, Ecos).
 //!
 //! The archive is built, not committed: it holds the packaged FMUs
 //! (`resources/<file>.fmu`) and a `SystemStructure.ssd` generated from the
@@ -8,12 +8,18 @@
 //! `[[fmu]]`, the connections of `[connections]` resolved exactly as the
 //! master resolves them (by name: every output of one instance to the
 //! equally named input of the other), and one parameter set
-//! `initialValues` per component with the `[fmu.start]` values and the
-//! input series' values at t0. SSP 1.0 has no time series: what the series
-//! do after t0 (the evaluation manoeuvre's φ/θ ramps) is left to the tool
-//! running the archive (see examples/libcosim_cosim.py and
-//! examples/ecos_cosim.py). By default the evaluation manoeuvre goes to
-//! `target/fmu/QuadrotorSystem.ssp`.
+//! `initialValues` per component with the `[fmu.start]` values.
+//!
+//! SSP 1.0 has no time series. So the scenario's input series (the
+//! evaluation manoeuvre's φ/θ ramps) go into Manoeuvre.fmu instances
+//! (docs/ARCHITECTURE.md §13, [`crate::manoeuvre`]): one copy of the
+//! packaged Manoeuvre.fmu per driven instance, `resources/manoeuvre.fmu`,
+//! whose default schedule is that instance's series, connected to the
+//! inputs it drives. The archive is then the whole flight, and a tool runs
+//! it unchanged. `--series-outside` leaves the series out for the tool to
+//! drive (the initial values then hold the series' values at t0; see
+//! examples/libcosim_cosim.py and examples/ecos_cosim.py). By default the
+//! evaluation manoeuvre goes to `target/fmu/QuadrotorSystem.ssp`.
 //!
 //! The system carries OpenModelica's vendor annotation
 //! (`ssc:Annotation type="org.openmodelica"` with
@@ -33,8 +39,18 @@ use crate::repo_root;
 
 use fmi_export::fmi2::model_description::escape as xml_escape;
 
-/// The SystemStructure.ssd of `scenario` whose FMUs are in `fmu_dir`.
-pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, String> {
+/// The SystemStructure.ssd of `scenario` whose FMUs are in `fmu_dir`;
+/// `renamed` gives the file in the archive's `resources/` of the instances
+/// that do not use their `[[fmu]]` file's name (the Manoeuvre.fmu copies).
+/// `initial_inputs` are start values of connected inputs (the system's
+/// consistent initial point, [`cosim::Simulation::initial_inputs`]), written
+/// with the `[fmu.start]` values.
+pub fn system_structure(
+    scenario: &Scenario,
+    fmu_dir: &Path,
+    renamed: &[(String, String)],
+    initial_inputs: &[(Endpoint, toml::Value)],
+) -> Result<String, String> {
     if scenario.algorithm != cosim::Algorithm::Jacobi {
         return Err(format!(
             "{}: algorithm = {:?}, but an SSP 1.0 file carries no stepping scheme (libcosim and Ecos step Jacobi)",
@@ -78,6 +94,14 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
         let to = Endpoint::parse(&c.to).ok_or_else(|| format!("bad endpoint {}", c.to))?;
         connections.push((from, to));
     }
+    for (k, (_, to)) in connections.iter().enumerate() {
+        if let Some((other, _)) = connections[..k].iter().find(|(_, t)| t == to) {
+            return Err(format!(
+                "{}: the input {to} is connected twice (also from {other}); an SSP input has one source",
+                scenario.source.display()
+            ));
+        }
+    }
     let mut x = String::new();
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     x.push_str(&format!(
@@ -107,7 +131,15 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
         xml_escape(&scenario.description)
     ));
     for (f, a) in &archives {
-        let file = f.file.file_name().ok_or("an FMU file has no name")?.to_string_lossy();
+        let file = match renamed.iter().find(|(i, _)| *i == f.instance) {
+            Some((_, name)) => name.clone(),
+            None => f
+                .file
+                .file_name()
+                .ok_or("an FMU file has no name")?
+                .to_string_lossy()
+                .into_owned(),
+        };
         x.push_str(&format!(
             "      <ssd:Component name=\"{}\" source=\"resources/{}\" type=\"application/x-fmu-sharedlibrary\">\n        <ssd:Connectors>\n",
             xml_escape(&f.instance),
@@ -115,6 +147,10 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
         ));
         // start values: [fmu.start], then the series at t0
         let mut values: Vec<(String, toml::Value)> = f.start.iter().map(|(k, v)| (k.clone(), v.clone())).collect();
+        for (at, v) in initial_inputs.iter().filter(|(at, _)| at.instance == f.instance) {
+            values.retain(|(k, _)| *k != at.variable);
+            values.push((at.variable.clone(), v.clone()));
+        }
         for s in &scenario.inputs {
             let at = Endpoint::parse(&s.variable).ok_or("bad input endpoint")?;
             if at.instance == f.instance {
@@ -240,9 +276,22 @@ pub fn system_structure(scenario: &Scenario, fmu_dir: &Path) -> Result<String, S
     Ok(x)
 }
 
-/// Write the `.ssp` archive of `scenario` to `out`.
-pub fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path) -> Result<(), String> {
-    let ssd = system_structure(scenario, fmu_dir)?;
+/// Write the `.ssp` archive of `scenario` to `out`: self-contained (its
+/// input series played by Manoeuvre.fmu instances, see
+/// [`crate::manoeuvre`]) unless `series_outside`, which leaves the series
+/// to the tool that runs the archive, as SSP 1.0 alone must.
+pub fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path, series_outside: bool) -> Result<(), String> {
+    let (system, made) = if series_outside {
+        (scenario.clone(), Vec::new())
+    } else {
+        crate::manoeuvre::self_contained(scenario)?
+    };
+    let renamed: Vec<(String, String)> = made
+        .iter()
+        .map(|m| (m.instance.clone(), format!("{}.fmu", m.instance)))
+        .collect();
+    let initial = initial_inputs(&system, &made, fmu_dir)?;
+    let ssd = system_structure(&system, fmu_dir, &renamed, &initial)?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
@@ -255,27 +304,84 @@ pub fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path) -> Result<(), 
     zip.start_file("SystemStructure.ssd", options).map_err(|e| err(&e))?;
     zip.write_all(ssd.as_bytes()).map_err(|e| err(&e))?;
     let mut added = Vec::new();
-    for f in &scenario.fmus {
-        let name = f
-            .file
-            .file_name()
-            .ok_or("an FMU file has no name")?
-            .to_string_lossy()
-            .into_owned();
+    let stored = options.compression_method(zip::CompressionMethod::Stored);
+    for f in &system.fmus {
+        let bytes = match made.iter().find(|m| m.instance == f.instance) {
+            Some(m) => {
+                let source = scenario
+                    .source
+                    .strip_prefix(repo_root())
+                    .unwrap_or(&scenario.source)
+                    .display()
+                    .to_string();
+                crate::manoeuvre::fmu_with_schedule(
+                    &fmu_dir.join(&f.file),
+                    &m.schedule,
+                    &format!(
+                        "The input series of {} in scenario '{}' ({source}), written by `cargo xtask ssp`.",
+                        m.target, scenario.name
+                    ),
+                )?
+            }
+            None => std::fs::read(fmu_dir.join(&f.file)).map_err(|e| format!("{}: {e}", f.file.display()))?,
+        };
+        let name = match renamed.iter().find(|(i, _)| *i == f.instance) {
+            Some((_, name)) => name.clone(),
+            None => f
+                .file
+                .file_name()
+                .ok_or("an FMU file has no name")?
+                .to_string_lossy()
+                .into_owned(),
+        };
         if added.contains(&name) {
             continue;
         }
-        let bytes = std::fs::read(fmu_dir.join(&f.file)).map_err(|e| format!("{}: {e}", f.file.display()))?;
-        zip.start_file(
-            format!("resources/{name}"),
-            options.compression_method(zip::CompressionMethod::Stored),
-        )
-        .map_err(|e| err(&e))?;
+        zip.start_file(format!("resources/{name}"), stored)
+            .map_err(|e| err(&e))?;
         zip.write_all(&bytes).map_err(|e| err(&e))?;
         added.push(name);
     }
     zip.finish().map_err(|e| err(&e))?;
     Ok(())
+}
+
+/// The values the connections carry into their inputs at t0, from our
+/// master's initialization of `system` (the Manoeuvre.fmu instances reading
+/// their schedules from temporary files): written as the inputs' start
+/// values, so that a tool that exchanges no values during initialization
+/// (fmpy's `simulate_ssp`) still initializes every FMU at the system's
+/// consistent point — the autopilot latches the altitude it holds then.
+/// The tools that do exchange them set the same values.
+fn initial_inputs(
+    system: &Scenario,
+    made: &[crate::manoeuvre::ManoeuvreInstance],
+    fmu_dir: &Path,
+) -> Result<Vec<(Endpoint, toml::Value)>, String> {
+    let dir = tempfile::tempdir().map_err(|e| format!("a temporary directory: {e}"))?;
+    let mut s = system.clone();
+    for m in made {
+        let file = dir.path().join(format!("{}.csv", m.instance));
+        std::fs::write(&file, m.schedule.to_csv("")).map_err(|e| format!("{}: {e}", file.display()))?;
+        s.set_start(&m.instance, "schedule_file", file.display().to_string())
+            .map_err(|e| e.to_string())?;
+    }
+    let sim = cosim::Simulation::new(&s, fmu_dir).map_err(|e| format!("initializing the system: {e}"))?;
+    let values = sim
+        .initial_inputs()
+        .map_err(|e| format!("initializing the system: {e}"))?;
+    Ok(values
+        .into_iter()
+        .map(|(at, v)| {
+            let t = match v {
+                cosim::Value::Real(x) => toml::Value::Float(x),
+                cosim::Value::Integer(i) => toml::Value::Integer(i.into()),
+                cosim::Value::Boolean(b) => toml::Value::Boolean(b),
+                cosim::Value::String(s) => toml::Value::String(s),
+            };
+            (at, t)
+        })
+        .collect())
 }
 
 /// The arguments of `cargo xtask ssp`.
@@ -289,6 +395,10 @@ pub struct SspArgs {
     /// The archive to write [default: <fmu-dir>/QuadrotorSystem.ssp for the evaluation, <fmu-dir>/<name>.ssp otherwise].
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Leave the input series to the tool that runs the archive (no
+    /// Manoeuvre.fmu): the system SSP 1.0 alone can describe.
+    #[arg(long)]
+    series_outside: bool,
 }
 
 /// `cargo xtask ssp`.
@@ -307,7 +417,7 @@ pub fn ssp(args: SspArgs) -> Result<(), String> {
             fmu_dir.join(format!("{}.ssp", s.name))
         }
     });
-    write_ssp(&s, &fmu_dir, &out)?;
+    write_ssp(&s, &fmu_dir, &out, args.series_outside)?;
     println!("wrote {}", out.display());
     Ok(())
 }

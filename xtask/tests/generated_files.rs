@@ -192,7 +192,7 @@ fn declared_initial_dependencies_cover_what_really_changes() {
     let iface = Quadrotor::interface();
     let initial_outputs = |m: &Quadrotor| -> Vec<(&'static str, u64)> {
         let mut m = m.clone();
-        m.exit_initialization(&mut MemoryLog::default()).unwrap();
+        m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap();
         iface
             .table
             .all()
@@ -373,7 +373,7 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
     let iface = Autopilot::interface();
     let initial_outputs = |m: &Autopilot| -> Vec<(&'static str, u64)> {
         let mut m = m.clone();
-        m.exit_initialization(&mut MemoryLog::default()).unwrap();
+        m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap();
         iface
             .table
             .all()
@@ -447,7 +447,7 @@ fn autopilot_outputs_do_not_feed_through() {
     let mut m = Autopilot::default();
     let mut log = MemoryLog::default();
     m.measured.altitude = 50.0;
-    m.exit_initialization(&mut log).unwrap();
+    m.exit_initialization(0.0, &mut log).unwrap();
     m.do_step(0.0, 1e-3, &mut log).unwrap();
     let outputs = |m: &Autopilot| -> Vec<u64> {
         iface
@@ -643,7 +643,7 @@ fn table_ranges_are_what_the_models_enforce() {
             };
             let refused = |x: f64| {
                 let mut m = base.clone();
-                set(&mut m, x).is_err() || m.exit_initialization(&mut MemoryLog::default()).is_err()
+                set(&mut m, x).is_err() || m.exit_initialization(0.0, &mut MemoryLog::default()).is_err()
             };
             let x0 = get(base);
             match v.min {

@@ -342,7 +342,7 @@ impl FmuModel for Autopilot {
 
     /// Every input and parameter within the ranges of the table (the same
     /// check a restored FMU state gets), then [`Autopilot::initialize`].
-    fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+    fn exit_initialization(&mut self, _start_time: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
         Self::interface().table.check_values(self)?;
         self.initialize()
     }
@@ -385,7 +385,7 @@ mod tests {
         let mut a = Autopilot::default();
         a.measured.altitude = 50.0;
         setup(&mut a);
-        a.exit_initialization(&mut MemoryLog::default()).unwrap();
+        a.exit_initialization(0.0, &mut MemoryLog::default()).unwrap();
         a
     }
 

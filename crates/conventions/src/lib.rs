@@ -4,8 +4,13 @@
 //! computes with, written once: the aerodynamics wraps angles of attack, the
 //! plant wraps the Euler angles it outputs, the autopilot wraps its azimuth
 //! error, the co-simulation metrics wrap ψ − ψ_ref — all to the same
-//! half-open interval (−π, π], by the same function.
+//! half-open interval (−π, π], by the same function. And [`series`]: how a
+//! schedule of points becomes a signal, for the co-simulation master's input
+//! series and for Manoeuvre.fmu, which must give the same value at the same
+//! time.
 #![warn(missing_docs)]
+
+pub mod series;
 
 use std::f64::consts::PI;
 

@@ -146,9 +146,9 @@ impl<P: FmuModel, C: FmuModel> ClosedLoop<P, C> {
                 C::MODEL_IDENTIFIER
             ));
         }
-        plant.exit_initialization(&mut log)?;
+        plant.exit_initialization(0.0, &mut log)?;
         pass(&to_controller, &plant, &mut controller, |_| 0.0)?;
-        controller.exit_initialization(&mut log)?;
+        controller.exit_initialization(0.0, &mut log)?;
         Ok(ClosedLoop {
             plant,
             controller,

@@ -204,14 +204,8 @@ impl Scenario {
         }
         for i in &self.inputs {
             endpoint(&i.variable, "input.variable")?;
-            if i.points.is_empty() {
-                return Err(fault(format!("input {}: no points", i.variable)));
-            }
-            if i.points.iter().any(|p| !p[0].is_finite() || !p[1].is_finite()) {
-                return Err(fault(format!("input {}: a point is not finite", i.variable)));
-            }
-            if i.points.windows(2).any(|w| w[1][0] < w[0][0]) {
-                return Err(fault(format!("input {}: the times of the points decrease", i.variable)));
+            if let Some(why) = conventions::series::check(&i.points) {
+                return Err(fault(format!("input {}: {why}", i.variable)));
             }
         }
         for v in &self.output.variables {
@@ -321,20 +315,9 @@ impl Driver {
 }
 
 /// A piecewise series at `t`: linear if `linear`, else the last point at or
-/// before t (see the module docs).
-pub fn evaluate(points: &[[f64; 2]], t: f64, linear: bool) -> f64 {
-    // the first point strictly after t
-    let after = points.partition_point(|p| p[0] <= t);
-    if after == 0 {
-        return points[0][1];
-    }
-    let [t0, v0] = points[after - 1];
-    if after == points.len() || !linear {
-        return v0;
-    }
-    let [t1, v1] = points[after];
-    v0 + (v1 - v0) * (t - t0) / (t1 - t0)
-}
+/// before t (see the module docs). The one function of
+/// `conventions::series`, which Manoeuvre.fmu evaluates its schedules with.
+pub use conventions::series::evaluate;
 
 /// A scenario made ready to run: FMUs loaded, instances created, connected.
 #[derive(Debug)]
@@ -457,6 +440,24 @@ impl Simulation {
         &self.scenario
     }
 
+    /// The system's consistent initial point: initialize as [`Simulation::run`]
+    /// does (start values, the series at t0, the connected values passed
+    /// during initialization mode), then the value every connection carries
+    /// into its input at t0, and terminate. What a tool that exchanges no
+    /// values during initialization needs as the inputs' start values.
+    pub fn initial_inputs(mut self) -> Result<Vec<(Endpoint, Value)>> {
+        let n = self.scenario.steps()?;
+        let stop = self.system.time_at(n);
+        self.system.initialize(Some(stop), &self.start_values)?;
+        let mut out = Vec::new();
+        for c in self.system.connections() {
+            let v = self.system.slave(&c.from.instance)?.get(&c.from.variable)?;
+            out.push((c.to.clone(), v));
+        }
+        self.system.terminate()?;
+        Ok(out)
+    }
+
     fn drive(&mut self, t: f64) -> Result<()> {
         for d in &self.drivers {
             let x = d.at(t);
@@ -520,18 +521,6 @@ fn integer(x: f64, at: &Endpoint, origin: &Path) -> Result<i32> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn series_are_linear_hold_and_jump_as_documented() {
-        let p = [[1.0, 0.0], [2.0, 10.0], [2.0, 20.0], [4.0, 0.0]];
-        assert_eq!(evaluate(&p, 0.0, true), 0.0); // before the first point
-        assert_eq!(evaluate(&p, 1.5, true), 5.0);
-        assert_eq!(evaluate(&p, 2.0, true), 20.0); // the jump: the later point
-        assert_eq!(evaluate(&p, 3.0, true), 10.0);
-        assert_eq!(evaluate(&p, 9.0, true), 0.0); // after the last point
-        assert_eq!(evaluate(&p, 1.5, false), 0.0); // Integer: hold
-        assert_eq!(evaluate(&p, 3.9, false), 20.0);
-    }
 
     const MINIMAL: &str = r#"
         name = "s"

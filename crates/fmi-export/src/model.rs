@@ -26,8 +26,10 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     fn instantiate(resources: Option<&Path>, log: &mut dyn ModelLog) -> Result<Self, String>;
 
     /// fmi2ExitInitializationMode: check the parameters as a whole and set the
-    /// initial state from them.
-    fn exit_initialization(&mut self, log: &mut dyn ModelLog) -> Result<(), String>;
+    /// initial state from them. `start_time` is fmi2SetupExperiment's
+    /// startTime (0 if the importer never called it): the time of the
+    /// initial outputs, for a model whose outputs depend on time.
+    fn exit_initialization(&mut self, start_time: f64, log: &mut dyn ModelLog) -> Result<(), String>;
 
     /// Advance from `time` by `h` > 0 seconds. On `Err` the model must be
     /// left exactly as it was before the call (the models integrate into

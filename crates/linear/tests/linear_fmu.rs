@@ -17,7 +17,8 @@ fn linear(configure: impl FnOnce(&mut QuadrotorLinear)) -> QuadrotorLinear {
     let mut m = QuadrotorLinear::with_plant(map_plant());
     m.plant.initial.position = [0.0, 0.0, -50.0];
     configure(&mut m);
-    m.exit_initialization(&mut MemoryLog::default()).expect("initializes");
+    m.exit_initialization(0.0, &mut MemoryLog::default())
+        .expect("initializes");
     m
 }
 
@@ -31,7 +32,8 @@ fn nonlinear_in_trim(l: &QuadrotorLinear) -> Quadrotor {
     p.initial.euler = t.euler();
     p.omega_cmd = t.omega();
     p.wind_ned = t.condition.wind_ned;
-    p.exit_initialization(&mut MemoryLog::default()).expect("initializes");
+    p.exit_initialization(0.0, &mut MemoryLog::default())
+        .expect("initializes");
     p
 }
 
@@ -239,7 +241,7 @@ fn an_absurdly_long_step_is_refused_at_once_and_commits_nothing() {
 fn a_condition_that_cannot_be_trimmed_fails_initialization_with_the_reason() {
     let mut m = QuadrotorLinear::with_plant(map_plant());
     m.trim_speed = 100.0;
-    let e = m.exit_initialization(&mut MemoryLog::default()).unwrap_err();
+    let e = m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap_err();
     assert!(e.contains("trim") && e.contains("cannot be trimmed"), "{e}");
 }
 

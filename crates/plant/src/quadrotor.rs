@@ -444,7 +444,7 @@ impl FmuModel for Quadrotor {
 
     /// Every input and parameter within the ranges of the table (the same
     /// check a restored FMU state gets), then [`Quadrotor::initialize`].
-    fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+    fn exit_initialization(&mut self, _start_time: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
         Self::interface().table.check_values(self)?;
         self.initialize()
     }

@@ -54,7 +54,7 @@ impl FmuModel for Fragile {
     fn instantiate(_: Option<&Path>, _: &mut dyn ModelLog) -> Result<Self, String> {
         Ok(Fragile::default())
     }
-    fn exit_initialization(&mut self, _: &mut dyn ModelLog) -> Result<(), String> {
+    fn exit_initialization(&mut self, _: f64, _: &mut dyn ModelLog) -> Result<(), String> {
         Ok(())
     }
     fn do_step(&mut self, _: f64, _: f64, _: &mut dyn ModelLog) -> Result<(), String> {

@@ -12,7 +12,7 @@ fn initialized(setup: impl FnOnce(&mut Quadrotor)) -> Quadrotor {
     let mut log = MemoryLog::default();
     let mut m = Quadrotor::with_aero(common::default_aero());
     setup(&mut m);
-    m.exit_initialization(&mut log).unwrap();
+    m.exit_initialization(0.0, &mut log).unwrap();
     m
 }
 

@@ -114,7 +114,7 @@ impl<M: FmuModel> Instance<M> {
                 MachineState::Instantiated | MachineState::InitializationMode
             )
         {
-            self.model.exit_initialization(&mut self.logger)?;
+            self.model.exit_initialization(self.time, &mut self.logger)?;
             self.initial_state_stale = false;
         }
         Ok(())
@@ -150,7 +150,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization(&mut self) -> CallResult {
-        self.model.exit_initialization(&mut self.logger)?;
+        self.model.exit_initialization(self.time, &mut self.logger)?;
         self.initial_state_stale = false;
         self.log_event(&format!("initialized at t = {} s", self.time));
         Ok(fmi2Status::fmi2OK)

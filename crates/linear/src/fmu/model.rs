@@ -344,7 +344,7 @@ impl FmuModel for QuadrotorLinear {
 
     /// Every input and parameter within the ranges of the table, then
     /// [`QuadrotorLinear::initialize`] (trim and linearization).
-    fn exit_initialization(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+    fn exit_initialization(&mut self, _start_time: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
         Self::interface().table.check_values(self)?;
         self.initialize()
     }
