@@ -123,36 +123,71 @@ fn main() -> ExitCode {
     }
 }
 
+/// Run one stage of `cargo xtask test`, noting how long it took.
+fn stage<T>(
+    times: &mut Vec<(&'static str, f64)>,
+    name: &'static str,
+    f: impl FnOnce() -> Result<T, String>,
+) -> Result<T, String> {
+    let started = std::time::Instant::now();
+    let result = f();
+    times.push((name, started.elapsed().as_secs_f64()));
+    result
+}
+
 fn test() -> Result<(), String> {
-    xtask::crate_graph::check()?;
-    xtask::codegen::codegen(true)?;
-    let mut fmt = cargo();
-    fmt.args(["fmt", "--all", "--", "--check"]);
-    run(fmt, "cargo fmt --check")?;
-    let mut clippy = cargo();
-    clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
-    run(clippy, "cargo clippy -D warnings")?;
+    let mut times = Vec::new();
+    let result = test_stages(&mut times);
+    // where the time went (CI has a budget): printed on success and failure
+    let total: f64 = times.iter().map(|(_, s)| s).sum();
+    eprintln!("xtask: test stages (wall-clock):");
+    for (name, secs) in &times {
+        eprintln!("xtask:   {name:<44} {secs:>7.1} s");
+    }
+    eprintln!("xtask:   {:<44} {total:>7.1} s", "total");
+    result
+}
+
+fn test_stages(times: &mut Vec<(&'static str, f64)>) -> Result<(), String> {
+    stage(times, "crate graph, generated files, fmt", || {
+        xtask::crate_graph::check()?;
+        xtask::codegen::codegen(true)?;
+        let mut fmt = cargo();
+        fmt.args(["fmt", "--all", "--", "--check"]);
+        run(fmt, "cargo fmt --check")
+    })?;
+    stage(times, "cargo clippy -D warnings", || {
+        let mut clippy = cargo();
+        clippy.args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]);
+        run(clippy, "cargo clippy -D warnings")
+    })?;
     // Every intra-doc link must resolve: unit brackets in doc comments are
     // escaped (`\[s\]`), references to items name public ones.
-    let mut doc = cargo();
-    doc.args(["doc", "--workspace", "--no-deps"]);
-    doc.env("RUSTDOCFLAGS", "-D warnings");
-    run(doc, "cargo doc (warnings are errors: every intra-doc link resolves)")?;
+    stage(times, "cargo doc", || {
+        let mut doc = cargo();
+        doc.args(["doc", "--workspace", "--no-deps"]);
+        doc.env("RUSTDOCFLAGS", "-D warnings");
+        run(doc, "cargo doc (warnings are errors: every intra-doc link resolves)")
+    })?;
     // Packaging comes before the Rust tests: the co-simulation master's tests
     // (crates/cosim/tests/) drive the packaged .fmu archives, as an importer does.
-    let fmus = package::package()?;
-    let mut t = cargo();
-    t.args(["test", "--workspace"]);
-    run(
-        t,
-        "cargo test (unit, physics, export layer, generated files, co-simulation master)",
-    )?;
-    // Call-sequence fuzzing of both packaged FMUs' C API (issue #15), 60 s
+    let fmus = stage(times, "package (release build, load map)", package::package)?;
+    stage(times, "cargo test (build and run)", || {
+        let mut t = cargo();
+        t.args(["test", "--workspace"]);
+        run(
+            t,
+            "cargo test (unit, physics, export layer, generated files, co-simulation master)",
+        )
+    })?;
+    // Call-sequence fuzzing of the packaged FMUs' C API (issue #15), 60 s
     // split between them; any finding fails the test.
-    fuzz::fuzz(fuzz::FuzzArgs::for_test(60))?;
+    stage(times, "fuzz (60 s)", || fuzz::fuzz(fuzz::FuzzArgs::for_test(60)))?;
     // the linear model's files, read by fmu-tests/test_linear_lqr.py
-    linearize::linearize_command(linearize::LinearizeArgs::hover())?;
-    pytests::run_pytests(&fmus)
+    stage(times, "linearize hover", || {
+        linearize::linearize_command(linearize::LinearizeArgs::hover())
+    })?;
+    stage(times, "pytest fmu-tests", || pytests::run_pytests(&fmus))
 }
 
 fn bench() -> Result<(), String> {

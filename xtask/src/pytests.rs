@@ -55,7 +55,10 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
     let python = ensure_venv()?;
     let root = repo_root();
     let mut pytest = Command::new(&python);
-    pytest.current_dir(&root).args(["-m", "pytest", "-q", "fmu-tests"]);
+    // the slowest tests are listed at the end (CI has a time budget)
+    pytest
+        .current_dir(&root)
+        .args(["-m", "pytest", "-q", "--durations=15", "fmu-tests"]);
     for f in fmus {
         if f.file_name().is_some_and(|n| n == "Quadrotor.fmu") {
             pytest.env("QUADROTOR_FMU", f);

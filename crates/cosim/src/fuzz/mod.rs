@@ -606,6 +606,7 @@ fn step_size(r: &mut Rng) -> f64 {
             f64::NEG_INFINITY,
             5e-324,
             1e300,
+            f64::MAX,
         ]),
     }
 }
