@@ -139,6 +139,12 @@ def test_demo_table_matches_a_second_run_through_fmpy(tmp_path):
     relative."""
     xtask("demo", timeout=900)
     table = json.loads((REPO / "target" / "demo" / "table.json").read_text())
+    # the demo's replay page (from its 1 ms recordings) is the page that
+    # `cargo xtask replay` writes from the CSVs and table.json it left
+    # (test_replay_page.py drives such a page in a browser)
+    again = tmp_path / "replay.html"
+    xtask("replay", "--from", str(REPO / "target" / "demo"), "--out", str(again))
+    assert again.read_bytes() == (REPO / "target" / "demo" / "replay.html").read_bytes()
     fmpy_cosim = example("fmpy_cosim")
     base = load_scenario(SCENARIOS / "evaluation.toml")
     fmus = REPO / "target" / "fmu"

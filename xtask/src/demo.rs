@@ -11,7 +11,10 @@
 //! * `evaluation_<autopilot>_<rotors>.csv`, one row per 10 ms;
 //! * `fig15_roll.png` … `fig20_azimuth.png`, basic and enhanced on the same
 //!   axes (load-map rotors), as the paper's Figs. 15–20;
-//! * `table.md` and `table.json`: the table printed at the end.
+//! * `table.md` and `table.json`: the table printed at the end;
+//! * `replay.html`: the basic and the enhanced flight (load-map rotors) in
+//!   3-D with interactive plots and the table, one self-contained page
+//!   (`replay.rs`; `cargo xtask replay` writes it again from the CSVs).
 //!
 //! Figures are drawn by plotters' bitmap backend; text is rendered by
 //! ab_glyph from the DejaVu Sans font compiled into the binary (the `dejavu`
@@ -193,11 +196,27 @@ pub fn demo() -> Result<(), String> {
         table_json(&runs.iter().map(|(v, _, m, _)| (*v, *m)).collect::<Vec<_>>()),
     )
     .map_err(|e| e.to_string())?;
+    let loadmap = |enhanced: bool| {
+        runs.iter()
+            .find(|(v, ..)| v.enhanced == enhanced && v.rotor_model == 2)
+            .map(|(_, r, ..)| r)
+            .ok_or("the demo flew no load-map flight")
+    };
+    let page_bytes = crate::replay::write_page(
+        &out.join("replay.html"),
+        loadmap(false)?,
+        loadmap(true)?,
+        &crate::replay::table_html(
+            &runs.iter().map(|(v, _, m, _)| (*v, *m)).collect::<Vec<_>>(),
+            crate::replay::DEMO_METRICS_NOTE,
+        ),
+    )?;
     println!("{table}");
     println!(
-        "wrote {} CSVs, {} figures, table.md and table.json to {} in {:.1} s",
+        "wrote {} CSVs, {} figures, table.md, table.json and replay.html ({:.0} kB) to {} in {:.1} s",
         runs.len(),
         figures.len(),
+        page_bytes as f64 / 1e3,
         out.display(),
         started.elapsed().as_secs_f64()
     );

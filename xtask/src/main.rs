@@ -11,7 +11,10 @@
 //! * `loadmap` — generate the default load map into `target/loadmap/`.
 //! * `rotor-report` — the rotor model's validation against measurements.
 //! * `demo` — the paper's section 3 evaluation through the packaged FMUs:
-//!   CSVs, figures and the ISE table in `target/demo/` (see `demo.rs`).
+//!   CSVs, figures, the ISE table and the replay page in `target/demo/` (see `demo.rs`).
+//! * `replay [--from DIR] [--out FILE]` — the evaluation flight as one self-contained
+//!   HTML page (3-D replay of basic and enhanced, interactive plots, the table) from the
+//!   demo's CSVs (default `target/demo/` → `target/demo/replay.html`; see `replay.rs`).
 //! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
 //!   scenario through the co-simulation master.
 //! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F]` — an SSP 1.0 archive of a
@@ -30,6 +33,7 @@ mod linearize;
 mod loadmap;
 mod package;
 mod pytests;
+mod replay;
 mod ssp;
 
 pub(crate) use xtask::repo_root;
@@ -75,8 +79,10 @@ enum Command {
     Test,
     /// The benchmarks (criterion), with their ratios to the targets.
     Bench,
-    /// The paper's evaluation through the packaged FMUs: CSVs, figures, table in target/demo/.
+    /// The paper's evaluation through the packaged FMUs: CSVs, figures, table, replay page in target/demo/.
     Demo,
+    /// The evaluation flight as one HTML page (3-D replay, plots, table) from the demo's CSVs.
+    Replay(replay::ReplayArgs),
     /// Any scenario through the co-simulation master.
     Cosim(demo::CosimArgs),
     /// An SSP 1.0 archive of a scenario (default: the evaluation -> target/fmu/QuadrotorSystem.ssp).
@@ -104,6 +110,7 @@ fn main() -> ExitCode {
         Command::Test => test(),
         Command::Bench => bench(),
         Command::Demo => demo::demo(),
+        Command::Replay(args) => replay::replay(args),
         Command::Cosim(args) => demo::cosim(args),
         Command::Ssp(args) => ssp::ssp(args),
         Command::Loadmap => loadmap::loadmap().map(|_| ()),

@@ -1,6 +1,8 @@
 //! The importer tests of `fmu-tests/`: a virtual environment under
-//! `target/venv` with the pinned requirements, Debian's libtbb12 for ecospy,
-//! then pytest on the packaged FMUs.
+//! `target/venv` with the pinned requirements, Debian's libtbb12 for ecospy
+//! and Debian's chromium for the replay page's browser test
+//! (`fmu-tests/test_replay_page.py`, through Playwright), then pytest on the
+//! packaged FMUs.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -28,6 +30,22 @@ fn ensure_libtbb() -> Result<(), String> {
     run(install, "apt-get install libtbb12")
 }
 
+/// The browser the replay page's test drives (Playwright never downloads its own).
+const CHROMIUM: &str = "/usr/bin/chromium";
+
+fn ensure_chromium() -> Result<(), String> {
+    if std::path::Path::new(CHROMIUM).is_file() {
+        return Ok(());
+    }
+    let mut update = Command::new("apt-get");
+    update.args(["update", "-qq"]);
+    run(update, "apt-get update (for chromium, needed by test_replay_page.py)")?;
+    let mut install = Command::new("apt-get");
+    install.args(["install", "-y", "-qq", "chromium"]);
+    install.env("DEBIAN_FRONTEND", "noninteractive");
+    run(install, "apt-get install chromium")
+}
+
 fn ensure_venv() -> Result<PathBuf, String> {
     let root = repo_root();
     let venv = root.join("target/venv");
@@ -52,6 +70,7 @@ fn ensure_venv() -> Result<PathBuf, String> {
 /// Run pytest on `fmus`.
 pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
     ensure_libtbb()?;
+    ensure_chromium()?;
     let python = ensure_venv()?;
     let root = repo_root();
     let mut pytest = Command::new(&python);
@@ -67,5 +86,8 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
             pytest.env("QUADROTOR_LINEAR_FMU", f);
         }
     }
-    run(pytest, "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host)")
+    run(
+        pytest,
+        "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host, the replay page in chromium)",
+    )
 }
