@@ -112,8 +112,12 @@ pub struct Flight<'a> {
 pub fn decimate(time: &[f64], spacing: f64) -> Vec<usize> {
     let mut kept: Vec<usize> = Vec::new();
     for (k, &t) in time.iter().enumerate() {
-        // 1e-6 relative: 0.01 s rows sum to 0.019999999999999997 s
-        if kept.last().is_none_or(|&j| t - time[j] >= spacing * (1.0 - 1e-6)) {
+        // 1e-6 relative: two 0.01 s rows may be 0.019999999999999997 s apart
+        let due = match kept.last() {
+            None => true,
+            Some(&j) => t - time[j] >= spacing * (1.0 - 1e-6),
+        };
+        if due {
             kept.push(k);
         }
     }
