@@ -33,21 +33,7 @@ fn param(
     get: fn(&A) -> f64,
     set: Setter,
 ) -> Variable<A> {
-    let mut v = Variable {
-        initial: Some(Initial::Exact),
-        min,
-        max,
-        ..row::real(
-            name,
-            vr,
-            Causality::Parameter,
-            Variability::Tunable,
-            unit,
-            description,
-            get,
-            Some(set),
-        )
-    };
+    let mut v = row::parameter(name, vr, Variability::Tunable, unit, (min, max), description, get, set);
     if unit == "1" {
         v.display_unit = None;
     }

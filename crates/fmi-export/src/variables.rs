@@ -495,6 +495,37 @@ pub mod row {
         }
     }
 
+    /// A Real parameter with an exact start (`initial="exact"`) and optional
+    /// bounds, settable through `set` — the row every model's parameters
+    /// share; `variability` is `Fixed` or `Tunable`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn parameter<M>(
+        name: &'static str,
+        vr: u32,
+        variability: Variability,
+        unit: &'static str,
+        (min, max): (Option<f64>, Option<f64>),
+        description: &'static str,
+        get: fn(&M) -> f64,
+        set: Setter<M, f64>,
+    ) -> Variable<M> {
+        Variable {
+            initial: Some(Initial::Exact),
+            min,
+            max,
+            ..real(
+                name,
+                vr,
+                Causality::Parameter,
+                variability,
+                unit,
+                description,
+                get,
+                Some(set),
+            )
+        }
+    }
+
     /// A continuous Real input with a setter.
     pub fn input<M>(
         name: &'static str,

@@ -45,20 +45,7 @@ fn param<M>(
     get: fn(&M) -> f64,
     set: Setter<M>,
 ) -> Variable<M> {
-    Variable {
-        initial: Some(Initial::Exact),
-        min,
-        ..row::real(
-            name,
-            vr,
-            Causality::Parameter,
-            Variability::Fixed,
-            unit,
-            description,
-            get,
-            Some(set),
-        )
-    }
+    row::parameter(name, vr, Variability::Fixed, unit, (min, None), description, get, set)
 }
 
 /// The range of every physical parameter \[unit of the parameter\]: wide

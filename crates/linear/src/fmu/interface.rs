@@ -16,7 +16,7 @@
 
 use std::sync::OnceLock;
 
-use fmi_export::variables::{row, Causality, Dependencies, Initial, Variability, Variable, VariableTable};
+use fmi_export::variables::{row, Causality, Dependencies, Variability, Variable, VariableTable};
 use fmi_export::Interface;
 
 use super::model::QuadrotorLinear;
@@ -45,21 +45,16 @@ fn condition(
     get: fn(&L) -> f64,
     set: fn(&mut L, f64) -> Result<(), String>,
 ) -> Variable<L> {
-    Variable {
-        initial: Some(Initial::Exact),
-        min: Some(min),
-        max: Some(max),
-        ..row::real(
-            name,
-            vr,
-            Causality::Parameter,
-            Variability::Fixed,
-            unit,
-            description,
-            get,
-            Some(set),
-        )
-    }
+    row::parameter(
+        name,
+        vr,
+        Variability::Fixed,
+        unit,
+        (Some(min), Some(max)),
+        description,
+        get,
+        set,
+    )
 }
 
 fn variables() -> Vec<Variable<L>> {
