@@ -25,8 +25,13 @@
 //! (`ssc:Annotation type="org.openmodelica"` with
 //! `oms:SimulationInformation/oms:FixedStepMaster` at the scenario's step):
 //! without it OMSimulator cannot tell the system's type and refuses it
-//! ("Unable to add System"). The SSP 1.0 schema admits any content in an
-//! `ssc:Annotation`, and the other tools skip annotations they do not know.
+//! ("Unable to add System"). `ssd:DefaultExperiment` carries an (empty)
+//! OpenModelica annotation too: without it OMSimulator falls back to a
+//! pre-1.0 layout and warns "Wrong/deprecated content detected". With both,
+//! OMSimulator 3.0 loads the archive without a warning (checked by
+//! fmu-tests/test_ssp_omsimulator.py where OMSimulator is installed). The
+//! SSP 1.0 schema admits any content in an `ssc:Annotation`, and the other
+//! tools skip annotations they do not know.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -268,8 +273,21 @@ pub fn system_structure(
         ),
         scenario.step
     ));
+    // OMSimulator reads its own annotation inside DefaultExperiment too;
+    // without one it warns "Wrong/deprecated content detected" (its
+    // Model.cpp falls back to a pre-1.0 layout). An empty oms:Annotations
+    // is enough, and SSP 1.0 allows Annotations there.
     x.push_str(&format!(
-        "  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\"/>\n</ssd:SystemStructureDescription>\n",
+        concat!(
+            "  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\">\n",
+            "    <ssd:Annotations>\n",
+            "      <ssc:Annotation type=\"org.openmodelica\">\n",
+            "        <oms:Annotations/>\n",
+            "      </ssc:Annotation>\n",
+            "    </ssd:Annotations>\n",
+            "  </ssd:DefaultExperiment>\n",
+            "</ssd:SystemStructureDescription>\n"
+        ),
         scenario.start_time,
         scenario.start_time + scenario.duration
     ));

@@ -44,6 +44,37 @@ pub fn default_loadmap(progress: &(dyn Fn(usize, usize) + Sync)) -> Result<loadm
     )
 }
 
+/// The default load map, read from the cache directory `dir` when the map
+/// there was generated from the same inputs (`loadmap_15x4.json` beside a
+/// `loadmap_15x4.fingerprint` equal to [`default_loadmap_fingerprint`]),
+/// else generated and written there for the next caller. The layout is the
+/// one `cargo xtask package` keeps in `target/loadmap/`, so that the tests of
+/// one `cargo xtask test` read the map the packaging generated instead of
+/// generating it again in every test binary (about 9 s each). A map read
+/// back equals the generated one bit for bit (JSON with round-trip floats).
+pub fn default_loadmap_cached(dir: &std::path::Path) -> Result<loadmap::LoadMapFile, String> {
+    let path = dir.join(DEFAULT_LOADMAP_FILE);
+    let key_path = path.with_extension("fingerprint");
+    let key = default_loadmap_fingerprint();
+    if std::fs::read_to_string(&key_path).ok().as_deref() == Some(key.as_str()) {
+        if let Ok(map) = loadmap::LoadMapFile::read(&path) {
+            return Ok(map);
+        }
+    }
+    let map = default_loadmap(&|_, _| {})?;
+    // best effort: a cache that cannot be written only costs time. The
+    // fingerprint goes last, so a fingerprint always means a whole file.
+    let _ = std::fs::remove_file(&key_path);
+    if std::fs::create_dir_all(dir).is_ok() {
+        let tmp = path.with_extension(format!("json.{}.tmp", std::process::id()));
+        if std::fs::write(&tmp, map.to_json()).is_ok() && std::fs::rename(&tmp, &path).is_ok() {
+            let _ = std::fs::write(&key_path, &key);
+        }
+        let _ = std::fs::remove_file(&tmp);
+    }
+    Ok(map)
+}
+
 /// A fingerprint of everything the default load map is computed from: the
 /// source of the aerodynamics (every module of `src/aero/` and the rotor
 /// load convention), the propeller, airfoil tables and calibration it

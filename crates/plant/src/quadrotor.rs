@@ -117,6 +117,16 @@ impl RotorAero {
         )
     }
 
+    /// The default map from the cache directory `dir`
+    /// ([`rotor_aero::default_loadmap_cached`]): read when current, else
+    /// generated (as [`RotorAero::generate_default`]) and cached.
+    pub fn default_cached(dir: &Path) -> Result<RotorAero, String> {
+        RotorAero::from_file(
+            &rotor_aero::default_loadmap_cached(dir)?,
+            rotor_aero::DEFAULT_LOADMAP_FILE,
+        )
+    }
+
     /// Read `file` from the resources directory `resources`: the file is
     /// read and parsed once, validated once and the map built once
     /// (docs/ARCHITECTURE.md §3.7); messages name the full path.

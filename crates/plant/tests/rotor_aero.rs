@@ -307,3 +307,32 @@ fn the_map_cache_key_is_deterministic() {
     assert_eq!(a.len(), 16);
     assert!(a.chars().all(|c| c.is_ascii_hexdigit()));
 }
+
+/// The map cache the tests read (`rotor_aero::default_loadmap_cached`):
+/// a stale or damaged cache is regenerated and rewritten, a current one is
+/// read back, and what is read equals the generated map bit for bit — so
+/// the tests that read the cache test the map the blade-element model
+/// gives. The one generation of the default map in this test binary.
+#[test]
+fn the_load_map_cache_regenerates_when_stale_and_reads_back_bit_for_bit() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("map-cache-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join(DEFAULT_LOADMAP_FILE);
+    let key = json.with_extension("fingerprint");
+    std::fs::write(&json, "{ not a map").unwrap();
+    std::fs::write(&key, "stale").unwrap();
+    let generated = rotor_aero::default_loadmap_cached(&dir).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(&key).unwrap(),
+        rotor_aero::default_loadmap_fingerprint()
+    );
+    // now current: read back
+    let read = rotor_aero::default_loadmap_cached(&dir).unwrap();
+    assert_eq!(read.to_json(), generated.to_json());
+    assert_eq!(
+        common::default_map().to_json(),
+        generated.to_json(),
+        "the cache the other tests read"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -11,11 +11,18 @@ use fmi_export::fmi2::ffi;
 use fmi_export::fmi2::types::*;
 use fmi_export::FmuModel;
 
-/// The default load map, generated once per test process (deterministic:
-/// the same bits as the map `cargo xtask package` puts into the FMU).
+/// The default load map, once per test process: read from the cache
+/// `cargo xtask package` keeps in target/loadmap/ when it is current, else
+/// generated (`rotor_aero::default_loadmap_cached`; deterministic: the same
+/// bits as the map `cargo xtask package` puts into the FMU).
 pub fn default_map() -> &'static rotor_aero::loadmap::LoadMapFile {
     static MAP: OnceLock<rotor_aero::loadmap::LoadMapFile> = OnceLock::new();
-    MAP.get_or_init(|| rotor_aero::default_loadmap(&|_, _| {}).expect("the default map generates"))
+    MAP.get_or_init(|| {
+        rotor_aero::default_loadmap_cached(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/loadmap"),
+        )
+        .expect("the default map reads or generates")
+    })
 }
 
 /// The plant's aerodynamic data from the default map.
