@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{6de0ace4-4332-5856-b02d-773bc5bd6736}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{8accaaf5-829e-57fb-953c-a7e3a9b03dc9}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -170,130 +170,162 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 30 -->
+    <ScalarVariable name="delta_omega_velocity" valueReference="112" causality="output" variability="discrete" initial="calculated" description="Flight-velocity coupling Delta_Omega_v: the collective increment at which the thrust model (thrust_model_*) at the inflow estimated from v_n, v_e, v_d and the attitude (no wind) gives the hover thrust&apos;s vertical component (with the inclination when enhanced_altitude); added times k_gamma, replacing delta_omega_gamma, when enhanced_velocity">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 31 -->
     <ScalarVariable name="omega_hover" valueReference="200" causality="parameter" variability="tunable" initial="exact" description="Rotor speed of hover trim Omega_H (eq. 5)">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="w_omega" valueReference="201" causality="parameter" variability="tunable" initial="exact" description="Weight of the collective against the cyclic signal (eq. 6), in (0, 1)">
       <Real unit="1" min="0.0" max="1.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="omega_min" valueReference="202" causality="parameter" variability="tunable" initial="exact" description="Lower limit of the rotor speed commands">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" start="100.0"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="omega_max" valueReference="203" causality="parameter" variability="tunable" initial="exact" description="Upper limit of the rotor speed commands">
       <Real unit="rad/s" displayUnit="rpm" min="0.0" start="1200.0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="max_tilt" valueReference="204" causality="parameter" variability="tunable" initial="exact" description="Limit of the velocity controller&apos;s roll and pitch demands (each axis), below pi/2">
       <Real unit="rad" displayUnit="deg" min="0.0" max="1.5707963267948966" start="0.5235987755982988"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="kp_u" valueReference="205" causality="parameter" variability="tunable" initial="exact" description="Longitudinal velocity law: pitch demand per m/s of forward-velocity error">
       <Real unit="rad.s/m" min="0.0" start="0.15"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="ki_u" valueReference="206" causality="parameter" variability="tunable" initial="exact" description="Longitudinal velocity law: integral gain (before the adaptive reduction)">
       <Real unit="rad/m" min="0.0" start="0.08"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="kd_u" valueReference="207" causality="parameter" variability="tunable" initial="exact" description="Longitudinal velocity law: gain on the filtered forward acceleration">
       <Real unit="rad.s2/m" min="0.0" start="0.02"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="kp_v" valueReference="208" causality="parameter" variability="tunable" initial="exact" description="Lateral velocity law: roll demand per m/s of rightward-velocity error">
       <Real unit="rad.s/m" min="0.0" start="0.15"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="ki_v" valueReference="209" causality="parameter" variability="tunable" initial="exact" description="Lateral velocity law: integral gain (before the adaptive reduction)">
       <Real unit="rad/m" min="0.0" start="0.08"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="kd_v" valueReference="210" causality="parameter" variability="tunable" initial="exact" description="Lateral velocity law: gain on the filtered rightward acceleration">
       <Real unit="rad.s2/m" min="0.0" start="0.02"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="ki_velocity_error_scale" valueReference="211" causality="parameter" variability="tunable" initial="exact" description="Adaptive integral law of the velocity loops: ki_eff = ki / (1 + (e / ki_velocity_error_scale)^2)">
       <Real unit="m/s" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="derivative_time_constant" valueReference="212" causality="parameter" variability="tunable" initial="exact" description="Time constant of the filtered derivatives s/(T s + 1) of the velocity and vertical-speed laws (0: no D action)">
       <Real unit="s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="kp_h" valueReference="213" causality="parameter" variability="tunable" initial="exact" description="Altitude P law: demanded climb rate per metre of altitude error">
       <Real unit="1/s" min="0.0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="max_climb_rate" valueReference="214" causality="parameter" variability="tunable" initial="exact" description="Limit of the climb rate demanded by the altitude law">
       <Real unit="m/s" min="0.0" start="3.0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="kp_w" valueReference="215" causality="parameter" variability="tunable" initial="exact" description="Vertical-speed law: u_W per m/s of climb-rate error">
       <Real unit="rad/m" min="0.0" start="350.0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="ki_w" valueReference="216" causality="parameter" variability="tunable" initial="exact" description="Vertical-speed law: integral gain">
       <Real unit="rad/(m.s)" min="0.0" start="400.0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="kd_w" valueReference="217" causality="parameter" variability="tunable" initial="exact" description="Vertical-speed law: gain on the filtered vertical acceleration">
       <Real unit="rad.s/m" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="kp_phi" valueReference="218" causality="parameter" variability="tunable" initial="exact" description="Roll PD: u_Phi per rad of roll error">
       <Real unit="1/s" min="0.0" start="270.0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="kd_phi" valueReference="219" causality="parameter" variability="tunable" initial="exact" description="Roll PD: u_Phi per rad/s of roll rate p">
       <Real unit="1" min="0.0" start="77.0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="kp_theta" valueReference="220" causality="parameter" variability="tunable" initial="exact" description="Pitch PD: u_Theta per rad of pitch error">
       <Real unit="1/s" min="0.0" start="270.0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="kd_theta" valueReference="221" causality="parameter" variability="tunable" initial="exact" description="Pitch PD: u_Theta per rad/s of pitch rate q">
       <Real unit="1" min="0.0" start="77.0"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="kp_psi" valueReference="222" causality="parameter" variability="tunable" initial="exact" description="Yaw PID: u_Psi per rad of wrapped azimuth error">
       <Real unit="1/s" min="0.0" start="600.0"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="ki_psi" valueReference="223" causality="parameter" variability="tunable" initial="exact" description="Yaw PID: integral gain">
       <Real unit="1/s2" min="0.0" start="300.0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="kd_psi" valueReference="224" causality="parameter" variability="tunable" initial="exact" description="Yaw PID: u_Psi per rad/s of yaw rate r">
       <Real unit="1" min="0.0" start="300.0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="ki_psi_error_scale" valueReference="231" causality="parameter" variability="tunable" initial="exact" description="Adaptive integral law of the yaw loop: ki_eff = ki_psi / (1 + (e / ki_psi_error_scale)^2)">
       <Real unit="rad" displayUnit="deg" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="max_yaw_command" valueReference="225" causality="parameter" variability="tunable" initial="exact" description="Limit of the yaw control signal u_Psi">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="enhanced_altitude" valueReference="226" causality="parameter" variability="tunable" initial="exact" description="Enhanced flight level: add k_gamma * delta_omega_gamma (eq. 14) to the collective">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="k_gamma" valueReference="227" causality="parameter" variability="tunable" initial="exact" description="Gain of the inclination compensation into the collective (default 1/w_omega: exactly Delta_Omega on every rotor)">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="enhanced_azimuth" valueReference="228" causality="parameter" variability="tunable" initial="exact" description="Enhanced azimuth: add k_wf * WoF(phi * theta) to the yaw control signal">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="k_wf" valueReference="229" causality="parameter" variability="tunable" initial="exact" description="Gain of the washout-filtered product phi*theta into u_Psi (negative: yaws against the azimuth the attitude change induces)">
       <Real unit="1/(rad.s)" start="-1500.0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
+    <ScalarVariable name="enhanced_velocity" valueReference="232" causality="parameter" variability="tunable" initial="exact" description="Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="thrust_model_radius" valueReference="233" causality="parameter" variability="tunable" initial="exact" description="Rotor radius R of the autopilot&apos;s thrust model T = k_T Omega^2 (1 + c_ax l + c_ip m + c_ax2 l^2 + c_ip2 m^2 + c_axip l m), l = V_ax/(Omega R), m = V_ip/(Omega R)">
+      <Real unit="m" min="0.0" start="0.1905"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="thrust_model_c_ax" valueReference="234" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax &gt; 0: air enters the disk from above); fitted by cargo xtask fit-autopilot-rotor">
+      <Real unit="1" start="-4.62509"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="thrust_model_c_ip" valueReference="235" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the advance ratio V_ip/(Omega R) (in-plane inflow)">
+      <Real unit="1" start="1.93054"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="thrust_model_c_ax2" valueReference="236" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the squared axial inflow ratio">
+      <Real unit="1" start="-19.20049"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="thrust_model_c_ip2" valueReference="237" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the squared advance ratio">
+      <Real unit="1" start="1.548"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="thrust_model_c_axip" valueReference="238" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the product of the axial inflow and advance ratios">
+      <Real unit="1" start="-11.52328"/>
+    </ScalarVariable>
+    <!-- index 69 -->
     <ScalarVariable name="washout_time_constant" valueReference="230" causality="parameter" variability="tunable" initial="exact" description="Time constant tau of the washout filter WoF(s) = tau s / (tau s + 1)">
       <Real unit="s" min="0.0" start="0.1"/>
     </ScalarVariable>
@@ -312,12 +344,13 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18" dependencies="30 32 33"/>
-      <Unknown index="19" dependencies="30 32 33"/>
-      <Unknown index="20" dependencies="30 32 33"/>
-      <Unknown index="21" dependencies="30 32 33"/>
+      <Unknown index="18" dependencies="31 33 34"/>
+      <Unknown index="19" dependencies="31 33 34"/>
+      <Unknown index="20" dependencies="31 33 34"/>
+      <Unknown index="21" dependencies="31 33 34"/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies="10"/>
@@ -326,6 +359,7 @@
       <Unknown index="27" dependencies=""/>
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -44,6 +44,7 @@ use super::flight_level::FlightLevel;
 use super::mixer::{Mixer, PITCH, ROLL, YAW};
 use super::params::AutopilotParams;
 use super::pid::Pid;
+use super::rotor_inflow::delta_omega_velocity;
 use super::velocity_control::{heading_frame, VelocityControl, VelocityInputs};
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
@@ -140,6 +141,10 @@ pub struct Outputs {
     pub u_w: f64,
     /// ΔΩ of eq. 14 [rad/s] (added, times k_γ, only when enhanced).
     pub delta_omega_gamma: f64,
+    /// ΔΩ_v of the flight-velocity coupling (VC-3) [rad/s], with the
+    /// inclination when `enhanced_altitude` is on (added, times k_γ, only
+    /// when `enhanced_velocity`).
+    pub delta_omega_velocity: f64,
 }
 
 /// The autopilot.
@@ -231,7 +236,15 @@ impl Autopilot {
         let d_omega = delta_omega_gamma(phi, theta, p.omega_hover);
         let wof = s.azimuth.washout_output(phi, theta);
         let coupling = if p.enhanced_azimuth { p.k_wf * wof } else { 0.0 };
-        let collective = fl.pid.u + if p.enhanced_altitude { p.k_gamma * d_omega } else { 0.0 };
+        // ΔΩ_v includes the inclination when both are on, so it replaces
+        // eq. 14's ΔΩ then (docs/ARCHITECTURE.md §4.7).
+        let d_omega_v = delta_omega_velocity(&p.thrust_model, m.v_ned, m.euler, p.omega_hover, p.enhanced_altitude);
+        let feed_forward = match (p.enhanced_velocity, p.enhanced_altitude) {
+            (true, _) => d_omega_v,
+            (false, true) => d_omega,
+            (false, false) => 0.0,
+        };
+        let collective = fl.pid.u + p.k_gamma * feed_forward;
 
         // Attitude Control.
         let u_phi = pd(&p.roll, phi_d, phi, rp);
@@ -291,6 +304,7 @@ impl Autopilot {
             u_psi: yaw.u,
             u_w: fl.pid.u,
             delta_omega_gamma: d_omega,
+            delta_omega_velocity: d_omega_v,
         };
         (s, out)
     }
@@ -307,6 +321,7 @@ fn outputs_finite(o: &Outputs) -> bool {
             o.u_psi,
             o.u_w,
             o.delta_omega_gamma,
+            o.delta_omega_velocity,
         ]
         .iter()
         .all(|x| x.is_finite())
@@ -418,6 +433,38 @@ mod tests {
             assert!((inc - d).abs() < 1e-12, "rotor {}: {inc} vs {d}", i + 1);
         }
         assert_eq!(basic.out.delta_omega_gamma, d, "reported in both");
+    }
+
+    /// The flight-velocity coupling: with both switches on, the commands
+    /// carry ΔΩ_v (VC-3) instead of eq. 14's ΔΩ, on every rotor (round-off
+    /// 1e-12 rad/s); at speed nose-down it asks for more than eq. 14 (the
+    /// disk meets the air from above and loses thrust).
+    #[test]
+    fn the_velocity_coupling_replaces_eq_14_when_both_are_on() {
+        let tilt = |a: &mut Autopilot| {
+            a.measured.euler = [0.3, -0.3, 0.0];
+            // moving along the tilt (north and east, nose down, right wing down)
+            a.measured.v_ned = [12.0, 12.0, 0.0];
+            a.operator.mode = Mode::Attitude;
+            a.operator.phi_ref = 0.3;
+            a.operator.theta_ref = -0.3;
+            a.params.enhanced_altitude = true;
+        };
+        let mut eq14 = initialized(tilt);
+        let mut coupled = initialized(|a| {
+            tilt(a);
+            a.params.enhanced_velocity = true;
+        });
+        step(&mut eq14);
+        step(&mut coupled);
+        let d14 = eq14.out.delta_omega_gamma;
+        let dv = coupled.out.delta_omega_velocity;
+        assert_eq!(eq14.out.delta_omega_velocity, dv, "reported whether on or not");
+        assert!(dv > d14 + 10.0, "{dv} vs {d14}");
+        for i in 0..4 {
+            let inc = coupled.out.omega_cmd[i] - eq14.out.omega_cmd[i];
+            assert!((inc - (dv - d14)).abs() < 1e-12, "rotor {}: {inc}", i + 1);
+        }
     }
 
     /// Velocity mode: a forward demand gives θ_D < 0 (nose down), a right

@@ -3,7 +3,7 @@
 //! are generated.
 //!
 //! Value references: measured inputs 1–10, operator inputs 11–17, outputs
-//! 100–111, parameters 200–233. Every parameter is `tunable` (gains,
+//! 100–112, parameters 200–238. Every parameter is `tunable` (gains,
 //! limits and switches can be changed during a run; the next fmi2DoStep
 //! uses them). Setters refuse a value that is out of range on its own
 //! (bounds in the table, checked by the export layer, and the setters'
@@ -274,6 +274,14 @@ fn variables() -> Vec<Variable<A>> {
         "rad/s",
         "Inclination compensation Delta_Omega = (1/sqrt(cos(phi) cos(theta)) - 1) omega_hover (eq. 14); added times k_gamma to the collective when enhanced_altitude",
         |m| m.out.delta_omega_gamma,
+        &[],
+    ));
+    v.push(output(
+        "delta_omega_velocity",
+        112,
+        "rad/s",
+        "Flight-velocity coupling Delta_Omega_v: the collective increment at which the thrust model (thrust_model_*) at the inflow estimated from v_n, v_e, v_d and the attitude (no wind) gives the hover thrust's vertical component (with the inclination when enhanced_altitude); added times k_gamma, replacing delta_omega_gamma, when enhanced_velocity",
+        |m| m.out.delta_omega_velocity,
         &[],
     ));
 
@@ -558,6 +566,76 @@ fn variables() -> Vec<Variable<A>> {
             Ok(())
         },
     ));
+    v.push(boolean(
+        "enhanced_velocity",
+        232,
+        "Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too)",
+        |m| m.params.enhanced_velocity,
+        |m, x| {
+            m.params.enhanced_velocity = x;
+            Ok(())
+        },
+    ));
+    v.push(param(
+        "thrust_model_radius",
+        233,
+        "m",
+        Some(0.0),
+        None,
+        "Rotor radius R of the autopilot's thrust model T = k_T Omega^2 (1 + c_ax l + c_ip m + c_ax2 l^2 + c_ip2 m^2 + c_axip l m), l = V_ax/(Omega R), m = V_ip/(Omega R)",
+        |m| m.params.thrust_model.radius,
+        |m, x| {
+            m.params.thrust_model.radius = positive(x)?;
+            Ok(())
+        },
+    ));
+    macro_rules! coefficient {
+        ($name:literal, $vr:literal, $desc:literal, $field:ident) => {
+            v.push(param(
+                $name,
+                $vr,
+                "1",
+                None,
+                None,
+                $desc,
+                |m| m.params.thrust_model.$field,
+                |m, x| {
+                    m.params.thrust_model.$field = x;
+                    Ok(())
+                },
+            ))
+        };
+    }
+    coefficient!(
+        "thrust_model_c_ax",
+        234,
+        "Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax > 0: air enters the disk from above); fitted by cargo xtask fit-autopilot-rotor",
+        c_ax
+    );
+    coefficient!(
+        "thrust_model_c_ip",
+        235,
+        "Thrust model: coefficient of the advance ratio V_ip/(Omega R) (in-plane inflow)",
+        c_ip
+    );
+    coefficient!(
+        "thrust_model_c_ax2",
+        236,
+        "Thrust model: coefficient of the squared axial inflow ratio",
+        c_ax2
+    );
+    coefficient!(
+        "thrust_model_c_ip2",
+        237,
+        "Thrust model: coefficient of the squared advance ratio",
+        c_ip2
+    );
+    coefficient!(
+        "thrust_model_c_axip",
+        238,
+        "Thrust model: coefficient of the product of the axial inflow and advance ratios",
+        c_axip
+    );
     gain!(
         "washout_time_constant",
         230,

@@ -11,6 +11,8 @@
 //! * [`mixer`] — eq. 7, eqs. 5–6 and the saturation of the rotor commands.
 //! * [`enhancements`] — inclination compensation (eqs. 10, 14) and the
 //!   washout-filtered azimuth coupling.
+//! * [`rotor_inflow`] — the autopilot's thrust model against axial and
+//!   in-plane inflow and the flight-velocity coupling (issue #10).
 //! * [`params`] — every parameter with its default and the tuning reasoning.
 //! * [`autopilot`] — the FMU model (sampling, modes, initialization, state).
 //! * [`interface`] — its FMI variable table.
@@ -29,6 +31,7 @@ pub mod interface;
 pub mod mixer;
 pub mod params;
 pub mod pid;
+pub mod rotor_inflow;
 pub mod velocity_control;
 pub mod washout;
 

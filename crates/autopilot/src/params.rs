@@ -45,6 +45,7 @@
 //! map): the margins leave room for that, and `omega_hover` is a parameter.
 
 use super::pid::PidGains;
+use super::rotor_inflow::ThrustModel;
 
 /// The autopilot's parameters (all tunable during a run, docs/ARCHITECTURE.md §5).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -127,7 +128,31 @@ pub struct AutopilotParams {
     /// τ of WoF(s) = τs/(τs + 1) \[s\]. Default 0.1 s (see
     /// [`super::enhancements`]).
     pub washout_time_constant: f64,
+    /// Flight-velocity coupling (issue #10, [`super::rotor_inflow`]) on/off:
+    /// the collective increment ΔΩ_v of (VC-3) from the measured velocity
+    /// and attitude, times k_γ, added to u_W. With `enhanced_altitude` it
+    /// replaces eq. 14's ΔΩ (it includes the inclination); alone it
+    /// compensates the inflow only. Default off (the published results
+    /// unchanged).
+    pub enhanced_velocity: bool,
+    /// The autopilot's thrust model (VC-1): rotor radius R \[m\] and five
+    /// dimensionless coefficients. Defaults: R = 0.1905 m (the default 15″
+    /// rotor) and the least-squares fit of `cargo xtask fit-autopilot-rotor`
+    /// to the default load map (a test in xtask checks that they equal the
+    /// command's output to its printed precision).
+    pub thrust_model: ThrustModel,
 }
+
+/// The default thrust-model coefficients: the output of
+/// `cargo xtask fit-autopilot-rotor` for the default load map.
+pub const DEFAULT_THRUST_MODEL: ThrustModel = ThrustModel {
+    radius: 0.1905,
+    c_ax: FIT_C_AX,
+    c_ip: FIT_C_IP,
+    c_ax2: FIT_C_AX2,
+    c_ip2: FIT_C_IP2,
+    c_axip: FIT_C_AXIP,
+};
 
 impl Default for AutopilotParams {
     fn default() -> Self {
@@ -173,6 +198,8 @@ impl Default for AutopilotParams {
             enhanced_azimuth: false,
             k_wf: -1500.0,
             washout_time_constant: 0.1,
+            enhanced_velocity: false,
+            thrust_model: DEFAULT_THRUST_MODEL,
         }
     }
 }
@@ -239,9 +266,34 @@ impl AutopilotParams {
                 }
             }
         }
+        if !(self.thrust_model.radius > 0.0 && self.thrust_model.radius.is_finite()) {
+            return Err(format!(
+                "parameter thrust_model_radius = {} must be positive",
+                self.thrust_model.radius
+            ));
+        }
+        let t = &self.thrust_model;
+        for (name, x) in [
+            ("thrust_model_c_ax", t.c_ax),
+            ("thrust_model_c_ip", t.c_ip),
+            ("thrust_model_c_ax2", t.c_ax2),
+            ("thrust_model_c_ip2", t.c_ip2),
+            ("thrust_model_c_axip", t.c_axip),
+        ] {
+            if !x.is_finite() {
+                return Err(format!("parameter {name} = {x} must be finite"));
+            }
+        }
         if !self.k_wf.is_finite() {
             return Err(format!("parameter k_wf = {} must be finite", self.k_wf));
         }
         Ok(())
     }
 }
+
+// The fit's coefficients (printed by `cargo xtask fit-autopilot-rotor`).
+const FIT_C_AX: f64 = -4.62509;
+const FIT_C_IP: f64 = 1.93054;
+const FIT_C_AX2: f64 = -19.20049;
+const FIT_C_IP2: f64 = 1.54800;
+const FIT_C_AXIP: f64 = -11.52328;
