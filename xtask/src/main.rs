@@ -9,6 +9,8 @@
 //!   `fmu-tests/` in a virtual environment it creates.
 //! * `bench` — the benchmarks (criterion), with their ratios to the targets.
 //! * `loadmap` — generate the default load map into `target/loadmap/`.
+//! * `fit-autopilot-rotor [--map FILE] [--omega-hover W]` — fit the autopilot's thrust model
+//!   (flight-velocity coupling) to a load map; prints the coefficients and the fit's error.
 //! * `rotor-report` — the rotor model's validation against measurements.
 //! * `demo` — the paper's section 3 evaluation through the packaged FMUs:
 //!   CSVs, figures, the ISE table and the replay page in `target/demo/` (see `demo.rs`).
@@ -29,6 +31,7 @@
 use std::process::ExitCode;
 
 mod demo;
+mod fit_rotor;
 mod fuzz;
 mod linearize;
 mod loadmap;
@@ -93,6 +96,8 @@ enum Command {
     Loadmap,
     /// The rotor model against the UIUC measurements (tables).
     RotorReport,
+    /// Fit the autopilot's thrust model (flight-velocity coupling) to a load map.
+    FitAutopilotRotor(fit_rotor::FitArgs),
     /// Trim and linearize the plant for a flight condition; the mode table
     /// and the matrices (target/linear/).
     Linearize(linearize::LinearizeArgs),
@@ -117,6 +122,7 @@ fn main() -> ExitCode {
         Command::Ssp(args) => ssp::ssp(args),
         Command::Loadmap => loadmap::loadmap().map(|_| ()),
         Command::RotorReport => loadmap::rotor_report(),
+        Command::FitAutopilotRotor(args) => fit_rotor::fit_autopilot_rotor(args),
         Command::Fuzz(args) => fuzz::fuzz(args),
         Command::Linearize(args) => linearize::linearize_command(args),
         Command::FuzzChild(args) => fuzz::child(args),
