@@ -29,9 +29,12 @@ SPEC_OUTPUTS = {
     **{c: "rad/s" for c in COMMANDS},
     "phi_demand": "rad", "theta_demand": "rad", "altitude_hold": "m",
     "u_phi": "rad/s", "u_theta": "rad/s", "u_psi": "rad/s", "u_w": "rad/s", "delta_omega_gamma": "rad/s",
+    "delta_omega_velocity": "rad/s",
 }
 SPEC_PARAMETERS = ["omega_hover", "w_omega", "omega_min", "omega_max", "max_tilt", "enhanced_altitude", "k_gamma",
-                   "enhanced_azimuth", "k_wf", "washout_time_constant"]
+                   "enhanced_azimuth", "k_wf", "washout_time_constant", "enhanced_velocity",
+                   "thrust_model_radius", "thrust_model_c_ax", "thrust_model_c_ip", "thrust_model_c_ax2",
+                   "thrust_model_c_ip2", "thrust_model_c_axip"]
 
 
 # ------------------------------------------------------------ the archive ----
@@ -86,6 +89,7 @@ PARAMETER_RANGES = {
     "ki_velocity_error_scale": ("0.0", None), "ki_psi_error_scale": ("0.0", None),
     "derivative_time_constant": ("0.0", None), "washout_time_constant": ("0.0", None),
     "max_climb_rate": ("0.0", None), "max_yaw_command": ("0.0", None), "k_gamma": ("0.0", None),
+    "thrust_model_radius": ("0.0", None),
 }
 
 

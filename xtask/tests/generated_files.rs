@@ -287,6 +287,7 @@ const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
         ("u_psi", Output, Some("rad/s")),
         ("u_w", Output, Some("rad/s")),
         ("delta_omega_gamma", Output, Some("rad/s")),
+        ("delta_omega_velocity", Output, Some("rad/s")),
         ("omega_hover", Parameter, Some("rad/s")),
         ("w_omega", Parameter, Some("1")),
         ("omega_min", Parameter, Some("rad/s")),
@@ -297,6 +298,13 @@ const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
         ("enhanced_azimuth", Parameter, None),
         ("k_wf", Parameter, Some("1/(rad.s)")),
         ("washout_time_constant", Parameter, Some("s")),
+        ("enhanced_velocity", Parameter, None),
+        ("thrust_model_radius", Parameter, Some("m")),
+        ("thrust_model_c_ax", Parameter, Some("1")),
+        ("thrust_model_c_ip", Parameter, Some("1")),
+        ("thrust_model_c_ax2", Parameter, Some("1")),
+        ("thrust_model_c_ip2", Parameter, Some("1")),
+        ("thrust_model_c_axip", Parameter, Some("1")),
     ]
 };
 
@@ -581,6 +589,7 @@ const RANGES: &[(&str, &str, Option<f64>, Option<f64>)] = &[
     ("Autopilot", "max_yaw_command", Some(0.0), None),
     ("Autopilot", "k_gamma", Some(0.0), None),
     ("Autopilot", "washout_time_constant", Some(0.0), None),
+    ("Autopilot", "thrust_model_radius", Some(0.0), None),
     // the envelope of the initial state, per component (|v| ≤ 250 m/s,
     // |ω| ≤ 200 rad/s)
     ("Quadrotor", "u0", Some(-250.0), Some(250.0)),

@@ -32,7 +32,7 @@ const AUTOPILOT_INPUTS: [&str; 17] = [
     "phi_ref",
     "theta_ref",
 ];
-const AUTOPILOT_OUTPUTS: [&str; 12] = [
+const AUTOPILOT_OUTPUTS: [&str; 13] = [
     "omega_cmd_1",
     "omega_cmd_2",
     "omega_cmd_3",
@@ -45,6 +45,7 @@ const AUTOPILOT_OUTPUTS: [&str; 12] = [
     "u_psi",
     "u_w",
     "delta_omega_gamma",
+    "delta_omega_velocity",
 ];
 const AUTOPILOT_SWITCHES: [&str; 2] = ["enhanced_altitude", "enhanced_azimuth"];
 
