@@ -5,7 +5,8 @@ tests read its record. The same scenarios run in-process in
 crates/cosim/tests/autopilot_closed_loop.rs.
 
 Every run uses the default gains of the basic autopilot unless it says
-otherwise; the enhanced runs differ only by the two switches.
+otherwise; the enhanced runs differ only by the two switches, the coupled
+run (issue #10) by the third, enhanced_velocity, as well.
 """
 import math
 
@@ -210,17 +211,20 @@ def manoeuvre_reference(t):
     return 0.0
 
 
-def manoeuvre(unzipdir, md, ap_unzipdir, ap_md, enhanced):
+def manoeuvre(unzipdir, md, ap_unzipdir, ap_md, enhanced, coupled=False):
     def schedule(t):
         a = manoeuvre_reference(t)
         return {"phi_ref": a, "theta_ref": a}
 
     switches = {"enhanced_altitude": enhanced, "enhanced_azimuth": enhanced}
+    if coupled:
+        switches["enhanced_velocity"] = True
     t, rec, rec_ap = fly(unzipdir, md, ap_unzipdir, ap_md, 40.0,
                          ap_start={"mode": 1, **switches}, schedule=schedule)
     hold = rec_ap[0, ap_col("altitude_hold")]
     eh = rec[:, col("altitude")] - hold
     epsi = wrap(rec[:, col("psi")])
+    tilted = t < 14.0
     return {
         "t": t, "rec": rec, "rec_ap": rec_ap, "hold": hold,
         # trapezoid rule over every 1 ms point, as cosim::metrics::ise_trapezoid;
@@ -229,6 +233,10 @@ def manoeuvre(unzipdir, md, ap_unzipdir, ap_md, enhanced):
         "ise_psi": ise_trapezoid(epsi, H),
         "max_dh": float(np.abs(eh).max()),
         "max_dpsi": float(np.abs(epsi).max()),
+        # the altitude excursions accelerating (tilted, t < 14 s) and
+        # decelerating (levelled, coasting) [m]
+        "max_dh_accel": float(np.abs(eh[tilted]).max()),
+        "max_dh_decel": float(np.abs(eh[~tilted]).max()),
         "peak_speed": float(np.hypot(rec[:, col("v_n")], rec[:, col("v_e")]).max()),
         "peak_inclination": float(rec[:, col("inclination")].max()),
     }
@@ -244,6 +252,11 @@ def enhanced(unzipdir, md, ap_unzipdir, ap_md):
     return manoeuvre(unzipdir, md, ap_unzipdir, ap_md, True)
 
 
+@pytest.fixture(scope="module")
+def coupled(unzipdir, md, ap_unzipdir, ap_md):
+    return manoeuvre(unzipdir, md, ap_unzipdir, ap_md, True, coupled=True)
+
+
 def report(basic, enhanced):
     lines = [f"{'':30} {'basic':>12} {'enhanced':>12} {'ratio':>8}"]
     for key, label in [("ise_h", "ISE_h [m2 s]"), ("ise_psi", "ISE_psi [rad2 s]")]:
@@ -254,7 +267,7 @@ def report(basic, enhanced):
     return "\n".join(lines)
 
 
-@pytest.mark.parametrize("which", ["basic", "enhanced"])
+@pytest.mark.parametrize("which", ["basic", "enhanced", "coupled"])
 def test_the_manoeuvre_flies_through_without_saturation_induced_instability(request, which):
     run = request.getfixturevalue(which)
     t, rec, rec_ap = run["t"], run["rec"], run["rec_ap"]
@@ -303,6 +316,48 @@ def test_the_enhanced_autopilot_reduces_ise_of_altitude_3_fold(basic, enhanced):
     """The bound the design honestly reaches with the load-map plant (measured 3.5; the 5-fold target of
     issue #4 is the strict xfail above)."""
     assert basic["ise_h"] / enhanced["ise_h"] >= 3.0
+
+
+# ------------------------------- the flight-velocity coupling (issue #10) ----
+
+def test_the_coupling_reduces_ise_of_altitude_at_least_10_fold(basic, coupled):
+    """Issue #10's target, through the packaged FMUs (measured 413 in-process,
+    crates/cosim/tests/autopilot_velocity_coupling.rs)."""
+    ratio = basic["ise_h"] / coupled["ise_h"]
+    print(f"ISE_h basic {basic['ise_h']:.4g}, enhanced + coupling {coupled['ise_h']:.4g}, ratio {ratio:.1f}")
+    assert ratio >= 10.0
+
+
+def test_the_coupling_costs_no_azimuth(basic, enhanced, coupled):
+    """The coupling acts on the collective: ISE_psi is at least as low as with
+    the two enhancements alone (measured 0.0288 against 0.0296 rad2 s)."""
+    assert coupled["ise_psi"] <= enhanced["ise_psi"]
+    assert coupled["ise_psi"] < basic["ise_psi"]
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "issue #10's azimuth target is not met: the measured ratio is 2.37 (ISE_psi 0.0680 basic, 0.0288 "
+    "enhanced + coupling); the coupling is a collective feed-forward and adds nothing to the azimuth "
+    "washout's 2.30 (docs/ARCHITECTURE.md §6.4)"))
+def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, coupled):
+    ratio = basic["ise_psi"] / coupled["ise_psi"]
+    print(f"ISE_psi basic {basic['ise_psi']:.4g}, enhanced + coupling {coupled['ise_psi']:.4g}, ratio {ratio:.2f}")
+    assert ratio >= 3.0
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "issue #10's ordering target is not met: with the coupling the largest |h - h_hold| is 0.032 m "
+    "accelerating and 0.048 m decelerating (eq. 14 alone 0.38 / 0.61 m): the vertical-speed integral "
+    "re-trims the thrust model's error between cruise and low speed (docs/ARCHITECTURE.md §6.4)"))
+def test_with_the_coupling_deceleration_disturbs_altitude_no_more_than_acceleration(coupled):
+    print(f"max |dh| accelerating {coupled['max_dh_accel']:.4f} m, decelerating {coupled['max_dh_decel']:.4f} m")
+    assert coupled["max_dh_decel"] <= coupled["max_dh_accel"]
+
+
+def test_the_coupling_cuts_the_deceleration_excursion_10_fold(enhanced, coupled):
+    """What the coupling does achieve after levelling: an order of magnitude
+    below eq. 14 alone (measured 12.8x in-process)."""
+    assert coupled["max_dh_decel"] < 0.1 * enhanced["max_dh_decel"]
 
 
 def test_basic_and_enhanced_differ_only_by_the_two_switches(ap_md):

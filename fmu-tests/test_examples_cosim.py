@@ -155,7 +155,8 @@ def test_demo_table_matches_a_second_run_through_fmpy(tmp_path):
     for run in table["runs"]:
         s = fmpy_cosim.with_overrides(base, {
             "plant": {"rotor_model": run["rotor_model"]},
-            "autopilot": {"enhanced_altitude": run["enhanced"], "enhanced_azimuth": run["enhanced"]},
+            "autopilot": {"enhanced_altitude": run["enhanced"], "enhanced_azimuth": run["enhanced"],
+                          "enhanced_velocity": run["enhanced_velocity"]},
         })
         m = fmpy_cosim.metrics(*fmpy_cosim.run(s, fmus))
         for key, value in m.items():

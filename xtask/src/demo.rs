@@ -4,13 +4,15 @@
 //!
 //! The demo packages the FMUs (cargo's incremental release build: a no-op
 //! when nothing changed), then flies `examples/scenarios/evaluation.toml`
-//! four times through `quadrotor_fmu::cosim` — the basic and the enhanced
-//! autopilot, each with the load-map rotors of the file (`rotor_model = 2`)
-//! and with the quadratic ones (`rotor_model = 1`) — and writes to
-//! `target/demo/`:
-//! * `evaluation_<autopilot>_<rotors>.csv`, one row per 10 ms;
-//! * `fig15_roll.png` … `fig20_azimuth.png`, basic and enhanced on the same
-//!   axes (load-map rotors), as the paper's Figs. 15–20;
+//! five times through `quadrotor_fmu::cosim` — the basic, the enhanced and
+//! the enhanced + flight-velocity coupling autopilot (§4.7) with the
+//! load-map rotors of the file (`rotor_model = 2`), the basic and the
+//! enhanced again with the quadratic ones (`rotor_model = 1`) — and writes
+//! to `target/demo/`:
+//! * `evaluation_<autopilot>_<rotors>.csv`, one row per 10 ms
+//!   (`<autopilot>` basic, enhanced or coupled);
+//! * `fig15_roll.png` … `fig20_azimuth.png`, the three autopilots on the
+//!   same axes (load-map rotors), as the paper's Figs. 15–20;
 //! * `table.md` and `table.json`: the table printed at the end;
 //! * `replay.html`: the basic and the enhanced flight (load-map rotors) in
 //!   3-D with interactive plots and the table, one self-contained page
@@ -33,37 +35,55 @@ use crate::{package, repo_root};
 pub struct Variant {
     /// Both enhancements on (docs/ARCHITECTURE.md §4) or both off.
     pub enhanced: bool,
+    /// The flight-velocity coupling (§4.7, `enhanced_velocity`) on as well;
+    /// flown with the load-map rotors only, whose inflow its model is
+    /// fitted to (with the quadratic rotors there is no inflow effect to
+    /// compensate and the model would add one).
+    pub coupled: bool,
     /// `rotor_model` of the plant: 2 load map, 1 quadratic.
     pub rotor_model: i64,
 }
 
 impl Variant {
-    /// The four flights, in the order flown.
-    pub const ALL: [Variant; 4] = [
-        Variant {
-            enhanced: false,
-            rotor_model: 2,
-        },
-        Variant {
-            enhanced: true,
-            rotor_model: 2,
-        },
-        Variant {
-            enhanced: false,
-            rotor_model: 1,
-        },
-        Variant {
-            enhanced: true,
-            rotor_model: 1,
-        },
+    /// The five flights, in the order flown.
+    pub const ALL: [Variant; 5] = [
+        Variant::new(false, false, 2),
+        Variant::new(true, false, 2),
+        Variant::new(true, true, 2),
+        Variant::new(false, false, 1),
+        Variant::new(true, false, 1),
     ];
 
-    /// "basic" / "enhanced".
+    const fn new(enhanced: bool, coupled: bool, rotor_model: i64) -> Variant {
+        Variant {
+            enhanced,
+            coupled,
+            rotor_model,
+        }
+    }
+
+    /// Is this the flight of (enhanced, coupled) with `rotor_model`.
+    pub fn is(self, enhanced: bool, coupled: bool, rotor_model: i64) -> bool {
+        self == Variant::new(enhanced, coupled, rotor_model)
+    }
+
+    /// "basic" / "enhanced" / "coupled" (enhanced + velocity coupling): the
+    /// name in file names and data.
     pub fn autopilot(self) -> &'static str {
-        if self.enhanced {
-            "enhanced"
+        match (self.enhanced, self.coupled) {
+            (_, true) => "coupled",
+            (true, false) => "enhanced",
+            (false, false) => "basic",
+        }
+    }
+
+    /// "basic" / "enhanced" / "enhanced + coupling": the name in tables
+    /// and legends.
+    pub fn label(self) -> &'static str {
+        if self.coupled {
+            "enhanced + coupling"
         } else {
-            "basic"
+            self.autopilot()
         }
     }
 
@@ -87,9 +107,12 @@ impl Variant {
         s.name = self.stem();
         s.set_start("plant", "rotor_model", self.rotor_model)
             .map_err(|e| e.to_string())?;
-        for switch in ["enhanced_altitude", "enhanced_azimuth"] {
-            s.set_start("autopilot", switch, self.enhanced)
-                .map_err(|e| e.to_string())?;
+        for (switch, on) in [
+            ("enhanced_altitude", self.enhanced),
+            ("enhanced_azimuth", self.enhanced),
+            ("enhanced_velocity", self.coupled),
+        ] {
+            s.set_start("autopilot", switch, on).map_err(|e| e.to_string())?;
         }
         Ok(s)
     }
@@ -181,7 +204,7 @@ pub fn demo() -> Result<(), String> {
     let recs: Vec<(&str, &Recording)> = runs
         .iter()
         .filter(|(v, ..)| v.rotor_model == 2)
-        .map(|(v, r, ..)| (v.autopilot(), r))
+        .map(|(v, r, ..)| (v.label(), r))
         .collect();
     let figures = draw_figures(&out, &recs)?;
     let table = table(
@@ -198,7 +221,7 @@ pub fn demo() -> Result<(), String> {
     .map_err(|e| e.to_string())?;
     let loadmap = |enhanced: bool| {
         runs.iter()
-            .find(|(v, ..)| v.enhanced == enhanced && v.rotor_model == 2)
+            .find(|(v, ..)| v.is(enhanced, false, 2))
             .map(|(_, r, ..)| r)
             .ok_or("the demo flew no load-map flight")
     };
@@ -225,9 +248,9 @@ pub fn demo() -> Result<(), String> {
 
 /// The table of the demo (Markdown).
 pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
-    let find = |enhanced: bool, rotor_model: i64| {
+    let find = |enhanced: bool, coupled: bool| {
         runs.iter()
-            .find(|(v, ..)| v.enhanced == enhanced && v.rotor_model == rotor_model)
+            .find(|(v, ..)| v.is(enhanced, coupled, 2))
             .map(|(_, m, ..)| *m)
     };
     let mut s = String::new();
@@ -235,41 +258,33 @@ pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
         "## Evaluation manoeuvre (docs/ARCHITECTURE.md §6): 45°/45° roll and pitch, altitude and azimuth held\n\n",
     );
     s.push_str(
-        "Load-map rotors (rotor_model = 2), 1 ms communication step, through Quadrotor.fmu and Autopilot.fmu.\n\n",
+        "Load-map rotors (rotor_model = 2), 1 ms communication step, through Quadrotor.fmu and Autopilot.fmu; \
+         the same gains in every column.\n\n",
     );
-    s.push_str("| | basic | enhanced | enhanced / basic |\n|---|---:|---:|---:|\n");
-    if let (Some(b), Some(e)) = (find(false, 2), find(true, 2)) {
-        let row = |name: &str, b: f64, e: f64, unit: &str, scale: f64| {
-            format!(
-                "| {name} [{unit}] | {:.4} | {:.4} | {:.3} |\n",
+    s.push_str(
+        "| | basic | enhanced | enhanced + coupling | enhanced / basic | (enhanced + coupling) / basic |\n\
+         |---|---:|---:|---:|---:|---:|\n",
+    );
+    if let (Some(b), Some(e), Some(c)) = (find(false, false), find(true, false), find(true, true)) {
+        let ratio = |x: f64, b: f64| if b != 0.0 { x / b } else { f64::NAN };
+        let deg = 180.0 / std::f64::consts::PI;
+        let rows: [(&str, &str, fn(&Metrics) -> f64, f64); 4] = [
+            ("peak horizontal speed", "m/s", |m| m.peak_speed, 1.0),
+            ("peak inclination", "deg", |m| m.peak_inclination, deg),
+            ("ISE altitude ∫(h − h_hold)² dt", "m²·s", |m| m.ise_altitude, 1.0),
+            ("ISE azimuth ∫(ψ − ψ_ref)² dt", "rad²·s", |m| m.ise_azimuth, 1.0),
+        ];
+        for (name, unit, value, scale) in rows {
+            let (b, e, c) = (value(&b), value(&e), value(&c));
+            s.push_str(&format!(
+                "| {name} [{unit}] | {:.4} | {:.4} | {:.4} | {:.3} | {:.4} |\n",
                 b * scale,
                 e * scale,
-                if b != 0.0 { e / b } else { f64::NAN }
-            )
-        };
-        let deg = 180.0 / std::f64::consts::PI;
-        s.push_str(&row("peak horizontal speed", b.peak_speed, e.peak_speed, "m/s", 1.0));
-        s.push_str(&row(
-            "peak inclination",
-            b.peak_inclination,
-            e.peak_inclination,
-            "deg",
-            deg,
-        ));
-        s.push_str(&row(
-            "ISE altitude ∫(h − h_hold)² dt",
-            b.ise_altitude,
-            e.ise_altitude,
-            "m²·s",
-            1.0,
-        ));
-        s.push_str(&row(
-            "ISE azimuth ∫(ψ − ψ_ref)² dt",
-            b.ise_azimuth,
-            e.ise_azimuth,
-            "rad²·s",
-            1.0,
-        ));
+                c * scale,
+                ratio(e, b),
+                ratio(c, b)
+            ));
+        }
     }
     s.push_str(
         "\nPaper (section 3, Table 1): \"Integral Square Errors (ISE) are much lower for enhancement \
@@ -280,7 +295,7 @@ pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
     for (v, m, ..) in runs {
         s.push_str(&format!(
             "| {} | {} | {:.3} | {:.3} | {:.4} |\n",
-            v.autopilot(),
+            v.label(),
             v.rotors(),
             m.peak_speed,
             m.altitude_loss,
@@ -311,6 +326,7 @@ pub fn table_json(runs: &[(Variant, Metrics)]) -> String {
             serde_json::json!({
                 "name": v.stem(),
                 "enhanced": v.enhanced,
+                "enhanced_velocity": v.coupled,
                 "rotor_model": v.rotor_model,
                 "peak_speed": m.peak_speed,
                 "peak_inclination": m.peak_inclination,
@@ -649,9 +665,10 @@ mod tests {
             "{} vs {ise}",
             m.ise_altitude
         );
-        let text = table(&[(Variant::ALL[0], m, 1.0, 40_000), (Variant::ALL[1], m, 1.0, 40_000)]);
+        let runs: Vec<_> = Variant::ALL[..3].iter().map(|v| (*v, m, 1.0, 40_000)).collect();
+        let text = table(&runs);
         assert!(
-            text.contains("| peak horizontal speed [m/s] | 7.8262 | 7.8262 | 1.000 |"),
+            text.contains("| peak horizontal speed [m/s] | 7.8262 | 7.8262 | 7.8262 | 1.000 | 1.0000 |"),
             "{text}"
         );
     }
@@ -659,17 +676,19 @@ mod tests {
     #[test]
     fn variants_override_the_scenario() {
         let base = Scenario::load(repo_root().join("examples/scenarios/evaluation.toml")).unwrap();
-        let s = Variant {
-            enhanced: true,
-            rotor_model: 1,
-        }
-        .apply(&base)
-        .unwrap();
+        let s = Variant::new(true, false, 1).apply(&base).unwrap();
         let ap = s.fmus.iter().find(|f| f.instance == "autopilot").unwrap();
         assert_eq!(ap.start["enhanced_altitude"], toml::Value::Boolean(true));
         assert_eq!(ap.start["enhanced_azimuth"], toml::Value::Boolean(true));
+        assert_eq!(ap.start["enhanced_velocity"], toml::Value::Boolean(false));
         let plant = s.fmus.iter().find(|f| f.instance == "plant").unwrap();
         assert_eq!(plant.start["rotor_model"], toml::Value::Integer(1));
         assert_eq!(s.name, "evaluation_enhanced_quadratic");
+        let c = Variant::ALL[2].apply(&base).unwrap();
+        let ap = c.fmus.iter().find(|f| f.instance == "autopilot").unwrap();
+        for switch in ["enhanced_altitude", "enhanced_azimuth", "enhanced_velocity"] {
+            assert_eq!(ap.start[switch], toml::Value::Boolean(true), "{switch}");
+        }
+        assert_eq!(c.name, "evaluation_coupled_loadmap");
     }
 }

@@ -224,16 +224,14 @@ pub fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
         ("ISE azimuth ∫(ψ − ψ_ref)² dt", "rad²·s", |m| m.ise_azimuth, 1.0),
         ("altitude loss h(0) − min h", "m", |m| m.altitude_loss, 1.0),
     ];
-    // columns: each run in the order given, then the ratios
-    let pairs: Vec<(i64, Metrics, Metrics)> = [2, 1]
+    // columns: each run in the order given, then each enhanced run's
+    // ratio to the basic run with the same rotors
+    let ratios: Vec<(Variant, Metrics, Metrics)> = runs
         .iter()
-        .filter_map(|&rm| {
-            let find = |e: bool| {
-                runs.iter()
-                    .find(|(v, _)| v.enhanced == e && v.rotor_model == rm)
-                    .map(|(_, m)| *m)
-            };
-            Some((rm, find(false)?, find(true)?))
+        .filter(|(v, _)| v.enhanced)
+        .filter_map(|(v, m)| {
+            let basic = runs.iter().find(|(b, _)| b.is(false, false, v.rotor_model))?;
+            Some((*v, basic.1, *m))
         })
         .collect();
     let mut s = String::from("<table id=\"ise-table\">\n<thead><tr><th></th>");
@@ -242,15 +240,16 @@ pub fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
             s,
             "<th data-run=\"{}\">{}<br><small>{} rotors</small></th>",
             v.stem(),
-            v.autopilot(),
+            escape_html(v.label()),
             if v.rotor_model == 1 { "quadratic" } else { "load-map" }
         );
     }
-    for (rm, ..) in &pairs {
+    for (v, ..) in &ratios {
         let _ = write!(
             s,
-            "<th>enhanced / basic<br><small>{} rotors</small></th>",
-            if *rm == 1 { "quadratic" } else { "load-map" }
+            "<th>{} / basic<br><small>{} rotors</small></th>",
+            escape_html(v.label()),
+            if v.rotor_model == 1 { "quadratic" } else { "load-map" }
         );
     }
     s.push_str("</tr></thead>\n<tbody>\n");
@@ -259,7 +258,7 @@ pub fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
         for (v, m) in runs {
             let _ = write!(s, "<td data-run=\"{}\">{:.4}</td>", v.stem(), value(m) * scale);
         }
-        for (_, b, e) in &pairs {
+        for (_, b, e) in &ratios {
             let (b, e) = (value(b), value(e));
             let _ = write!(s, "<td>{:.3}</td>", if b != 0.0 { e / b } else { f64::NAN });
         }
@@ -334,6 +333,8 @@ fn read_table_json(path: &Path) -> Result<Vec<(Variant, Metrics)>, String> {
                 enhanced: r["enhanced"]
                     .as_bool()
                     .ok_or_else(|| format!("{}: a run has no enhanced", path.display()))?,
+                // absent from tables written before the coupling was flown
+                coupled: r["enhanced_velocity"].as_bool().unwrap_or(false),
                 rotor_model: r["rotor_model"]
                     .as_i64()
                     .ok_or_else(|| format!("{}: a run has no rotor_model", path.display()))?,
@@ -392,7 +393,7 @@ pub fn replay(args: ReplayArgs) -> Result<(), String> {
     let find = |enhanced: bool| {
         recordings
             .iter()
-            .find(|(v, _)| v.enhanced == enhanced && v.rotor_model == 2)
+            .find(|(v, _)| v.is(enhanced, false, 2))
             .map(|(_, r)| r)
             .ok_or_else(|| {
                 format!(

@@ -3,8 +3,15 @@
 //! rejection, velocity, azimuth and climb steps, and the evaluation
 //! manoeuvre of docs/ARCHITECTURE.md §6. The same specifications are checked through the
 //! packaged FMUs in `fmu-tests/test_autopilot_closed_loop.py`.
+//!
+//! Every specification test flies twice: with the default autopilot (every
+//! enhancement off) and with all three enhancements on (inclination
+//! compensation, washout azimuth coupling and the flight-velocity coupling
+//! of §4.7, the demo's third column), the same gains: the coupling must meet
+//! the specifications the default autopilot meets (issue #10, "no
+//! regression elsewhere").
 
-use cosim::closed_loop::{get_real, report, run_manoeuvre, set_real, ClosedLoop, QuadrotorLoop};
+use cosim::closed_loop::{get_real, report, run_manoeuvre, set_by_name, set_real, ClosedLoop, QuadrotorLoop, Value};
 use cosim::metrics::wrap_angle as wrap_pi;
 use quadrotor_autopilot::Autopilot;
 use quadrotor_plant::Quadrotor;
@@ -18,13 +25,34 @@ fn default_plant() -> Quadrotor {
     Quadrotor::with_aero(common::default_aero())
 }
 
-fn closed_loop(plant: impl FnOnce(&mut Quadrotor), ap: impl FnOnce(&mut Autopilot)) -> QuadrotorLoop {
+/// The two autopilots every specification is checked with.
+#[derive(Debug, Clone, Copy)]
+enum Config {
+    /// The default parameters: every enhancement off.
+    Default,
+    /// `enhanced_altitude`, `enhanced_azimuth` and `enhanced_velocity` on.
+    Coupled,
+}
+
+const CONFIGS: [Config; 2] = [Config::Default, Config::Coupled];
+
+impl Config {
+    fn autopilot(self) -> Autopilot {
+        let mut a = Autopilot::default();
+        if let Config::Coupled = self {
+            for switch in ["enhanced_altitude", "enhanced_azimuth", "enhanced_velocity"] {
+                set_by_name(&mut a, switch, Value::Boolean(true)).unwrap();
+            }
+        }
+        a
+    }
+}
+
+fn closed_loop(config: Config, plant: impl FnOnce(&mut Quadrotor)) -> QuadrotorLoop {
     let mut q = default_plant();
     set_real(&mut q, "z0", -50.0).unwrap();
     plant(&mut q);
-    let mut a = Autopilot::default();
-    ap(&mut a);
-    ClosedLoop::new(q, a, H).unwrap()
+    ClosedLoop::new(q, config.autopilot(), H).unwrap()
 }
 
 /// Run until `t_end`, calling `each` after every step.
@@ -66,58 +94,59 @@ fn step_figures(samples: &[(f64, f64)], t_step: f64, start: f64, target: f64, ba
 /// within 1 cm and the azimuth within 0.1° for 30 s.
 #[test]
 fn hover_holds_altitude_and_azimuth() {
-    let mut cl = closed_loop(
-        |q| {
+    for config in CONFIGS {
+        let mut cl = closed_loop(config, |q| {
             let mass = get_real(q, "mass").unwrap();
             set_real(q, "mass", mass * 1.03).unwrap();
             set_real(q, "phi0", 0.03).unwrap();
             set_real(q, "theta0", -0.02).unwrap();
-        },
-        |_| {},
-    );
-    run_until(&mut cl, 5.0, |_| {});
-    let h_hold = cl.controller_output("altitude_hold").unwrap();
-    let (mut dh, mut dpsi) = (0.0f64, 0.0f64);
-    run_until(&mut cl, 35.0, |cl| {
-        dh = dh.max((cl.altitude() - h_hold).abs());
-        dpsi = dpsi.max(wrap_pi(cl.plant_output("psi").unwrap()).abs());
-    });
-    println!(
-        "hover: max |dh| = {dh:.3e} m, max |dpsi| = {:.3e} deg",
-        dpsi.to_degrees()
-    );
-    assert!(dh < 0.01, "{dh}");
-    assert!(dpsi < 0.1f64.to_radians(), "{dpsi}");
+        });
+        run_until(&mut cl, 5.0, |_| {});
+        let h_hold = cl.controller_output("altitude_hold").unwrap();
+        let (mut dh, mut dpsi) = (0.0f64, 0.0f64);
+        run_until(&mut cl, 35.0, |cl| {
+            dh = dh.max((cl.altitude() - h_hold).abs());
+            dpsi = dpsi.max(wrap_pi(cl.plant_output("psi").unwrap()).abs());
+        });
+        println!(
+            "{config:?} hover: max |dh| = {dh:.3e} m, max |dpsi| = {:.3e} deg",
+            dpsi.to_degrees()
+        );
+        assert!(dh < 0.01, "{config:?}: {dh}");
+        assert!(dpsi < 0.1f64.to_radians(), "{config:?}: {dpsi}");
+    }
 }
 
 /// A +40 rad/s offset on rotor 1's command (a weak motor's opposite: a
 /// rotor that runs fast) for 10 s: velocity, altitude and azimuth come back.
 #[test]
 fn rotor_speed_disturbance_is_rejected() {
-    let mut cl = closed_loop(|_| {}, |_| {});
-    run_until(&mut cl, 1.0, |_| {});
-    cl.command_offset = vec![("omega_cmd_1".into(), 40.0)];
-    let (mut dh, mut dpsi, mut dv) = (0.0f64, 0.0f64, 0.0f64);
-    run_until(&mut cl, 11.0, |cl| {
-        dh = dh.max((cl.altitude() - 50.0).abs());
-        dpsi = dpsi.max(wrap_pi(cl.plant_output("psi").unwrap()).abs());
-        dv = dv.max(cl.horizontal_speed());
-    });
-    let (h_end, psi_end, v_end) = (cl.altitude(), cl.plant_output("psi").unwrap(), cl.horizontal_speed());
-    println!(
-        "disturbance: peak dh {dh:.3} m, dpsi {:.2} deg, speed {dv:.3} m/s; after 10 s: dh {:.2e} m, dpsi {:.2e} deg, speed {:.2e} m/s",
-        dpsi.to_degrees(),
-        h_end - 50.0,
-        psi_end.to_degrees(),
-        v_end
-    );
-    assert!((h_end - 50.0).abs() < 0.01);
-    assert!(psi_end.abs() < 0.1f64.to_radians());
-    assert!(v_end < 0.05);
+    for config in CONFIGS {
+        let mut cl = closed_loop(config, |_| {});
+        run_until(&mut cl, 1.0, |_| {});
+        cl.command_offset = vec![("omega_cmd_1".into(), 40.0)];
+        let (mut dh, mut dpsi, mut dv) = (0.0f64, 0.0f64, 0.0f64);
+        run_until(&mut cl, 11.0, |cl| {
+            dh = dh.max((cl.altitude() - 50.0).abs());
+            dpsi = dpsi.max(wrap_pi(cl.plant_output("psi").unwrap()).abs());
+            dv = dv.max(cl.horizontal_speed());
+        });
+        let (h_end, psi_end, v_end) = (cl.altitude(), cl.plant_output("psi").unwrap(), cl.horizontal_speed());
+        println!(
+            "{config:?} disturbance: peak dh {dh:.3} m, dpsi {:.2} deg, speed {dv:.3} m/s; after 10 s: dh {:.2e} m, dpsi {:.2e} deg, speed {:.2e} m/s",
+            dpsi.to_degrees(),
+            h_end - 50.0,
+            psi_end.to_degrees(),
+            v_end
+        );
+        assert!((h_end - 50.0).abs() < 0.01, "{config:?}");
+        assert!(psi_end.abs() < 0.1f64.to_radians(), "{config:?}");
+        assert!(v_end < 0.05, "{config:?}");
+    }
 }
 
-fn velocity_step(lateral: bool) -> (StepFigures, f64) {
-    let mut cl = closed_loop(|_| {}, |_| {});
+fn velocity_step(config: Config, lateral: bool) -> (StepFigures, f64) {
+    let mut cl = closed_loop(config, |_| {});
     run_until(&mut cl, 1.0, |_| {});
     if lateral {
         cl.set_controller("v_ref", 5.0).unwrap();
@@ -136,83 +165,91 @@ fn velocity_step(lateral: bool) -> (StepFigures, f64) {
 
 #[test]
 fn forward_velocity_step() {
-    let (f, dh) = velocity_step(false);
-    println!(
-        "forward 0->5 m/s: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
-        f.settling_time,
-        f.overshoot * 100.0
-    );
-    assert!(f.settling_time < 5.0 && f.overshoot < 0.2 && dh < 0.5);
+    for config in CONFIGS {
+        let (f, dh) = velocity_step(config, false);
+        println!(
+            "{config:?} forward 0->5 m/s: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
+            f.settling_time,
+            f.overshoot * 100.0
+        );
+        assert!(f.settling_time < 5.0 && f.overshoot < 0.2 && dh < 0.5, "{config:?}");
+    }
 }
 
 #[test]
 fn lateral_velocity_step() {
-    let (f, dh) = velocity_step(true);
-    println!(
-        "lateral 0->5 m/s: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
-        f.settling_time,
-        f.overshoot * 100.0
-    );
-    assert!(f.settling_time < 5.0 && f.overshoot < 0.2 && dh < 0.5);
+    for config in CONFIGS {
+        let (f, dh) = velocity_step(config, true);
+        println!(
+            "{config:?} lateral 0->5 m/s: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
+            f.settling_time,
+            f.overshoot * 100.0
+        );
+        assert!(f.settling_time < 5.0 && f.overshoot < 0.2 && dh < 0.5, "{config:?}");
+    }
 }
 
 #[test]
 fn azimuth_step_of_90_degrees() {
-    let mut cl = closed_loop(|_| {}, |_| {});
-    run_until(&mut cl, 1.0, |_| {});
-    cl.set_controller("psi_ref", std::f64::consts::FRAC_PI_2).unwrap();
-    let mut samples = Vec::new();
-    let mut dh = 0.0f64;
-    run_until(&mut cl, 9.0, |cl| {
-        samples.push((cl.time(), cl.plant_output("psi").unwrap()));
-        dh = dh.max((cl.altitude() - 50.0).abs());
-    });
-    let f = step_figures(&samples, 1.0, 0.0, std::f64::consts::FRAC_PI_2, 0.1);
-    println!(
-        "azimuth 0->90 deg: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
-        f.settling_time,
-        f.overshoot * 100.0
-    );
-    assert!(f.settling_time < 5.0 && f.overshoot < 0.2);
+    for config in CONFIGS {
+        let mut cl = closed_loop(config, |_| {});
+        run_until(&mut cl, 1.0, |_| {});
+        cl.set_controller("psi_ref", std::f64::consts::FRAC_PI_2).unwrap();
+        let mut samples = Vec::new();
+        let mut dh = 0.0f64;
+        run_until(&mut cl, 9.0, |cl| {
+            samples.push((cl.time(), cl.plant_output("psi").unwrap()));
+            dh = dh.max((cl.altitude() - 50.0).abs());
+        });
+        let f = step_figures(&samples, 1.0, 0.0, std::f64::consts::FRAC_PI_2, 0.1);
+        println!(
+            "{config:?} azimuth 0->90 deg: settling (10 %) {:.2} s, overshoot {:.1} %, max |dh| {dh:.3} m",
+            f.settling_time,
+            f.overshoot * 100.0
+        );
+        assert!(f.settling_time < 5.0 && f.overshoot < 0.2, "{config:?}");
+    }
 }
 
 #[test]
 fn climb_then_hold() {
-    let mut cl = closed_loop(|_| {}, |_| {});
-    run_until(&mut cl, 1.0, |_| {});
-    cl.set_controller("climb_rate_ref", 2.0).unwrap();
-    let mut climb = Vec::new();
-    run_until(&mut cl, 6.0, |cl| {
-        climb.push((cl.time(), -cl.plant_output("v_d").unwrap()))
-    });
-    cl.set_controller("climb_rate_ref", 0.0).unwrap();
-    let latched_at = cl.altitude();
-    let mut overshoot = 0.0f64;
-    run_until(&mut cl, 16.0, |cl| {
-        overshoot = overshoot.max(cl.altitude() - latched_at)
-    });
-    let f = step_figures(&climb, 1.0, 0.0, 2.0, 0.1);
-    let hold = cl.controller_output("altitude_hold").unwrap();
-    println!(
-        "climb 2 m/s: settling {:.2} s, overshoot {:.1} %; latched {latched_at:.3} m, hold {hold:.3} m, rise past it {overshoot:.3} m, final error {:.2e} m",
-        f.settling_time,
-        f.overshoot * 100.0,
-        cl.altitude() - hold
-    );
-    assert_eq!(
-        hold, latched_at,
-        "the hold is the altitude where the demand returned to zero"
-    );
-    assert!(f.settling_time < 5.0);
-    assert!((cl.altitude() - hold).abs() < 0.01);
+    for config in CONFIGS {
+        let mut cl = closed_loop(config, |_| {});
+        run_until(&mut cl, 1.0, |_| {});
+        cl.set_controller("climb_rate_ref", 2.0).unwrap();
+        let mut climb = Vec::new();
+        run_until(&mut cl, 6.0, |cl| {
+            climb.push((cl.time(), -cl.plant_output("v_d").unwrap()))
+        });
+        cl.set_controller("climb_rate_ref", 0.0).unwrap();
+        let latched_at = cl.altitude();
+        let mut overshoot = 0.0f64;
+        run_until(&mut cl, 16.0, |cl| {
+            overshoot = overshoot.max(cl.altitude() - latched_at)
+        });
+        let f = step_figures(&climb, 1.0, 0.0, 2.0, 0.1);
+        let hold = cl.controller_output("altitude_hold").unwrap();
+        println!(
+            "{config:?} climb 2 m/s: settling {:.2} s, overshoot {:.1} %; latched {latched_at:.3} m, hold {hold:.3} m, rise past it {overshoot:.3} m, final error {:.2e} m",
+            f.settling_time,
+            f.overshoot * 100.0,
+            cl.altitude() - hold
+        );
+        assert_eq!(
+            hold, latched_at,
+            "{config:?}: the hold is the altitude where the demand returned to zero"
+        );
+        assert!(f.settling_time < 5.0, "{config:?}");
+        assert!((cl.altitude() - hold).abs() < 0.01, "{config:?}");
+    }
 }
 
 /// docs/ARCHITECTURE.md §6 with the default plant and gains: both autopilots fly it
 /// through and recover (no saturation-induced loss of control), and the
 /// enhanced azimuth halves the ISE of azimuth at least. The altitude ratio
-/// is printed, not asserted: with the default plant both autopilots run
-/// into the rotors' limit at high speed (see the report and the xfail in
-/// fmu-tests/test_autopilot_closed_loop.py).
+/// is printed here; eq. 14's shortfall with the load-map rotors (no rotor
+/// reaches its limit: measured 0 % of the steps) is asserted in
+/// `autopilot_velocity_coupling.rs` and fmu-tests/test_autopilot_closed_loop.py.
 #[test]
 fn evaluation_manoeuvre_basic_vs_enhanced() {
     let basic = run_manoeuvre(default_plant(), Autopilot::default(), false, H).unwrap();

@@ -111,3 +111,169 @@ fn velocity_coupling_on_the_evaluation_manoeuvre() {
     // feed-forward stays within the rotors
     assert_eq!(coupled_run.saturated_fraction, 0.0);
 }
+
+// ------------------------------------------------------------ robustness ----
+
+/// A difference between the plant and what the autopilot was tuned for
+/// (issue #10's robustness cases). The autopilot keeps every default: its
+/// hover trim `omega_hover` and its thrust model (VC-1) are those of the
+/// default vehicle at ρ = 1.225 kg/m³ in still air.
+#[derive(Debug, Clone, Copy)]
+enum Case {
+    /// The plant's mass times the factor.
+    Mass(f64),
+    /// A steady wind [m/s] along (positive: with the flight) and across the
+    /// manoeuvre's track. The vehicle starts drifting with the air (ground
+    /// velocity = wind, airspeed 0), so the flight relative to the air is
+    /// the still-air flight; only the coupling, which sees the velocity
+    /// over ground, is misinformed by the wind.
+    Wind { along: f64, across: f64 },
+    /// The plant's air density times the factor: every rotor load (and the
+    /// fuselage drag) scales with ρ (the load map stores T/ρ, §3.4), so
+    /// 0.9 makes the rotors 10 % weaker at every Ω and inflow than the
+    /// autopilot's model believes.
+    Density(f64),
+}
+
+/// Unit vector (north, east) of the horizontal thrust at φ = θ = 45°, ψ = 0:
+/// the track of the evaluation manoeuvre. The disk normal −z_b has the
+/// horizontal components (−cos φ sin θ, sin φ) (ZYX, §1.2).
+fn track() -> (f64, f64) {
+    let a = std::f64::consts::FRAC_PI_4;
+    let (n, e) = (-a.cos() * a.sin(), a.sin());
+    let norm = n.hypot(e);
+    (n / norm, e / norm)
+}
+
+fn case_plant(case: Case) -> Quadrotor {
+    let mut q = plant();
+    match case {
+        Case::Mass(f) => {
+            let m = cosim::closed_loop::get_real(&q, "mass").unwrap();
+            set_real(&mut q, "mass", m * f).unwrap();
+        }
+        Case::Wind { along, across } => {
+            let (dn, de) = track();
+            // across: to the right of the track, (−d_e, d_n)
+            let (wn, we) = (along * dn - across * de, along * de + across * dn);
+            for (input, initial, x) in [("wind_n", "u0", wn), ("wind_e", "v0", we)] {
+                set_real(&mut q, input, x).unwrap();
+                // ψ0 = φ0 = θ0 = 0: the body axes are the NED axes
+                set_real(&mut q, initial, x).unwrap();
+            }
+        }
+        Case::Density(f) => {
+            let rho = cosim::closed_loop::get_real(&q, "rho").unwrap();
+            set_real(&mut q, "rho", rho * f).unwrap();
+        }
+    }
+    q
+}
+
+/// The evaluation manoeuvre with the basic, the enhanced and the enhanced +
+/// coupling autopilot on the plant of `case`; prints the row of the
+/// robustness table and checks the issue's requirement: the coupling makes
+/// neither ISE worse than the basic autopilot's.
+///
+/// Measured (ISE_h ratio basic/enhanced and basic/(enhanced + coupling);
+/// ISE_ψ ratio basic/(enhanced + coupling); share of steps with a rotor
+/// clamped), against 3.45 / 413 / 2.37 / 0 % with the nominal plant:
+///
+/// | case | ISE_h enh. | ISE_h coupl. | ISE_ψ coupl. | clamped |
+/// |---|---:|---:|---:|---:|
+/// | mass −20 % | 4.14 | 66.8 | 2.30 | 0 % |
+/// | mass +20 % | 1.10 | 1.85 | 2.35 | 22 % |
+/// | 5 m/s headwind | 3.45 | 38.9 | 2.35 | 0 % |
+/// | 5 m/s crosswind | 3.45 | 197 | 2.36 | 0 % |
+/// | rotors 10 % weaker (ρ × 0.9) | 3.16 | 213 | 2.32 | 0 % |
+///
+/// The coupling helps least with the heavier vehicle: at 60° it needs 2.4×
+/// the hover thrust of the default vehicle and the rotors reach `omega_max`
+/// in 22 % of the steps for every autopilot alike, so no feed-forward can
+/// add thrust there. Next least in the headwind: the coupling reads the
+/// velocity over ground, 5 m/s short of the airspeed along the track, and
+/// under-compensates the inflow (§4.7).
+fn robustness(case: Case) -> [cosim::closed_loop::ManoeuvreResult; 3] {
+    let basic = run_manoeuvre(case_plant(case), Autopilot::default(), false, H).unwrap();
+    let enhanced = run_manoeuvre(case_plant(case), Autopilot::default(), true, H).unwrap();
+    let coupled_run = run_manoeuvre(case_plant(case), coupled(), true, H).unwrap();
+    println!(
+        "{case:?}: ISE_h basic {:.4} enhanced {:.4} coupled {:.4} (ratios {:.2} / {:.2}); ISE_psi basic {:.5} enhanced {:.5} coupled {:.5} (ratios {:.2} / {:.2}); clamped {:.1} / {:.1} / {:.1} %",
+        basic.ise_altitude,
+        enhanced.ise_altitude,
+        coupled_run.ise_altitude,
+        basic.ise_altitude / enhanced.ise_altitude,
+        basic.ise_altitude / coupled_run.ise_altitude,
+        basic.ise_azimuth,
+        enhanced.ise_azimuth,
+        coupled_run.ise_azimuth,
+        basic.ise_azimuth / enhanced.ise_azimuth,
+        basic.ise_azimuth / coupled_run.ise_azimuth,
+        100.0 * basic.saturated_fraction,
+        100.0 * enhanced.saturated_fraction,
+        100.0 * coupled_run.saturated_fraction,
+    );
+    assert!(
+        coupled_run.ise_altitude <= basic.ise_altitude,
+        "{case:?}: the coupling makes ISE_h worse than the basic autopilot"
+    );
+    assert!(
+        coupled_run.ise_azimuth <= basic.ise_azimuth,
+        "{case:?}: the coupling makes ISE_psi worse than the basic autopilot"
+    );
+    [basic, enhanced, coupled_run]
+}
+
+#[test]
+fn robustness_to_a_lighter_vehicle() {
+    robustness(Case::Mass(0.8));
+}
+
+#[test]
+fn robustness_to_a_heavier_vehicle() {
+    robustness(Case::Mass(1.2));
+}
+
+#[test]
+fn robustness_to_a_headwind() {
+    wind_case(Case::Wind {
+        along: -5.0,
+        across: 0.0,
+    });
+}
+
+#[test]
+fn robustness_to_a_crosswind() {
+    wind_case(Case::Wind {
+        along: 0.0,
+        across: 5.0,
+    });
+}
+
+#[test]
+fn robustness_to_weaker_rotors() {
+    robustness(Case::Density(0.9));
+}
+
+/// In a steady wind, started drifting with the air, the basic and the
+/// enhanced autopilot fly the still-air flight (Galilean invariance: they
+/// use no velocity in attitude mode, and the plant's loads depend on the
+/// velocity relative to the air only).
+fn wind_case(case: Case) {
+    let [basic, enhanced, _] = robustness(case);
+    let still_basic = run_manoeuvre(plant(), Autopilot::default(), false, H).unwrap();
+    let still_enhanced = run_manoeuvre(plant(), Autopilot::default(), true, H).unwrap();
+    for (wind, still) in [(basic, still_basic), (enhanced, still_enhanced)] {
+        let rel = |a: f64, b: f64| (a - b).abs() / b;
+        println!(
+            "{case:?}: ISE_h {:.3e}, ISE_psi {:.3e} relative to still air",
+            rel(wind.ise_altitude, still.ise_altitude),
+            rel(wind.ise_azimuth, still.ise_azimuth)
+        );
+        // round-off only: v − v_wind is formed from other numbers in wind
+        // (measured ≤ 3e-13 in both ISEs); 1e-9 leaves room for other
+        // compilers' rounding and would catch any use of the ground velocity
+        assert!(rel(wind.ise_altitude, still.ise_altitude) < 1e-9);
+        assert!(rel(wind.ise_azimuth, still.ise_azimuth) < 1e-9);
+    }
+}
