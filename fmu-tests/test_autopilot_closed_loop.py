@@ -328,21 +328,15 @@ def test_the_coupling_reduces_ise_of_altitude_at_least_10_fold(basic, coupled):
     assert ratio >= 10.0
 
 
-def test_the_coupling_costs_no_azimuth(basic, enhanced, coupled):
-    """The coupling acts on the collective: ISE_psi is at least as low as with
-    the two enhancements alone (measured 0.0288 against 0.0296 rad2 s)."""
-    assert coupled["ise_psi"] <= enhanced["ise_psi"]
-    assert coupled["ise_psi"] < basic["ise_psi"]
-
-
-@pytest.mark.xfail(strict=True, reason=(
-    "issue #10's azimuth target is not met: the measured ratio is 2.37 (ISE_psi 0.0680 basic, 0.0288 "
-    "enhanced + coupling); the coupling is a collective feed-forward and adds nothing to the azimuth "
-    "washout's 2.30 (docs/ARCHITECTURE.md §6.4)"))
-def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, coupled):
+def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, enhanced, coupled):
+    """Issue #10's azimuth target (measured 4.49 in-process): the exact yaw-rate
+    target r* = -q tan(phi) (docs/ARCHITECTURE.md §4.7) in place of the
+    washout's small-angle one (2.30)."""
     ratio = basic["ise_psi"] / coupled["ise_psi"]
-    print(f"ISE_psi basic {basic['ise_psi']:.4g}, enhanced + coupling {coupled['ise_psi']:.4g}, ratio {ratio:.2f}")
+    print(f"ISE_psi basic {basic['ise_psi']:.4g}, enhanced {enhanced['ise_psi']:.4g}, "
+          f"enhanced + coupling {coupled['ise_psi']:.4g}, ratio {ratio:.2f}")
     assert ratio >= 3.0
+    assert coupled["ise_psi"] < enhanced["ise_psi"]
 
 
 @pytest.mark.xfail(strict=True, reason=(

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{8accaaf5-829e-57fb-953c-a7e3a9b03dc9}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{5a579651-a060-5955-a6c5-e147e1da6a98}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -298,7 +298,7 @@
       <Real unit="1/(rad.s)" start="-1500.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="enhanced_velocity" valueReference="232" causality="parameter" variability="tunable" initial="exact" description="Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too)">
+    <ScalarVariable name="enhanced_velocity" valueReference="232" causality="parameter" variability="tunable" initial="exact" description="Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too); with enhanced_azimuth, the exact yaw-rate target r* = -q tan(phi) times kd_psi replaces k_wf * WoF(phi*theta)">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 63 -->

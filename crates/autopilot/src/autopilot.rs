@@ -39,7 +39,7 @@
 use std::path::Path;
 
 use super::attitude_control::{pd, YawControl};
-use super::enhancements::{delta_omega_gamma, AzimuthCoupling};
+use super::enhancements::{delta_omega_gamma, kinematic_yaw_rate, AzimuthCoupling};
 use super::flight_level::FlightLevel;
 use super::mixer::{Mixer, PITCH, ROLL, YAW};
 use super::params::AutopilotParams;
@@ -235,7 +235,13 @@ impl Autopilot {
         // Enhancements.
         let d_omega = delta_omega_gamma(phi, theta, p.omega_hover);
         let wof = s.azimuth.washout_output(phi, theta);
-        let coupling = if p.enhanced_azimuth { p.k_wf * wof } else { 0.0 };
+        // With the third switch the exact rate target (VC-4) replaces the
+        // washout's small-angle one (docs/ARCHITECTURE.md §4.7).
+        let coupling = match (p.enhanced_azimuth, p.enhanced_velocity) {
+            (true, true) => p.yaw.kd * kinematic_yaw_rate(rq, phi),
+            (true, false) => p.k_wf * wof,
+            (false, _) => 0.0,
+        };
         // ΔΩ_v includes the inclination when both are on, so it replaces
         // eq. 14's ΔΩ then (docs/ARCHITECTURE.md §4.7).
         let d_omega_v = delta_omega_velocity(&p.thrust_model, m.v_ned, m.euler, p.omega_hover, p.enhanced_altitude);

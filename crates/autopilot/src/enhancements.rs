@@ -44,8 +44,34 @@
 //! and vanishes soon after the ramp, and long against the 1 ms sample and
 //! the motor lag: τ = 0.1 s, hence k_wf = −300/0.2 = −1500 (rad/s)/rad²
 //! with the default k_d,ψ = 300.
+//!
+//! # The exact rate target (with `enhanced_velocity`, docs/ARCHITECTURE.md §4.7)
+//!
+//! The washout's r* rests on approximations: small angles (tan Φ ≈ Φ;
+//! tan 45° = 1 against 0.785), the body rate q taken as Θ̇ with Φ̇ = Θ̇
+//! (equal angles), and the filter's lag τ. The third switch
+//! uses the kinematic condition itself: ψ̇ = 0 ⇔ q sin Φ + r cos Φ = 0,
+//!
+//! r* = −q·tan Φ   (VC-4)
+//!
+//! from the measured q and Φ, without filter and without tuning
+//! (k_d,ψ·r* is added to u_Ψ as the washout's term was, and replaces it).
+//! Φ is limited to ±[`KINEMATIC_ROLL_LIMIT`] (the attitude mode's limit of
+//! the references) so that the term stays finite near a vertical bank;
+//! u_Ψ is clamped to ±`max_yaw_command` after it as before.
 
 use super::washout::Washout;
+
+/// |Φ| the exact rate target (VC-4) uses at most \[rad\]: 80°, the limit of
+/// the attitude references (docs/ARCHITECTURE.md §4.1); tan 80° = 5.7.
+pub const KINEMATIC_ROLL_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
+
+/// The yaw rate that holds the Euler azimuth while the vehicle pitches at
+/// the body rate `q` \[rad/s\] with roll `phi` \[rad\]: r* = −q·tan Φ (VC-4)
+/// \[rad/s\], from ψ̇ = (q sin Φ + r cos Φ)/cos Θ = 0 (ZYX, §1.2).
+pub fn kinematic_yaw_rate(q: f64, phi: f64) -> f64 {
+    -q * phi.clamp(-KINEMATIC_ROLL_LIMIT, KINEMATIC_ROLL_LIMIT).tan()
+}
 
 /// Lowest cos γ the inclination compensation uses (γ ≈ 75.5°: ΔΩ ≤ Ω_H).
 pub const COS_GAMMA_FLOOR: f64 = 0.25;
@@ -96,6 +122,23 @@ mod tests {
             let lhs = (oh + d).powi(2) * cos_inclination(phi, theta);
             assert!((lhs - oh * oh).abs() < 1e-12 * oh * oh, "{phi} {theta}: {lhs}");
         }
+    }
+
+    /// r* of VC-4 makes the Euler azimuth rate ψ̇ = (q sin Φ + r cos Φ)/cos Θ
+    /// (the ZYX kinematics, written out here independently of the law)
+    /// vanish, to round-off (1e-15 of |q|), over attitudes within the limit;
+    /// beyond it the roll is taken at the limit.
+    #[test]
+    fn kinematic_rate_target_holds_the_azimuth() {
+        for (q, phi, theta) in [(0.7, 0.5, 0.3), (-1.2, -1.0, 0.8), (0.3, 0.0, 1.2), (2.0, 1.3, -0.4)] {
+            let r = kinematic_yaw_rate(q, phi);
+            let psi_dot = (q * phi.sin() + r * phi.cos()) / f64::cos(theta);
+            assert!(psi_dot.abs() < 1e-15 * q.abs() / theta.cos(), "{q} {phi}: {psi_dot}");
+        }
+        let limit = KINEMATIC_ROLL_LIMIT;
+        assert_eq!(kinematic_yaw_rate(1.0, 1.5), -limit.tan());
+        assert_eq!(kinematic_yaw_rate(1.0, -3.0), limit.tan());
+        assert!(kinematic_yaw_rate(1.0, std::f64::consts::FRAC_PI_2).is_finite());
     }
 
     /// The paper's manoeuvre: Φ = Θ = 45° → cos γ = ½ (γ = 60°), thrust

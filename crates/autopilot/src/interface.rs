@@ -569,7 +569,7 @@ fn variables() -> Vec<Variable<A>> {
     v.push(boolean(
         "enhanced_velocity",
         232,
-        "Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too)",
+        "Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too); with enhanced_azimuth, the exact yaw-rate target r* = -q tan(phi) times kd_psi replaces k_wf * WoF(phi*theta)",
         |m| m.params.enhanced_velocity,
         |m, x| {
             m.params.enhanced_velocity = x;

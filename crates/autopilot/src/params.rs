@@ -132,7 +132,10 @@ pub struct AutopilotParams {
     /// the collective increment ΔΩ_v of (VC-3) from the measured velocity
     /// and attitude, times k_γ, added to u_W. With `enhanced_altitude` it
     /// replaces eq. 14's ΔΩ (it includes the inclination); alone it
-    /// compensates the inflow only. Default off (the published results
+    /// compensates the inflow only. With `enhanced_azimuth` on as well,
+    /// the exact kinematic yaw-rate target r* = −q tan Φ (VC-4,
+    /// [`super::enhancements::kinematic_yaw_rate`]) times k_d,ψ replaces the
+    /// washout term k_wf·WoF(Φ·Θ). Default off (the published results
     /// unchanged).
     pub enhanced_velocity: bool,
     /// The autopilot's thrust model (VC-1): rotor radius R \[m\] and five

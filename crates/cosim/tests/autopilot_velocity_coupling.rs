@@ -55,13 +55,14 @@ fn excursions(mut a: Autopilot, enhanced: bool) -> (f64, f64) {
 /// The targets (#10). Measured on the project's machine (the run is
 /// deterministic, in-process, so the figures reproduce to round-off):
 /// ISE_h basic 2.7935, enhanced 0.8085, enhanced + coupling 0.0068 (ratio
-/// 413, target ≥ 10: met); ISE_ψ ratio 2.37 (target ≥ 3: NOT met, the
-/// coupling acts on the collective only); max |Δh| accelerating /
-/// decelerating 0.032 / 0.048 m with the coupling (target: deceleration
-/// no larger: NOT met, though 13× smaller than eq. 14's 0.614 m). The two
-/// missed targets are asserted as the measured shortfall (strict expected
-/// failures): when a change meets them these asserts fail and are to be
-/// replaced by the targets.
+/// 412, target ≥ 10: met); ISE_ψ basic 0.0680, enhanced 0.0296, enhanced +
+/// coupling 0.0151 (ratio 4.49, target ≥ 3: met, by the exact yaw-rate
+/// target VC-4; the collective term alone gave 2.37); max |Δh|
+/// accelerating / decelerating 0.032 / 0.048 m with the coupling (target:
+/// deceleration no larger: NOT met, though 13× smaller than eq. 14's
+/// 0.614 m). The missed target is asserted as the measured shortfall (a
+/// strict expected failure): when a change meets it this assert fails and
+/// is to be replaced by the target.
 #[test]
 fn velocity_coupling_on_the_evaluation_manoeuvre() {
     let basic = run_manoeuvre(plant(), Autopilot::default(), false, H).unwrap();
@@ -94,14 +95,8 @@ fn velocity_coupling_on_the_evaluation_manoeuvre() {
     );
     // met: the target
     assert!(basic.ise_altitude / coupled_run.ise_altitude >= 10.0);
-    // the coupling does not cost azimuth: at least eq. 14 + washout's ratio
-    // (2.30; the coupling's 2.37 measured)
-    assert!(basic.ise_azimuth / coupled_run.ise_azimuth >= basic.ise_azimuth / enhanced.ise_azimuth);
-    // expected failure (target ≥ 3 not met; measured 2.37)
-    assert!(
-        basic.ise_azimuth / coupled_run.ise_azimuth < 3.0,
-        "ISE_psi target met: assert >= 3 instead"
-    );
+    // met: the target (measured 4.49)
+    assert!(basic.ise_azimuth / coupled_run.ise_azimuth >= 3.0);
     // expected failure (target dec <= acc not met; measured 0.048 > 0.032 m)
     assert!(dec_c > acc_c, "deceleration target met: assert dec_c <= acc_c instead");
     // what the coupling does achieve in deceleration: an order of magnitude
@@ -177,19 +172,19 @@ fn case_plant(case: Case) -> Quadrotor {
 ///
 /// Measured (ISE_h ratio basic/enhanced and basic/(enhanced + coupling);
 /// ISE_ψ ratio basic/(enhanced + coupling); share of steps with a rotor
-/// clamped), against 3.45 / 413 / 2.37 / 0 % with the nominal plant:
+/// clamped), against 3.45 / 412 / 4.49 / 0 % with the nominal plant:
 ///
 /// | case | ISE_h enh. | ISE_h coupl. | ISE_ψ coupl. | clamped |
 /// |---|---:|---:|---:|---:|
-/// | mass −20 % | 4.14 | 66.8 | 2.30 | 0 % |
-/// | mass +20 % | 1.10 | 1.85 | 2.35 | 22 % |
-/// | 5 m/s headwind | 3.45 | 38.9 | 2.35 | 0 % |
-/// | 5 m/s crosswind | 3.45 | 197 | 2.36 | 0 % |
-/// | rotors 10 % weaker (ρ × 0.9) | 3.16 | 213 | 2.32 | 0 % |
+/// | mass −20 % | 4.14 | 66.7 | 4.24 | 0 % |
+/// | mass +20 % | 1.10 | 1.97 | 4.57 | 21 % |
+/// | 5 m/s headwind | 3.45 | 38.9 | 4.46 | 0 % |
+/// | 5 m/s crosswind | 3.45 | 201 | 4.49 | 0 % |
+/// | rotors 10 % weaker (ρ × 0.9) | 3.16 | 213 | 4.32 | 0 % |
 ///
 /// The coupling helps least with the heavier vehicle: at 60° it needs 2.4×
 /// the hover thrust of the default vehicle and the rotors reach `omega_max`
-/// in 22 % of the steps for every autopilot alike, so no feed-forward can
+/// in 21–22 % of the steps for every autopilot alike, so no feed-forward can
 /// add thrust there. Next least in the headwind: the coupling reads the
 /// velocity over ground, 5 m/s short of the airspeed along the track, and
 /// under-compensates the inflow (§4.7).
@@ -220,6 +215,14 @@ fn robustness(case: Case) -> [cosim::closed_loop::ManoeuvreResult; 3] {
     assert!(
         coupled_run.ise_azimuth <= basic.ise_azimuth,
         "{case:?}: the coupling makes ISE_psi worse than the basic autopilot"
+    );
+    // and the azimuth target of the nominal plant holds in every case
+    // (measured 4.24 to 4.57: VC-4 uses the measured q and Φ only, which no
+    // case misinforms)
+    assert!(
+        basic.ise_azimuth / coupled_run.ise_azimuth >= 3.0,
+        "{case:?}: ISE_psi ratio {}",
+        basic.ise_azimuth / coupled_run.ise_azimuth
     );
     [basic, enhanced, coupled_run]
 }
