@@ -112,6 +112,9 @@ def test_c_host_cosim_hovers_with_both_fmus(cosim_hover_binary, fmu_path, ap_fmu
     assert proc.stdout.rstrip().endswith("COSIM HOVER PASS")
 
 
+# a whole 40 s flight in Python plus its figures: minutes on a loaded
+# 2-core machine, not a hang (the file default of 180 s is for hangs)
+@pytest.mark.timeout(900)
 def test_fmpy_cosim_example_evaluation_writes_the_figures(fmu_path, ap_fmu_path, tmp_path):
     fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
     out = tmp_path / "out"
@@ -135,6 +138,8 @@ def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, ap_fmu_path, 
     assert max(rows[:, names.index("plant.phi")]) > math.radians(40)
 
 
+# the demo (five flights) and five fmpy flights: see above
+@pytest.mark.timeout(900)
 def test_demo_table_matches_a_second_run_through_fmpy(tmp_path):
     """`cargo xtask demo`'s numbers (target/demo/table.json) against the
     same manoeuvre flown by examples/fmpy_cosim.py in the master's call

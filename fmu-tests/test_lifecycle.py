@@ -97,6 +97,9 @@ def lost_bytes(stderr):
 
 
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
+# valgrind runs the plant ~50x slower (76 s alone, minutes beside another
+# worker): not a hang
+@pytest.mark.timeout(900)
 def test_life_cycles_under_valgrind_lose_nothing(lifecycle_binary, model):
     """No invalid access, and no byte lost per life cycle: the loss with 2N
     cycles equals the loss with N. What valgrind does count as lost is the

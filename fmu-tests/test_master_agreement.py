@@ -95,6 +95,8 @@ def test_ecos_runs_the_ssp_and_agrees_to_the_bit(scenario, fmu_dir, ssps, tmp_pa
 
 
 @ISOLATED
+# four importers fly the 40 s evaluation: minutes on a loaded machine
+@pytest.mark.timeout(900)
 def test_evaluation_manoeuvre_agrees_across_importers(fmu_path, ap_fmu_path, tmp_path):
     fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
     scenario = SCENARIOS / "evaluation.toml"

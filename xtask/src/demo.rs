@@ -268,7 +268,7 @@ pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
     if let (Some(b), Some(e), Some(c)) = (find(false, false), find(true, false), find(true, true)) {
         let ratio = |x: f64, b: f64| if b != 0.0 { x / b } else { f64::NAN };
         let deg = 180.0 / std::f64::consts::PI;
-        let rows: [(&str, &str, fn(&Metrics) -> f64, f64); 4] = [
+        let rows: [crate::replay::TableRow; 4] = [
             ("peak horizontal speed", "m/s", |m| m.peak_speed, 1.0),
             ("peak inclination", "deg", |m| m.peak_inclination, deg),
             ("ISE altitude ∫(h − h_hold)² dt", "m²·s", |m| m.ise_altitude, 1.0),

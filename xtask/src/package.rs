@@ -128,7 +128,16 @@ pub fn package() -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
+/// Write the archive next to `path` and rename it into place: a tool (or a
+/// test) that has the previous archive open keeps reading a whole file,
+/// and no reader ever sees a half-written one.
 fn write_fmu(path: &Path, s: &FmuSpec, binary: &[u8]) -> Result<(), String> {
+    let partial = path.with_extension("fmu.partial");
+    write_archive(&partial, s, binary)?;
+    std::fs::rename(&partial, path).map_err(|e| format!("{} -> {}: {e}", partial.display(), path.display()))
+}
+
+fn write_archive(path: &Path, s: &FmuSpec, binary: &[u8]) -> Result<(), String> {
     let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     // A fixed timestamp keeps the archive reproducible.

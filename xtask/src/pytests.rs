@@ -74,10 +74,19 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
     let python = ensure_venv()?;
     let root = repo_root();
     let mut pytest = Command::new(&python);
-    // the slowest tests are listed at the end (CI has a time budget)
-    pytest
-        .current_dir(&root)
-        .args(["-m", "pytest", "-q", "--durations=15", "fmu-tests"]);
+    // the slowest tests are listed at the end (CI has a time budget); two
+    // workers, each file on one (its module fixtures built once)
+    pytest.current_dir(&root).args([
+        "-m",
+        "pytest",
+        "-q",
+        "--durations=15",
+        "-n",
+        "2",
+        "--dist",
+        "loadfile",
+        "fmu-tests",
+    ]);
     for f in fmus {
         if f.file_name().is_some_and(|n| n == "Quadrotor.fmu") {
             pytest.env("QUADROTOR_FMU", f);

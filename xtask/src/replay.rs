@@ -210,7 +210,7 @@ fn escape_html(s: &str) -> String {
 
 /// A row of the table: the metric's name, its unit, its value and the
 /// factor to that unit.
-type TableRow = (&'static str, &'static str, fn(&Metrics) -> f64, f64);
+pub(crate) type TableRow = (&'static str, &'static str, fn(&Metrics) -> f64, f64);
 
 /// The table of figures of merit (HTML): one row per metric, a column per
 /// flight, and enhanced / basic for each rotor model flown with both.

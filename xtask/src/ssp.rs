@@ -37,12 +37,27 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use cosim::fmu_archive::{Causality, FmuArchive, VarType};
-use cosim::scenario::evaluate;
+use cosim::scenario::{evaluate, FmuEntry};
 use cosim::{Endpoint, Scenario};
 
 use crate::repo_root;
 
 use fmi_export::fmi2::model_description::escape as xml_escape;
+
+/// The file name of instance `f`'s FMU in the archive's `resources/`: its
+/// entry in `renamed` (instance, file name) if it has one, else the name of
+/// its `[[fmu]]` file.
+fn archive_name(f: &FmuEntry, renamed: &[(String, String)]) -> Result<String, String> {
+    match renamed.iter().find(|(i, _)| *i == f.instance) {
+        Some((_, name)) => Ok(name.clone()),
+        None => Ok(f
+            .file
+            .file_name()
+            .ok_or_else(|| format!("instance {}: its FMU file {} has no name", f.instance, f.file.display()))?
+            .to_string_lossy()
+            .into_owned()),
+    }
+}
 
 /// The SystemStructure.ssd of `scenario` whose FMUs are in `fmu_dir`;
 /// `renamed` gives the file in the archive's `resources/` of the instances
@@ -136,15 +151,7 @@ pub fn system_structure(
         xml_escape(&scenario.description)
     ));
     for (f, a) in &archives {
-        let file = match renamed.iter().find(|(i, _)| *i == f.instance) {
-            Some((_, name)) => name.clone(),
-            None => f
-                .file
-                .file_name()
-                .ok_or("an FMU file has no name")?
-                .to_string_lossy()
-                .into_owned(),
-        };
+        let file = archive_name(f, renamed)?;
         x.push_str(&format!(
             "      <ssd:Component name=\"{}\" source=\"resources/{}\" type=\"application/x-fmu-sharedlibrary\">\n        <ssd:Connectors>\n",
             xml_escape(&f.instance),
@@ -343,15 +350,7 @@ pub fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path, series_outside
             }
             None => std::fs::read(fmu_dir.join(&f.file)).map_err(|e| format!("{}: {e}", f.file.display()))?,
         };
-        let name = match renamed.iter().find(|(i, _)| *i == f.instance) {
-            Some((_, name)) => name.clone(),
-            None => f
-                .file
-                .file_name()
-                .ok_or("an FMU file has no name")?
-                .to_string_lossy()
-                .into_owned(),
-        };
+        let name = archive_name(f, &renamed)?;
         if added.contains(&name) {
             continue;
         }
