@@ -31,6 +31,8 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ),
     // a signal source: knows the names it drives, not the models
     ("quadrotor-manoeuvre", &["flight-conventions", "fmi-export"]),
+    // a signal source like the manoeuvre: knows the plant's input names only
+    ("quadrotor-wind", &["fmi-export"]),
     (
         "cosim",
         &[
@@ -45,6 +47,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),
     ("quadrotor-fmu-manoeuvre", &["fmi-export", "quadrotor-manoeuvre"]),
+    ("quadrotor-fmu-wind", &["fmi-export", "quadrotor-wind"]),
     (
         "xtask",
         &[
@@ -54,6 +57,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-autopilot",
             "quadrotor-linear",
             "quadrotor-manoeuvre",
+            "quadrotor-wind",
             "cosim",
         ],
     ),

@@ -27,7 +27,7 @@ use xtask::repo_root;
 pub const DEFAULT_SEED: u64 = 0x15F0_22ED_C0DE_0015;
 
 /// The FMUs we ship.
-const FMUS: [&str; 4] = ["Quadrotor", "QuadrotorLinear", "Autopilot", "Manoeuvre"];
+const FMUS: [&str; 5] = ["Quadrotor", "QuadrotorLinear", "Autopilot", "Manoeuvre", "Wind"];
 
 fn parse_seed(s: &str) -> Result<u64, String> {
     let t = s.trim();
@@ -44,7 +44,7 @@ pub struct FuzzArgs {
     /// Total wall-clock time, split evenly over the FMUs.
     #[arg(long, default_value_t = 60)]
     pub seconds: u64,
-    /// Only this FMU (Quadrotor, QuadrotorLinear, Autopilot or Manoeuvre).
+    /// Only this FMU (Quadrotor, QuadrotorLinear, Autopilot, Manoeuvre or Wind).
     #[arg(long)]
     pub fmu: Option<String>,
     /// The run's seed (decimal or 0x-hex); a case is (seed, index).

@@ -8,6 +8,7 @@ use manoeuvre::Manoeuvre;
 use quadrotor_autopilot::Autopilot;
 use quadrotor_linear::QuadrotorLinear;
 use quadrotor_plant::Quadrotor;
+use wind::Wind;
 
 use crate::{cargo, run};
 use xtask::repo_root;
@@ -44,6 +45,7 @@ fn specs(loadmap: Option<&Path>) -> Result<Vec<FmuSpec>, String> {
     let a = Autopilot::default();
     let l = QuadrotorLinear::default();
     let m = Manoeuvre::default();
+    let w = Wind::default();
     Ok(vec![
         FmuSpec {
             id: Quadrotor::MODEL_IDENTIFIER,
@@ -87,6 +89,16 @@ fn specs(loadmap: Option<&Path>) -> Result<Vec<FmuSpec>, String> {
                     default_schedule()?.into_bytes(),
                 ),
             ],
+        },
+        FmuSpec {
+            id: Wind::MODEL_IDENTIFIER,
+            crate_name: "quadrotor-fmu-wind",
+            model_description: Wind::interface().model_description.clone(),
+            documentation: documentation::html::<Wind>(wind::interface::DOCUMENTATION_HTML, &w),
+            resources: vec![(
+                "README.txt".into(),
+                b"Resources of Wind.fmu (none are needed: the wind model has no data files).\n".to_vec(),
+            )],
         },
     ])
 }

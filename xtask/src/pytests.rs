@@ -91,6 +91,9 @@ pub fn run_pytests(fmus: &[PathBuf]) -> Result<(), String> {
         if f.file_name().is_some_and(|n| n == "Manoeuvre.fmu") {
             pytest.env("MANOEUVRE_FMU", f);
         }
+        if f.file_name().is_some_and(|n| n == "Wind.fmu") {
+            pytest.env("WIND_FMU", f);
+        }
     }
     run(
         pytest,

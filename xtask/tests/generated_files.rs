@@ -30,6 +30,14 @@ fn committed_autopilot_model_description_is_current() {
 }
 
 #[test]
+fn committed_wind_model_description_is_current() {
+    assert!(
+        repo("modelDescription/Wind.xml") == wind::Wind::interface().model_description,
+        "modelDescription/Wind.xml is stale: run `cargo xtask codegen`"
+    );
+}
+
+#[test]
 fn committed_c_header_is_current() {
     let generated = xtask::codegen::c_header().unwrap();
     assert!(
@@ -699,6 +707,39 @@ fn table_ranges_are_what_the_models_enforce() {
     ranged.sort_unstable();
     expected.sort_unstable();
     assert_eq!(ranged, expected);
+}
+
+/// Wind.fmu's ranges likewise: every ranged Real parameter refuses a value
+/// just outside its bounds by itself (setter or initialization).
+#[test]
+fn wind_table_ranges_are_what_the_model_enforces() {
+    let base = wind::Wind::default();
+    for v in wind::Wind::interface()
+        .table
+        .all()
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+    {
+        let Access::Real { set: Some(set), .. } = v.access else {
+            continue;
+        };
+        let refused = |x: f64| {
+            let mut m = base.clone();
+            set(&mut m, x).is_err() || m.exit_initialization(0.0, &mut MemoryLog::default()).is_err()
+        };
+        let (min, max) = (v.min.expect(v.name), v.max.expect(v.name));
+        assert!(
+            refused(min - 1e-9 * min.abs().max(1.0)),
+            "{}: below min accepted",
+            v.name
+        );
+        assert!(
+            refused(max + 1e-9 * max.abs().max(1.0)),
+            "{}: above max accepted",
+            v.name
+        );
+        assert!(!refused(min) && !refused(max), "{}: a bound itself is refused", v.name);
+    }
 }
 
 /// The GUID is a name-based UUID of the description's content: any change

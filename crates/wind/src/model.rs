@@ -1,0 +1,358 @@
+//! Wind.fmu's model (docs/ARCHITECTURE.md §14): the parameters of the four
+//! components, the altitude input, the turbulence on its fixed internal
+//! grid and the outputs at the last communication point.
+//!
+//! **Time.** The turbulence advances on the grid t_0 + k·`internal_step`.
+//! fmi2DoStep(t, h) takes n = h/`internal_step` internal steps and refuses
+//! an h that is not a whole multiple of it (to a relative 1e-6), with a
+//! message naming both: so every communication step that is a multiple of
+//! the internal step samples the same sequence, bit for bit, at their common
+//! points. The altitude input is held over the step (the value set before
+//! it); the outputs after the step are the wind at t + h for that altitude,
+//! and do not change until the next step (no direct feedthrough).
+
+use std::path::Path;
+
+use fmi_export::logging::ModelLog;
+use fmi_export::FmuModel;
+use serde::{Deserialize, Serialize};
+
+use crate::dryden::{Scales, Turbulence};
+use crate::{dryden, gust, shear, steady};
+
+/// The most internal steps one fmi2DoStep takes (about a second of CPU): a
+/// longer step is refused rather than hanging the importer.
+pub const MAX_SUBSTEPS: f64 = 1e7;
+
+/// One knot \[m/s\].
+pub const KNOT: f64 = 1852.0 / 3600.0;
+/// W20 of light turbulence, 15 kt \[m/s\] (MIL-F-8785C §3.7.3.4: 30 kt
+/// moderate, 45 kt severe).
+pub const LIGHT_W20: f64 = 15.0 * KNOT;
+/// W20 of moderate turbulence, 30 kt \[m/s\].
+pub const MODERATE_W20: f64 = 30.0 * KNOT;
+/// The bound of each output wind component \[m/s\]: Quadrotor.fmu's range
+/// of its wind inputs. The components' parameter bounds keep the sum below
+/// it but for a turbulence excursion of more than 15 σ; such a sum is
+/// clamped, with a warning.
+pub const WIND_RANGE: f64 = 250.0;
+
+/// The highest mean wind the shear profile may reach \[m/s\] (as
+/// `wind_speed`'s bound).
+pub const MAX_MEAN_SPEED: f64 = 100.0;
+
+/// The outputs at one communication point.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Outputs {
+    /// The wind velocity (NED) \[m/s\]: the sum of the components.
+    pub wind: [f64; 3],
+    /// The mean wind speed at the altitude (steady wind with shear) \[m/s\].
+    pub mean_speed: f64,
+    /// The discrete gust's speed \[m/s\].
+    pub gust_speed: f64,
+    /// The turbulence (u along the mean wind, v across it to the right,
+    /// w down) \[m/s\].
+    pub turbulence: [f64; 3],
+    /// The turbulence scales at the altitude.
+    pub sigma_u: f64,
+    /// σ_w \[m/s\].
+    pub sigma_w: f64,
+    /// L_u = L_v \[m\].
+    pub length_u: f64,
+    /// L_w \[m\].
+    pub length_w: f64,
+}
+
+/// The model: parameters (documented in the variable table,
+/// [`crate::interface`]), the input, the state and the outputs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[allow(missing_docs)] // the fields are the table's variables, described there
+pub struct Wind {
+    // ----- steady wind and shear -----
+    pub steady_wind: bool,
+    pub wind_speed: f64,
+    pub wind_direction: f64,
+    pub reference_height: f64,
+    pub wind_shear: bool,
+    pub roughness_length: f64,
+    // ----- discrete gust -----
+    pub gust: bool,
+    pub gust_amplitude: f64,
+    pub gust_length: f64,
+    pub gust_start: f64,
+    pub gust_direction: f64,
+    pub gust_elevation: f64,
+    // ----- turbulence -----
+    pub turbulence: bool,
+    pub turbulence_w20: f64,
+    pub airspeed: f64,
+    pub seed: i32,
+    pub internal_step: f64,
+    // ----- input -----
+    pub altitude: f64,
+    // ----- state -----
+    /// The start time t_0 of the internal grid \[s\].
+    pub start_time: f64,
+    /// Internal steps taken since t_0.
+    pub steps: u64,
+    /// The noise generator and the filter states.
+    pub turb: Turbulence,
+    /// The altitude the outputs were evaluated at \[m\].
+    pub evaluated_altitude: f64,
+    /// Latched: the altitude left the turbulence model's range once
+    /// (warned once per run).
+    pub warned_altitude: bool,
+    /// The outputs at the last communication point (recomputed on restore,
+    /// not trusted).
+    pub out: Outputs,
+}
+
+impl Default for Wind {
+    fn default() -> Self {
+        Wind {
+            // light conditions (MIL-F-8785C: W20 = 15 kt) with their mean
+            // wind: 7.7 m/s at 20 ft from the north, 11 m/s at 50 m
+            steady_wind: true,
+            wind_speed: LIGHT_W20,
+            wind_direction: 0.0,
+            reference_height: 20.0 * dryden::FT,
+            wind_shear: true,
+            roughness_length: 0.15 * dryden::FT,
+            gust: false,
+            gust_amplitude: 3.0,
+            gust_length: 20.0,
+            gust_start: 1.0,
+            gust_direction: 0.0,
+            gust_elevation: 0.0,
+            turbulence: true,
+            turbulence_w20: LIGHT_W20,
+            airspeed: 10.0,
+            seed: 1,
+            internal_step: 1e-3,
+            altitude: 50.0,
+            start_time: 0.0,
+            steps: 0,
+            turb: Turbulence::new(seed_bits(1)),
+            evaluated_altitude: 50.0,
+            warned_altitude: false,
+            out: Outputs::default(),
+        }
+    }
+}
+
+/// The generator seed of the Integer parameter `seed`.
+fn seed_bits(seed: i32) -> u64 {
+    u64::from(seed as u32)
+}
+
+impl Wind {
+    /// The parameters as a whole (what no single setter can check).
+    pub fn check_parameters(&self) -> Result<(), String> {
+        if self.roughness_length >= shear::H_MIN {
+            return Err(format!(
+                "roughness_length = {} m must be below the log law's lowest height 3 ft = {} m",
+                self.roughness_length,
+                shear::H_MIN
+            ));
+        }
+        let top = shear::log_law(
+            self.wind_speed,
+            self.reference_height,
+            self.roughness_length,
+            shear::H_MAX,
+        );
+        if self.steady_wind && self.wind_shear && top > MAX_MEAN_SPEED {
+            return Err(format!(
+                "the sheared wind reaches {top} m/s at 1000 ft, more than {MAX_MEAN_SPEED} m/s: \
+                 wind_speed = {} m/s at reference_height = {} m over roughness_length = {} m",
+                self.wind_speed, self.reference_height, self.roughness_length
+            ));
+        }
+        if !(self.internal_step > 0.0 && self.internal_step.is_finite()) {
+            return Err(format!("internal_step = {} s must be positive", self.internal_step));
+        }
+        Ok(())
+    }
+
+    /// The number of internal steps in a communication step `h`, or why `h`
+    /// is refused.
+    pub fn substeps(&self, h: f64) -> Result<u64, String> {
+        let n = (h / self.internal_step).round();
+        if !(n >= 1.0 && (h / self.internal_step - n).abs() <= 1e-6) {
+            return Err(format!(
+                "communicationStepSize = {h} s is not a whole multiple of internal_step = {} s: \
+                 Wind.fmu advances its turbulence on a fixed grid; use a step of n × internal_step \
+                 (or set internal_step to a divisor of the step)",
+                self.internal_step
+            ));
+        }
+        if n > MAX_SUBSTEPS {
+            return Err(format!(
+                "communicationStepSize = {h} s is {n:e} internal steps of {} s, more than the {MAX_SUBSTEPS:e} one step may take",
+                self.internal_step
+            ));
+        }
+        Ok(n as u64)
+    }
+
+    /// The turbulence scales at altitude `h`.
+    fn scales(&self, h: f64) -> Scales {
+        Scales::at(h, self.turbulence_w20)
+    }
+
+    /// The outputs at time `t` and altitude `h` from the current state.
+    pub fn evaluate(&self, t: f64, h: f64) -> Outputs {
+        let mean_speed = match (self.steady_wind, self.wind_shear) {
+            (false, _) => 0.0,
+            (true, false) => self.wind_speed,
+            (true, true) => shear::log_law(self.wind_speed, self.reference_height, self.roughness_length, h),
+        };
+        let mut wind = steady::velocity(mean_speed, self.wind_direction);
+        let gust_speed = if self.gust {
+            gust::one_minus_cosine(self.gust_amplitude, self.gust_length, self.gust_start, self.airspeed, t)
+        } else {
+            0.0
+        };
+        let gd = gust::direction(self.gust_direction, self.gust_elevation);
+        for (w, d) in wind.iter_mut().zip(gd) {
+            *w += gust_speed * d;
+        }
+        let s = self.scales(h);
+        let turbulence = if self.turbulence {
+            self.turb.velocity(&s)
+        } else {
+            [0.0; 3]
+        };
+        // u along the mean wind's direction, v 90° to its right, w down
+        let [xn, xe] = steady::to_direction(self.wind_direction);
+        wind[0] += turbulence[0] * xn - turbulence[1] * xe;
+        wind[1] += turbulence[0] * xe + turbulence[1] * xn;
+        wind[2] += turbulence[2];
+        for w in &mut wind {
+            *w = w.clamp(-WIND_RANGE, WIND_RANGE);
+        }
+        Outputs {
+            wind,
+            mean_speed,
+            gust_speed,
+            turbulence,
+            sigma_u: if self.turbulence { s.sigma_u } else { 0.0 },
+            sigma_w: if self.turbulence { s.sigma_w } else { 0.0 },
+            length_u: s.l_u,
+            length_w: s.l_w,
+        }
+    }
+
+    /// The time of internal grid point `k`.
+    fn grid_time(&self, k: u64) -> f64 {
+        self.start_time + k as f64 * self.internal_step
+    }
+
+    fn warn_altitude(&mut self, h: f64, log: &mut dyn ModelLog) {
+        if !self.turbulence || self.warned_altitude || (dryden::H_MIN..=dryden::H_MAX).contains(&h) {
+            return;
+        }
+        self.warned_altitude = true;
+        log.warning(&format!(
+            "altitude {h} m is outside the low-altitude Dryden model's [{}, {}] m (10 to 1000 ft): \
+             the scales and intensities of the nearer bound are used (warned once per run)",
+            dryden::H_MIN,
+            dryden::H_MAX
+        ));
+    }
+}
+
+impl FmuModel for Wind {
+    const MODEL_IDENTIFIER: &'static str = "Wind";
+    const DESCRIPTION: &'static str = "Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu's wind inputs";
+
+    fn interface() -> &'static fmi_export::Interface<Self> {
+        crate::interface::interface()
+    }
+
+    fn instantiate(_resources: Option<&Path>, _log: &mut dyn ModelLog) -> Result<Self, String> {
+        Ok(Wind::default())
+    }
+
+    /// Check the parameters, seed the generator, draw the filter states
+    /// from their stationary distribution and set the outputs at t_0.
+    fn exit_initialization(&mut self, start_time: f64, log: &mut dyn ModelLog) -> Result<(), String> {
+        Self::interface().table.check_values(self)?;
+        self.check_parameters()?;
+        self.start_time = start_time;
+        self.steps = 0;
+        self.turb = Turbulence::new(seed_bits(self.seed));
+        self.warned_altitude = false;
+        let h = self.altitude;
+        self.warn_altitude(h, log);
+        self.evaluated_altitude = h;
+        self.out = self.evaluate(start_time, h);
+        log.event(&format!(
+            "wind: steady {} ({} m/s from {} rad, shear {}), gust {}, turbulence {} (W20 {} m/s, V {} m/s, seed {}, internal step {} s)",
+            self.steady_wind,
+            self.wind_speed,
+            self.wind_direction,
+            self.wind_shear,
+            self.gust,
+            self.turbulence,
+            self.turbulence_w20,
+            self.airspeed,
+            self.seed,
+            self.internal_step
+        ));
+        Ok(())
+    }
+
+    fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String> {
+        let n = self.substeps(h)?;
+        let alt = self.altitude;
+        let steps = self
+            .steps
+            .checked_add(n)
+            .ok_or("the internal step counter would overflow")?;
+        if self.turbulence {
+            let s = self.scales(alt);
+            for _ in 0..n {
+                self.turb.step(self.internal_step, self.airspeed, &s);
+            }
+        }
+        self.steps = steps;
+        self.warn_altitude(alt, log);
+        self.evaluated_altitude = alt;
+        // the grid time, not time + h: the same point whatever the steps
+        let _ = time;
+        self.out = self.evaluate(self.grid_time(steps), alt);
+        if self.out.wind.iter().any(|w| w.abs() >= WIND_RANGE) {
+            log.warning(&format!(
+                "t = {} s: the wind {:?} m/s is clamped to the plant's range ±{WIND_RANGE} m/s",
+                self.grid_time(steps),
+                self.out.wind
+            ));
+        }
+        Ok(())
+    }
+
+    /// The whole model.
+    type State = Wind;
+
+    fn save_state(&self) -> Wind {
+        self.clone()
+    }
+
+    fn restore_state(&mut self, saved: Wind) -> Result<(), String> {
+        // a state buffer is input from outside, like fmi2SetReal
+        Self::interface().table.check_values(&saved)?;
+        saved.check_parameters()?;
+        saved.turb.check()?;
+        if !(saved.start_time.is_finite() && saved.evaluated_altitude.is_finite()) {
+            return Err(format!(
+                "the saved start time {} s or altitude {} m is not finite",
+                saved.start_time, saved.evaluated_altitude
+            ));
+        }
+        *self = saved;
+        // the outputs follow from the state: recomputed, not trusted
+        self.out = self.evaluate(self.grid_time(self.steps), self.evaluated_altitude);
+        Ok(())
+    }
+}
