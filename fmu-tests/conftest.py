@@ -7,7 +7,8 @@ by `cargo xtask package`. A missing FMU FAILS every test that needs it: it
 never turns into a skip. Autopilot.fmu likewise comes from $AUTOPILOT_FMU,
 by default <repo>/target/fmu/Autopilot.fmu (fixtures `ap_*`), and
 QuadrotorLinear.fmu from $QUADROTOR_LINEAR_FMU (fixtures `lin_*`) and
-Manoeuvre.fmu from $MANOEUVRE_FMU (fixture `mn_fmu_path`).
+Manoeuvre.fmu from $MANOEUVRE_FMU (fixture `mn_fmu_path`) and Wind.fmu from
+$WIND_FMU (fixtures `wind_*`).
 """
 import importlib
 import json
@@ -27,6 +28,7 @@ DEFAULT_FMU = REPO / "target" / "fmu" / "Quadrotor.fmu"
 DEFAULT_AUTOPILOT_FMU = REPO / "target" / "fmu" / "Autopilot.fmu"
 DEFAULT_LINEAR_FMU = REPO / "target" / "fmu" / "QuadrotorLinear.fmu"
 DEFAULT_MANOEUVRE_FMU = REPO / "target" / "fmu" / "Manoeuvre.fmu"
+DEFAULT_WIND_FMU = REPO / "target" / "fmu" / "Wind.fmu"
 
 
 def _private_copy(tmp_path_factory, variable: str, default: Path, name: str) -> Path:
@@ -70,6 +72,26 @@ def lin_fmu_path(tmp_path_factory) -> Path:
 def mn_fmu_path(tmp_path_factory) -> Path:
     """Manoeuvre.fmu ($MANOEUVRE_FMU, by default <repo>/target/fmu/Manoeuvre.fmu)."""
     return _private_copy(tmp_path_factory, "MANOEUVRE_FMU", DEFAULT_MANOEUVRE_FMU, "Manoeuvre.fmu")
+
+
+@pytest.fixture(scope="session")
+def wind_fmu_path(tmp_path_factory) -> Path:
+    """Wind.fmu ($WIND_FMU, by default <repo>/target/fmu/Wind.fmu)."""
+    return _private_copy(tmp_path_factory, "WIND_FMU", DEFAULT_WIND_FMU, "Wind.fmu")
+
+
+@pytest.fixture(scope="session")
+def wind_md(wind_fmu_path):
+    """Wind.fmu's parsed modelDescription.xml."""
+    from fmpy import read_model_description
+    return read_model_description(str(wind_fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def wind_unzipdir(wind_fmu_path, tmp_path_factory) -> Path:
+    """Wind.fmu extracted once per session."""
+    from fmpy import extract
+    return Path(extract(str(wind_fmu_path), tmp_path_factory.mktemp("wind_fmu")))
 
 
 @pytest.fixture(scope="session")

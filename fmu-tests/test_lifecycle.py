@@ -42,6 +42,8 @@ def models(request):
         "Quadrotor": lambda: (get("unzipdir"), get("md"), "omega_cmd_1"),
         "QuadrotorLinear": lambda: (get("lin_unzipdir"), get("lin_md"), "omega_cmd_1"),
         "Autopilot": lambda: (get("ap_unzipdir"), get("ap_md"), "altitude"),
+        # its default is light turbulence: the altitude changes its scales
+        "Wind": lambda: (get("wind_unzipdir"), get("wind_md"), "altitude"),
     }
 
 
@@ -53,7 +55,7 @@ def args_for(binary, mode, count, steps, unzip, md, input_name):
             str(steps), str(by_name[input_name].valueReference), ",".join(map(str, outputs))]
 
 
-@pytest.fixture(params=["Quadrotor", "QuadrotorLinear", "Autopilot"])
+@pytest.fixture(params=["Quadrotor", "QuadrotorLinear", "Autopilot", "Wind"])
 def model(request):
     return request.param, models(request)[request.param]()
 
