@@ -27,8 +27,9 @@ ALL_SCENARIOS = sorted(p.name for p in SCENARIOS.glob("*.toml"))
 @pytest.mark.parametrize("flags", [[], ["--series-outside"]], ids=["manoeuvre", "series-outside"])
 @pytest.mark.parametrize("scenario", ALL_SCENARIOS)
 def test_the_ssd_is_valid_ssp_1_0_with_the_omsimulator_annotation(scenario, flags, fmu_path, ap_fmu_path,
-                                                                   mn_fmu_path, tmp_path):
-    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path)
+                                                                   mn_fmu_path, wind_fmu_path, tmp_path):
+    # Wind.fmu for hover_turbulence.toml
+    fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path, wind_fmu_path)
     out = tmp_path / "system.ssp"
     xtask("ssp", str(SCENARIOS / scenario), "--fmu-dir", str(fmus), "--out", str(out), *flags)
     with zipfile.ZipFile(out) as z:

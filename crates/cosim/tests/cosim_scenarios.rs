@@ -8,7 +8,7 @@ use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_4;
 
 use cosim::{Causality, Endpoint, FmuArchive, Scenario};
-use cosim_support::{quadrotor_fmu, repo};
+use cosim_support::{quadrotor_fmu, repo, wind_fmu};
 
 /// Autopilot.fmu's interface as docs/ARCHITECTURE.md §5 fixes it (the FMU does not exist on
 /// this branch yet; once it does, `Simulation::new` checks the files against
@@ -66,6 +66,7 @@ fn scenarios() -> Vec<Scenario> {
 #[test]
 fn shipped_scenarios_name_only_contract_variables() {
     let plant = FmuArchive::open(quadrotor_fmu()).unwrap().model;
+    let wind = FmuArchive::open(wind_fmu()).unwrap().model;
     let all = scenarios();
     let names: BTreeSet<&str> = all.iter().map(|s| s.name.as_str()).collect();
     for wanted in [
@@ -74,6 +75,7 @@ fn shipped_scenarios_name_only_contract_variables() {
         "velocity_flight",
         "climb_and_hold",
         "plant_rotor_step",
+        "hover_turbulence",
     ] {
         assert!(names.contains(wanted), "examples/scenarios has no {wanted}.toml");
     }
@@ -91,8 +93,9 @@ fn shipped_scenarios_name_only_contract_variables() {
         // (variable, what it is used as)
         let check = |at: &Endpoint, used_as: &str| {
             let file = kind_of(&at.instance);
-            let ok = if file == "Quadrotor.fmu" {
-                plant.variable(&at.variable).is_some_and(|v| match used_as {
+            let ok = if file == "Quadrotor.fmu" || file == "Wind.fmu" {
+                let model = if file == "Wind.fmu" { &wind } else { &plant };
+                model.variable(&at.variable).is_some_and(|v| match used_as {
                     "series" => v.causality == Causality::Input,
                     "start" => matches!(v.causality, Causality::Input | Causality::Parameter),
                     _ => true,

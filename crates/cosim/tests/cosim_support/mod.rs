@@ -86,3 +86,24 @@ pub fn autopilot_fmu() -> PathBuf {
     );
     path
 }
+
+/// The packaged Wind.fmu, checked to be of this source tree.
+pub fn wind_fmu() -> PathBuf {
+    use wind::Wind;
+    let path = std::env::var_os("WIND_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo().join("target/fmu/Wind.fmu"));
+    assert!(
+        path.is_file(),
+        "\n\n*** {} not found: run `cargo xtask package` (cargo xtask test does) or set WIND_FMU ***\n",
+        path.display()
+    );
+    let archive = cosim::FmuArchive::open(&path).expect("the packaged FMU opens");
+    assert_eq!(
+        archive.model.guid,
+        Wind::interface().guid,
+        "\n\n*** {} is stale (its GUID is not this source tree's): run `cargo xtask package` ***\n",
+        path.display()
+    );
+    path
+}
