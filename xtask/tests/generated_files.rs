@@ -713,7 +713,13 @@ fn table_ranges_are_what_the_models_enforce() {
 /// just outside its bounds by itself (setter or initialization).
 #[test]
 fn wind_table_ranges_are_what_the_model_enforces() {
-    let base = wind::Wind::default();
+    // without the shear: its profile may exceed 100 m/s aloft for legal
+    // wind_speed, reference_height and roughness_length, which the model
+    // refuses as a whole (wind_model.rs tests that)
+    let base = wind::Wind {
+        wind_shear: false,
+        ..wind::Wind::default()
+    };
     for v in wind::Wind::interface()
         .table
         .all()
