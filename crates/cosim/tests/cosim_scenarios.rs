@@ -10,9 +10,10 @@ use std::f64::consts::FRAC_PI_4;
 use cosim::{Causality, Endpoint, FmuArchive, Scenario};
 use cosim_support::{quadrotor_fmu, repo, wind_fmu};
 
-/// Autopilot.fmu's interface as docs/ARCHITECTURE.md §5 fixes it (the FMU does not exist on
-/// this branch yet; once it does, `Simulation::new` checks the files against
-/// its modelDescription for real, in the tests that fly them).
+/// Autopilot.fmu's interface as docs/ARCHITECTURE.md §5 fixes it, written out
+/// here apart from its variable table (the contract, not the code's copy of
+/// it); `Simulation::new` checks the scenario files against the packaged
+/// modelDescription in the tests that fly them.
 const AUTOPILOT_INPUTS: [&str; 17] = [
     "v_n",
     "v_e",
