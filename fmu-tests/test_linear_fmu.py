@@ -31,7 +31,8 @@ def test_fmpy_validate_reports_no_problem(lin_fmu_path):
 def test_archive_layout(lin_fmu_path):
     names = set(zipfile.ZipFile(lin_fmu_path).namelist())
     for member in ["modelDescription.xml", "binaries/linux64/QuadrotorLinear.so",
-                   "resources/loadmap_15x4.json", "documentation/index.html"]:
+                   "resources/loadmap_15x4.json", "resources/loadmap_15x4.bin",
+                   "documentation/index.html"]:
         assert member in names, f"{member} missing from the archive"
 
 

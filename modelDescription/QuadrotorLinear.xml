@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorLinear" guid="{749f6776-6473-5ef2-9200-0c98d13cd5a5}" description="The paper&apos;s simplified linear quadrotor (Bibik et al., WUT): Quadrotor.fmu&apos;s plant trimmed at initialization for the flight condition of trim_speed, trim_climb_rate and trim_track on its load map, linearized there and stepped exactly; Quadrotor.fmu&apos;s variable names and units, absolute outputs" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorLinear" guid="{3f2b8de4-e10e-5ba4-8bb4-db2f80e4eb44}" description="The paper&apos;s simplified linear quadrotor (Bibik et al., WUT): Quadrotor.fmu&apos;s plant trimmed at initialization for the flight condition of trim_speed, trim_climb_rate and trim_track on its load map, linearized there and stepped exactly; Quadrotor.fmu&apos;s variable names and units, absolute outputs" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="QuadrotorLinear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -281,8 +281,8 @@
       <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="9.640108333333333e-7"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3)">
-      <String start="loadmap_15x4.json"/>
+    <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3): binary (loadmap_15x4.bin, the default) or JSON (loadmap_15x4.json, the same map)">
+      <String start="loadmap_15x4.bin"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="x0" valueReference="220" causality="parameter" variability="fixed" initial="exact" description="Initial position north (NED)">

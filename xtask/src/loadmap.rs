@@ -8,6 +8,22 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::repo_root;
 
+/// The default map in both forms: `target/loadmap/loadmap_15x4.json`
+/// ([`loadmap_cached`]) and, derived from it, the binary form
+/// `target/loadmap/loadmap_15x4.bin` (docs/ARCHITECTURE.md §3.5), written
+/// afresh each time (a parse and a copy, well under a second); the paths
+/// (JSON, binary).
+pub fn loadmap_cached_both() -> Result<(PathBuf, PathBuf), String> {
+    let json = loadmap_cached()?;
+    let file = rotor_aero::loadmap::LoadMapFile::read(&json)?;
+    let bytes = rotor_aero::loadmap_binary::encode(&file)?;
+    let bin = json.with_file_name(rotor_aero::DEFAULT_LOADMAP_BINARY);
+    let tmp = bin.with_extension(format!("bin.{}.tmp", std::process::id()));
+    std::fs::write(&tmp, &bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, &bin).map_err(|e| format!("{}: {e}", bin.display()))?;
+    Ok((json, bin))
+}
+
 /// `target/loadmap/loadmap_15x4.json`, regenerated when its inputs changed
 /// (the fingerprint of [`rotor_aero::default_loadmap_fingerprint`]
 /// is kept beside it), and its path.

@@ -14,6 +14,7 @@
 //! | [`calibration`] | the fit of lift/drag factors on static data, sweep predictions |
 //! | [`validation`] | the figures against measurements and momentum theory, the printed report |
 //! | [`loadmap`] | the map file format, its generator, validation and trilinear lookup |
+//! | [`loadmap_binary`] | the map's compact binary form (what the FMUs read) |
 #![warn(missing_docs)]
 
 pub mod bem;
@@ -21,14 +22,20 @@ pub mod calibration;
 pub mod geometry;
 pub mod induced;
 pub mod loadmap;
+pub mod loadmap_binary;
 pub mod loads;
 pub mod measurements;
 pub mod polar;
 pub mod propellers;
 pub mod validation;
 
-/// File name of the default load map in Quadrotor.fmu's resources.
+/// File name of the default load map's JSON form (the documented,
+/// human-readable source) in Quadrotor.fmu's resources and the cache.
 pub const DEFAULT_LOADMAP_FILE: &str = "loadmap_15x4.json";
+/// File name of the default load map's binary form
+/// ([`loadmap_binary`], derived from the JSON form by `cargo xtask
+/// package`): the plant's default `loadmap_file`.
+pub const DEFAULT_LOADMAP_BINARY: &str = "loadmap_15x4.bin";
 /// Reference density of the default map [kg/m³] (ISA sea level).
 pub const REFERENCE_DENSITY: f64 = 1.225;
 
@@ -87,6 +94,7 @@ pub fn default_loadmap_fingerprint() -> String {
         include_str!("geometry.rs"),
         include_str!("induced.rs"),
         include_str!("loadmap.rs"),
+        include_str!("loadmap_binary.rs"),
         include_str!("measurements.rs"),
         include_str!("lib.rs"),
         include_str!("polar.rs"),

@@ -266,13 +266,28 @@ pub fn generate(
     reference_density: f64,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<LoadMapFile, String> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    generate_with_threads(rotor, axes, reference_density, threads, progress)
+}
+
+/// [`generate`] on `threads` worker threads (at least one; no more than
+/// there are rows of constant Ω). The result is the same, bit for bit, for
+/// every thread count: each row is computed by one thread, in a fixed
+/// order, from a start that depends only on the row.
+pub fn generate_with_threads(
+    rotor: &BladeElementRotor,
+    axes: &Axes,
+    reference_density: f64,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<LoadMapFile, String> {
     validate_axes(axes)?;
     let rows = axes.omega.len();
     let per_row = axes.v_inplane.len() * axes.v_axial.len();
     let mut out = vec![[0.0f64; 6]; axes.len()];
     let next = std::sync::atomic::AtomicUsize::new(0);
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(rows);
+    let threads = threads.clamp(1, rows);
     let mut first_error: Option<String> = None;
     std::thread::scope(|scope| {
         let (tx, rx) = std::sync::mpsc::channel::<(usize, Result<Vec<[f64; 6]>, String>)>();
@@ -426,18 +441,38 @@ impl LoadMapFile {
         }
         // `take` also bounds a file that grows (or a device that never
         // ends) after the size was read
-        let mut text = String::with_capacity(len as usize);
+        let mut bytes = Vec::with_capacity(len as usize);
         file.take(Self::MAX_FILE_BYTES + 1)
-            .read_to_string(&mut text)
+            .read_to_end(&mut bytes)
             .map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
-        if text.len() as u64 > Self::MAX_FILE_BYTES {
+        if bytes.len() as u64 > Self::MAX_FILE_BYTES {
             return Err(format!(
                 "load map {}: more than the {} bytes a load-map file may have",
                 path.display(),
                 Self::MAX_FILE_BYTES
             ));
         }
-        LoadMapFile::from_json(&text, &path.display().to_string())
+        LoadMapFile::from_bytes(&bytes, &path.display().to_string())
+    }
+
+    /// Parse a file's contents, binary ([`crate::loadmap_binary`], told
+    /// by its magic) or JSON (first non-blank byte `{`); anything else is
+    /// refused naming both forms. Not yet validated: [`LoadMap::from_file`]
+    /// does that. `source` names the contents in messages.
+    pub fn from_bytes(bytes: &[u8], source: &str) -> Result<LoadMapFile, String> {
+        if crate::loadmap_binary::is_binary(bytes) {
+            return crate::loadmap_binary::decode(bytes, source);
+        }
+        if !matches!(bytes.iter().find(|b| !b.is_ascii_whitespace()), None | Some(b'{')) {
+            return Err(format!(
+                "load map {source}: not a valid load-map file: neither the binary form (wrong magic {:?}, expected {:?}) nor JSON (an object)",
+                String::from_utf8_lossy(&bytes[..bytes.len().min(8)]),
+                String::from_utf8_lossy(&crate::loadmap_binary::MAGIC)
+            ));
+        }
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| format!("load map {source}: not a valid load-map file: not UTF-8 text ({e})"))?;
+        LoadMapFile::from_json(text, source)
     }
 
     /// Serialize to JSON.

@@ -614,7 +614,7 @@ pub fn variables<M: PlantVariables>() -> Vec<Variable<M>> {
         display_unit: None,
         min: None,
         max: None,
-        description: "Load-map file, relative to the FMU's resources directory (rotor_model = 2 and 3)",
+        description: "Load-map file, relative to the FMU's resources directory (rotor_model = 2 and 3): binary (loadmap_15x4.bin, the default) or JSON (loadmap_15x4.json, the same map)",
         access: Access::String {
             get: |m| m.plant().loadmap_file.as_str(),
             set: Some(|m, x| {

@@ -213,7 +213,7 @@ impl Default for Quadrotor {
             params: VehicleParams::default(),
             rotor_model: RotorModelKind::LoadMap,
             six_component_loads: false,
-            loadmap_file: "loadmap_15x4.json".to_owned(),
+            loadmap_file: rotor_aero::DEFAULT_LOADMAP_BINARY.to_owned(),
             max_step: 1e-3,
             initial: InitialConditions::default(),
             omega_cmd: [DESIGN_HOVER_OMEGA; 4],

@@ -82,7 +82,7 @@ fn resource_locations_as_real_tools_pass_them() {
     let res = base.join("with space").join("resources");
     std::fs::create_dir_all(&res).unwrap();
     // Instantiation reads the load map from the resources: put one there.
-    let map = rotor_aero::DEFAULT_LOADMAP_FILE;
+    let map = rotor_aero::DEFAULT_LOADMAP_BINARY;
     std::fs::copy(common::resources_dir().join(map), res.join(map)).unwrap();
     let plain = res.to_str().unwrap().to_owned();
     let escaped = plain.replace(' ', "%20").replace('ü', "%C3%BC");
@@ -602,6 +602,6 @@ fn strings_get_and_set() {
     assert_eq!(unsafe { ffi::get_string::<Quadrotor>(f.c, &vr, 1, &mut out) }, fmi2OK);
     assert_eq!(
         unsafe { std::ffi::CStr::from_ptr(out) }.to_str().unwrap(),
-        "loadmap_15x4.json"
+        "loadmap_15x4.bin"
     );
 }

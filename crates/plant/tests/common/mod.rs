@@ -37,13 +37,19 @@ pub fn default_aero() -> Arc<quadrotor_plant::quadrotor::RotorAero> {
     .clone()
 }
 
-/// A resources directory holding the default map (one per test process).
+/// A resources directory holding the default map in both forms, as the
+/// packaged FMU does (one per test process).
 pub fn resources_dir() -> &'static PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("resources-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join(rotor_aero::DEFAULT_LOADMAP_FILE), default_map().to_json()).unwrap();
+        std::fs::write(
+            dir.join(rotor_aero::DEFAULT_LOADMAP_BINARY),
+            rotor_aero::loadmap_binary::encode(default_map()).unwrap(),
+        )
+        .unwrap();
         dir
     })
 }
