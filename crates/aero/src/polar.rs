@@ -142,11 +142,51 @@ impl PolarTable {
     /// [−π, π]): the table inside its range, Viterna beyond, the mirror past
     /// ±90°.
     pub fn extended(&self, alpha: f64) -> (f64, f64) {
+        self.extension().at(self, alpha)
+    }
+
+    /// What [`Self::extended`] needs of the table besides α (its end
+    /// angles, C_D,min and the two Viterna fits), computed once: resampling
+    /// a table then costs one evaluation per angle instead of two fits and
+    /// a scan of the table (fmi2Instantiate rebuilds every airfoil, issue
+    /// #13). The same operations on the same values: the same bits.
+    fn extension(&self) -> Extension {
         let n = self.alpha_deg.len();
         let (a_hi, a_lo) = (self.alpha_deg[n - 1].to_radians(), self.alpha_deg[0].to_radians());
-        let cd_min = self.cd.iter().copied().fold(f64::INFINITY, f64::min);
-        let stall_hi = Viterna::fit(a_hi, self.cl[n - 1], self.cd[n - 1]);
-        let stall_lo = Viterna::fit(a_lo, self.cl[0], self.cd[0]);
+        Extension {
+            a_hi,
+            a_lo,
+            cd_min: self.cd.iter().copied().fold(f64::INFINITY, f64::min),
+            stall_hi: Viterna::fit(a_hi, self.cl[n - 1], self.cd[n - 1]),
+            stall_lo: Viterna::fit(a_lo, self.cl[0], self.cd[0]),
+        }
+    }
+}
+
+/// The per-table constants of the extension over the circle.
+#[derive(Debug, Clone, Copy)]
+struct Extension {
+    /// Table's last and first angle \[rad\].
+    a_hi: f64,
+    a_lo: f64,
+    /// Smallest C_D of the table.
+    cd_min: f64,
+    /// Viterna fits at the last and the first angle.
+    stall_hi: Viterna,
+    stall_lo: Viterna,
+}
+
+impl Extension {
+    /// The coefficients of table `t` (whose extension this is) at α \[rad\].
+    fn at(&self, t: &PolarTable, alpha: f64) -> (f64, f64) {
+        let n = t.alpha_deg.len();
+        let Extension {
+            a_hi,
+            a_lo,
+            cd_min,
+            stall_hi,
+            stall_lo,
+        } = *self;
         // Forward flow branch, α in [−π/2, π/2].
         let forward = |a: f64| -> (f64, f64) {
             if a > a_hi {
@@ -154,7 +194,7 @@ impl PolarTable {
             } else if a < a_lo {
                 stall_lo.eval(a)
             } else {
-                self.interpolate(a.to_degrees())
+                t.interpolate(a.to_degrees())
             }
         };
         // Reversed-flow helper on the mirrored angle a' ∈ [0, π/2] (or
@@ -164,10 +204,10 @@ impl PolarTable {
                 forward(ap)
             } else if ap >= 0.0 {
                 let s = ap / a_hi;
-                (s * self.cl[n - 1], 2.0 * cd_min + s * (self.cd[n - 1] - 2.0 * cd_min))
+                (s * t.cl[n - 1], 2.0 * cd_min + s * (t.cd[n - 1] - 2.0 * cd_min))
             } else {
                 let s = ap / a_lo;
-                (s * self.cl[0], 2.0 * cd_min + s * (self.cd[0] - 2.0 * cd_min))
+                (s * t.cl[0], 2.0 * cd_min + s * (t.cd[0] - 2.0 * cd_min))
             };
             (-REVERSED_LIFT_FACTOR * cl, cd)
         };
@@ -255,8 +295,9 @@ impl Airfoil {
         let samples = tables
             .iter()
             .map(|t| {
+                let ext = t.extension();
                 (0..SAMPLES)
-                    .map(|k| t.extended(-PI + k as f64 * ALPHA_STEP))
+                    .map(|k| ext.at(t, -PI + k as f64 * ALPHA_STEP))
                     .collect::<Vec<_>>()
             })
             .collect();
