@@ -7,7 +7,8 @@
 //! * `test` — every test: the crate graph, the generated files, formatting, clippy, cargo doc
 //!   (warnings are errors), Rust tests, packaging, 60 s of `fuzz`, and the importer tests of
 //!   `fmu-tests/` in a virtual environment it creates.
-//! * `bench` — the benchmarks (criterion), with their ratios to the targets.
+//! * `bench [--quick] [--repeats N]` — the speed table of issue #13 through the packaged FMUs
+//!   (C host), with targets and baselines timed in the same run (see `bench.rs`).
 //! * `loadmap` — generate the default load map into `target/loadmap/`.
 //! * `fit-autopilot-rotor [--map FILE] [--omega-hover W]` — fit the autopilot's thrust model
 //!   (flight-velocity coupling) to a load map; prints the coefficients and the fit's error.
@@ -30,6 +31,7 @@
 
 use std::process::ExitCode;
 
+mod bench;
 mod demo;
 mod fit_rotor;
 mod fuzz;
@@ -82,8 +84,9 @@ enum Command {
     Check,
     /// Every test: crate graph, generated files, fmt, clippy, cargo doc, Rust tests, fuzzing, importer tests.
     Test,
-    /// The benchmarks (criterion), with their ratios to the targets.
-    Bench,
+    /// The speed table (issue #13): communication steps through the packaged FMUs, instantiation,
+    /// load-map generation, the evaluation flight; targets and baselines from the same run.
+    Bench(bench::BenchArgs),
     /// The paper's evaluation through the packaged FMUs: CSVs, figures, table, replay page in target/demo/.
     Demo,
     /// The evaluation flight as one HTML page (3-D replay, plots, table) from the demo's CSVs.
@@ -115,7 +118,7 @@ fn main() -> ExitCode {
         Command::Codegen { check } => xtask::codegen::codegen(check),
         Command::Check => xtask::crate_graph::check(),
         Command::Test => test(),
-        Command::Bench => bench(),
+        Command::Bench(args) => bench::bench(args),
         Command::Demo => demo::demo(),
         Command::Replay(args) => replay::replay(args),
         Command::Cosim(args) => demo::cosim(args),
@@ -201,67 +204,4 @@ fn test_stages(times: &mut Vec<(&'static str, f64)>) -> Result<(), String> {
         linearize::linearize_command(linearize::LinearizeArgs::hover())
     })?;
     stage(times, "pytest fmu-tests", || pytests::run_pytests(&fmus))
-}
-
-fn bench() -> Result<(), String> {
-    package::package()?;
-    let mut b = cargo();
-    b.args(["bench", "--package", "cosim", "--bench", "do_step", "--", "--noplot"]);
-    b.env("QUADROTOR_SO", repo_root().join("target/release/libQuadrotor.so"));
-    b.env(
-        "QUADROTOR_LINEAR_SO",
-        repo_root().join("target/release/libQuadrotorLinear.so"),
-    );
-    run(b, "cargo bench (target: one 1 ms Quadrotor doStep <= 1 us)")?;
-    let mut b = cargo();
-    b.args([
-        "bench",
-        "--package",
-        "cosim",
-        "--bench",
-        "autopilot_do_step",
-        "--",
-        "--noplot",
-    ]);
-    b.env("AUTOPILOT_SO", repo_root().join("target/release/libAutopilot.so"));
-    run(b, "cargo bench (target: one Autopilot doStep <= 0.3 us)")?;
-    print_ratios()
-}
-
-/// Criterion's mean estimate \[ns\] of a benchmark (`target/criterion/<id>/new`).
-fn estimate_ns(id: &str) -> Result<f64, String> {
-    let path = repo_root().join("target/criterion").join(id).join("new/estimates.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-    v["mean"]["point_estimate"]
-        .as_f64()
-        .ok_or_else(|| format!("{}: no mean.point_estimate", path.display()))
-}
-
-/// The benchmark figures against their targets, and the map's speed-up.
-fn print_ratios() -> Result<(), String> {
-    let quadratic = estimate_ns("plant/doStep_1ms_quadratic")?;
-    let map = estimate_ns("plant/doStep_1ms_loadmap")?;
-    let bem = estimate_ns("plant/doStep_1ms_blade_element")?;
-    let linear = estimate_ns("plant/doStep_1ms_linear")?;
-    println!("benchmark figures (criterion means, one 1 ms fmi2DoStep through the C ABI):");
-    println!(
-        "  quadratic rotors      {quadratic:10.0} ns   target 1000 ns   ratio {:.2}",
-        quadratic / 1000.0
-    );
-    println!(
-        "  load-map rotors       {map:10.0} ns   target 1500 ns   ratio {:.2}",
-        map / 1500.0
-    );
-    println!(
-        "  direct blade element  {bem:10.0} ns   {:.0}x the load map (the paper's reason for the maps); real time x{:.1}",
-        bem / map,
-        1e6 / bem
-    );
-    println!(
-        "  QuadrotorLinear       {linear:10.0} ns   target: 3x faster than the load-map plant   speed-up {:.1}x{}",
-        map / linear,
-        if map / linear >= 3.0 { "" } else { "  (TARGET MISSED)" }
-    );
-    Ok(())
 }

@@ -1,6 +1,6 @@
 //! Cost of one fmi2DoStep of Autopilot.fmu through the C ABI: the release
 //! `libAutopilot.so` is loaded with dlopen and called through its exported
-//! symbols, as an importer does. Run with `cargo xtask bench` (which builds
+//! symbols, as an importer does. Run with `cargo xtask package` and `cargo bench -p cosim --bench autopilot_do_step` (which builds
 //! the library first); the target of issue #4 is ≤ 0.3 µs per step.
 //!
 //! The inputs are those of a tilted, moving vehicle in velocity mode with
@@ -52,7 +52,7 @@ fn bench(c: &mut Criterion) {
     let path = library();
     // SAFETY: loading our own library, whose initialisers are Rust's.
     let lib = unsafe { libloading::Library::new(&path) }
-        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask bench`, which builds it)", path.display()));
+        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask package`, which builds it)", path.display()));
     unsafe {
         let instantiate: libloading::Symbol<Instantiate> = lib.get(b"fmi2Instantiate").unwrap();
         let setup: libloading::Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();

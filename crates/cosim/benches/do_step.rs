@@ -1,6 +1,6 @@
 //! Cost of one 1 ms fmi2DoStep of Quadrotor.fmu through the C ABI: the
 //! release `libQuadrotor.so` is loaded with dlopen and called through its
-//! exported symbols, as an importer does. Run with `cargo xtask bench`
+//! exported symbols, as an importer does. Run with `cargo xtask package && cargo bench -p cosim --bench do_step` (`cargo xtask bench` prints the issue #13 table instead)
 //! (which builds the library and the load map first). Targets: ≤ 1 µs per
 //! step with the quadratic rotors (issue #2), ≤ 1.5 µs with the load-map
 //! rotors (issue #3); the direct blade-element rotors are measured to show
@@ -57,7 +57,7 @@ fn resources_uri() -> CString {
 fn bench_library(c: &mut Criterion, path: &PathBuf, guid: &str, model: c_int, label: &str) {
     // SAFETY: loading our own library, whose initialisers are Rust's.
     let lib = unsafe { libloading::Library::new(path) }
-        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask bench`, which builds it)", path.display()));
+        .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask package`, which builds it)", path.display()));
     let cb = fmi2CallbackFunctions {
         logger: None,
         allocateMemory: None,
@@ -81,7 +81,7 @@ fn bench_library(c: &mut Criterion, path: &PathBuf, guid: &str, model: c_int, la
         let inst = instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &cb, 0, 0);
         assert!(
             !inst.is_null(),
-            "fmi2Instantiate failed (stale build, or no target/loadmap: run `cargo xtask bench`)"
+            "fmi2Instantiate failed (stale build, or no target/loadmap: run `cargo xtask package`)"
         );
         assert_eq!(set_integer(inst, &VR_ROTOR_MODEL, 1, &model), fmi2Status::fmi2OK);
         assert_eq!(setup(inst, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
