@@ -52,7 +52,7 @@ CORRUPTIONS = {
     "truncated": (lambda p: p.write_bytes(p.read_bytes()[: 10000]), "truncated binary load map"),
     "empty": (lambda p: p.write_bytes(b""), "not a valid load-map file"),
     "flipped bit": (flip(lambda n: n // 2), "checksum mismatch"),
-    "wrong magic": (lambda p: p.write_bytes(b"PK\x03\x04" + p.read_bytes()[4:]), "wrong magic"),
+    "wrong magic": (lambda p: p.write_bytes(b"PK\x03\x04" + p.read_bytes()[4:]), "are not the magic"),
     "wrong format version": (lambda p: p.write_bytes(reseal(p.read_bytes()[:8] + struct.pack("<I", 7)
                                                            + p.read_bytes()[12:])),
                              "binary format version 7"),

@@ -163,6 +163,8 @@ enum Ending {
     Died(String),
     /// Killed after the timeout.
     Hung,
+    /// Killed at this resident size \[KiB\], past the memory backstop.
+    Swollen(u64),
 }
 
 /// What a child reported.
@@ -217,6 +219,9 @@ fn spawn_child(
             "--budget-ms",
             &budget.as_millis().to_string(),
         ])
+        // the marker the hostile files hold is in the child's environment
+        // too, so that /proc/self/environ carries it (cosim::fuzz::files)
+        .env(cosim::fuzz::files::MARKER_ENV, format!("QFMU-FUZZ-{seed:016x}"))
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped());
@@ -256,6 +261,7 @@ fn spawn_child(
     let mut report = ChildReport::default();
     let mut done = false;
     let mut hung = false;
+    let mut swollen: Option<u64> = None;
     let take = |line: String, report: &mut ChildReport, done: &mut bool| {
         let mut words = line.splitn(5, ' ');
         match words.next() {
@@ -290,6 +296,13 @@ fn spawn_child(
             let _ = child.kill();
             break;
         }
+        // the backstop of the memory oracle: a read that never ends would
+        // take the machine's memory before the case could report its peak
+        if let Some(kib) = resident_kib(pid).filter(|&k| k > MEMORY_BACKSTOP_KIB) {
+            swollen = Some(kib);
+            let _ = child.kill();
+            break;
+        }
         match rx.recv_timeout(Duration::from_millis(200)) {
             Ok(line) => take(line, &mut report, &mut done),
             Err(mpsc::RecvTimeoutError::Timeout) => {}
@@ -302,7 +315,9 @@ fn spawn_child(
         take(line, &mut report, &mut done);
     }
     report.stderr = err_reader.join().unwrap_or_default();
-    let ending = if hung {
+    let ending = if let Some(kib) = swollen {
+        Ending::Swollen(kib)
+    } else if hung {
         Ending::Hung
     } else if status.success() && done {
         Ending::Done
@@ -317,6 +332,19 @@ fn spawn_child(
         })
     };
     Ok(Child { report, ending })
+}
+
+/// The resident size past which the parent kills a child \[KiB\]: four
+/// times the bound a case may grow it by (`cosim::fuzz::MEMORY_BOUND_KIB`).
+const MEMORY_BACKSTOP_KIB: u64 = 4 * cosim::fuzz::MEMORY_BOUND_KIB;
+
+/// The resident size of process `pid` \[KiB\] (`/proc/<pid>/status`).
+fn resident_kib(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|r| r.trim().trim_end_matches("kB").trim().parse().ok())
 }
 
 /// CPU time (user + system, all threads) of process `pid` so far, from
@@ -453,7 +481,7 @@ fn fuzz_one(fmu: &str, path: &Path, args: &FuzzArgs, budget: Duration) -> Result
             Ending::Done => {
                 next = last.map_or(next, |l| l + 1);
             }
-            Ending::Died(_) | Ending::Hung => {
+            Ending::Died(_) | Ending::Hung | Ending::Swollen(_) => {
                 let suspect = r.unfinished.unwrap_or(last.map_or(next, |l| l + 1));
                 let (category, how) = match &child.ending {
                     Ending::Hung => (
@@ -461,6 +489,14 @@ fn fuzz_one(fmu: &str, path: &Path, args: &FuzzArgs, budget: Duration) -> Result
                         format!("no end after {} s of CPU time", (slice + hang).as_secs()),
                     ),
                     Ending::Died(how) => (Category::Abort, how.clone()),
+                    Ending::Swollen(kib) => (
+                        Category::Memory,
+                        format!(
+                            "was killed at a resident size of {} MiB, past the {} MiB backstop",
+                            kib / 1024,
+                            MEMORY_BACKSTOP_KIB / 1024
+                        ),
+                    ),
                     Ending::Done => unreachable!(),
                 };
                 let isolated = isolate(path, args.seed, next, suspect, hang)?;
@@ -532,7 +568,7 @@ pub fn fuzz(mut args: FuzzArgs) -> Result<(), String> {
         .collect();
     let sum = |c: Category| all.iter().map(|(_, t)| t.count(c)).sum::<u64>();
     let summary = format!(
-        "fuzz: {}: {} aborts, {} hangs, {} non-finite with fmi2OK, {} forbidden calls answered OK, {} invalid value references answered OK, {} bad inputs accepted, {} inputs set before initialization answered OK{} (seed {:#x})",
+        "fuzz: {}: {} aborts, {} hangs, {} non-finite with fmi2OK, {} forbidden calls answered OK, {} invalid value references answered OK, {} bad inputs accepted, {} log messages quoting the planted marker, {} cases past the memory bound, {} inputs set before initialization answered OK{} (seed {:#x})",
         per_fmu.join(", "),
         sum(Category::Abort),
         sum(Category::Hang),
@@ -540,6 +576,8 @@ pub fn fuzz(mut args: FuzzArgs) -> Result<(), String> {
         sum(Category::ForbiddenOk),
         sum(Category::InvalidVrOk),
         sum(Category::BadInputOk),
+        sum(Category::Leak),
+        sum(Category::Memory),
         sum(Category::InputBeforeInit),
         if args.tolerate.contains(&Category::InputBeforeInit) { " (tolerated)" } else { "" },
         args.seed,
@@ -586,5 +624,9 @@ fn replay(args: &FuzzArgs, name: &str, index: u64) -> Result<(), String> {
         Ending::Done => Err(format!("case {index}: {} findings", c.report.findings.len())),
         Ending::Died(how) => Err(format!("case {index}: the child {how}; stderr:\n{}", c.report.stderr)),
         Ending::Hung => Err(format!("case {index}: the child hung (killed)")),
+        Ending::Swollen(kib) => Err(format!(
+            "case {index}: the child was killed at a resident size of {} MiB",
+            kib / 1024
+        )),
     }
 }

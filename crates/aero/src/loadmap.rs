@@ -409,70 +409,143 @@ fn validate_axes(axes: &Axes) -> Result<(), String> {
     Ok(())
 }
 
+/// A JSON parse error of a load map in words that quote nothing of the
+/// file (docs/ARCHITECTURE.md §5.6): what kind of fault, and where. A
+/// missing field is named (the name is the format's, not the file's).
+pub(crate) fn json_fault(e: &serde_json::Error) -> String {
+    use serde_json::error::Category;
+    let at = format!("line {} column {}", e.line(), e.column());
+    match e.classify() {
+        Category::Io => format!("cannot be read at {at}"),
+        Category::Syntax => format!("not valid JSON at {at}"),
+        Category::Eof => format!("the JSON ends early, at {at}"),
+        Category::Data => {
+            let text = e.to_string();
+            match text.strip_prefix("missing field `").and_then(|r| r.split('`').next()) {
+                Some(field) if field.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') => {
+                    format!("the field {field:?} is missing (at {at})")
+                }
+                _ => format!("a value does not have the load-map format's type or name at {at}"),
+            }
+        }
+    }
+}
+
 impl LoadMapFile {
     /// Parse JSON text (not yet validated: [`LoadMap::from_file`] does
     /// that). `source` names the text in messages.
     pub fn from_json(text: &str, source: &str) -> Result<LoadMapFile, String> {
-        serde_json::from_str(text).map_err(|e| format!("load map {source}: not a valid load-map file: {e}"))
+        serde_json::from_str(text)
+            .map_err(|e| format!("load map {source}: not a valid load-map file: {}", json_fault(&e)))
     }
 
-    /// The largest load-map file read \[bytes\]: 64 × the default map
-    /// (4.2 MB), far more than any envelope needs. The file's size is
-    /// checked before it is read, so a huge or endless file in the
-    /// resources cannot exhaust the host's memory.
-    pub const MAX_FILE_BYTES: u64 = 256 << 20;
+    /// The largest load-map file read \[bytes\]: 64 MiB, 15 × the
+    /// default map's JSON form (4.2 MB), far more than any envelope needs.
+    /// The file's size is checked before it is read and the read stops at
+    /// the bound, so a huge, endless or growing file cannot exhaust the
+    /// host's memory.
+    pub const MAX_FILE_BYTES: u64 = 64 << 20;
 
     /// Read and parse a file (not yet validated: [`LoadMap::from_file`]
-    /// does that); messages name the path.
+    /// does that); messages name the path. For tools that read a map the
+    /// user names; an FMU opens its map by its parameter's policy
+    /// (`fmi_export::parameter_file`), then [`LoadMapFile::from_reader`].
     pub fn read(path: &std::path::Path) -> Result<LoadMapFile, String> {
-        use std::io::Read;
-        let file =
-            std::fs::File::open(path).map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
-        let len = file
-            .metadata()
-            .map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?
-            .len();
-        if len > Self::MAX_FILE_BYTES {
+        let name = path.display().to_string();
+        let fault = |e: &dyn std::fmt::Display| format!("load map {name}: cannot be read: {e}");
+        let file = std::fs::File::open(path).map_err(|e| fault(&e))?;
+        let meta = file.metadata().map_err(|e| fault(&e))?;
+        if !meta.is_file() {
+            return Err(format!("load map {name}: not a regular file"));
+        }
+        if meta.len() > Self::MAX_FILE_BYTES {
             return Err(format!(
-                "load map {}: {len} bytes, more than the {} a load-map file may have",
-                path.display(),
+                "load map {name}: {} bytes, more than the {} a load-map file may have",
+                meta.len(),
                 Self::MAX_FILE_BYTES
             ));
         }
-        // `take` also bounds a file that grows (or a device that never
-        // ends) after the size was read
-        let mut bytes = Vec::with_capacity(len as usize);
-        file.take(Self::MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| format!("load map {}: cannot be read: {e}", path.display()))?;
-        if bytes.len() as u64 > Self::MAX_FILE_BYTES {
+        // `take` also bounds a file that grows after the size was read
+        let mut bounded = std::io::Read::take(file, Self::MAX_FILE_BYTES + 1);
+        let parsed = LoadMapFile::from_reader(&mut bounded, &name, &|e| fault(e));
+        if bounded.limit() == 0 {
             return Err(format!(
-                "load map {}: more than the {} bytes a load-map file may have",
-                path.display(),
+                "load map {name}: more than the {} bytes a load-map file may have",
                 Self::MAX_FILE_BYTES
             ));
         }
-        LoadMapFile::from_bytes(&bytes, &path.display().to_string())
+        parsed
     }
 
     /// Parse a file's contents, binary ([`crate::loadmap_binary`], told
     /// by its magic) or JSON (first non-blank byte `{`); anything else is
     /// refused naming both forms. Not yet validated: [`LoadMap::from_file`]
-    /// does that. `source` names the contents in messages.
+    /// does that. `source` names the contents in messages, which quote
+    /// nothing of them (docs/ARCHITECTURE.md §5.6).
     pub fn from_bytes(bytes: &[u8], source: &str) -> Result<LoadMapFile, String> {
-        if crate::loadmap_binary::is_binary(bytes) {
-            return crate::loadmap_binary::decode(bytes, source);
+        LoadMapFile::from_reader(&mut &bytes[..], source, &|e| {
+            format!("load map {source}: cannot be read: {e}")
+        })
+    }
+
+    /// Parse a map as it is read from `reader`, binary or JSON as in
+    /// [`LoadMapFile::from_bytes`], holding no more of it than the map
+    /// needs: a binary map's header says its length (a file that is no map
+    /// is refused after 8 bytes, one that declares more than
+    /// [`LoadMapFile::MAX_FILE_BYTES`] before its body), a JSON map is
+    /// parsed as it streams. `io_fault` words a read error.
+    pub fn from_reader(
+        reader: &mut dyn std::io::Read,
+        source: &str,
+        io_fault: &dyn Fn(&std::io::Error) -> String,
+    ) -> Result<LoadMapFile, String> {
+        use std::io::{BufRead, Read};
+        let mut head = Vec::with_capacity(8);
+        Read::take(&mut *reader, 8)
+            .read_to_end(&mut head)
+            .map_err(|e| io_fault(&e))?;
+        if crate::loadmap_binary::is_binary(&head) {
+            return crate::loadmap_binary::read_rest(&head, reader, Self::MAX_FILE_BYTES, source, io_fault);
         }
-        if !matches!(bytes.iter().find(|b| !b.is_ascii_whitespace()), None | Some(b'{')) {
+        let mut json = std::io::BufReader::new(std::io::Cursor::new(head).chain(reader));
+        let mut total = 0u64;
+        let first = loop {
+            let buf = json.fill_buf().map_err(|e| io_fault(&e))?;
+            if buf.is_empty() {
+                break None;
+            }
+            match buf.iter().position(|b| !b.is_ascii_whitespace()) {
+                Some(i) => {
+                    let b = buf[i];
+                    json.consume(i);
+                    break Some(b);
+                }
+                None => {
+                    let n = buf.len();
+                    total += n as u64;
+                    json.consume(n);
+                }
+            }
+        };
+        if first != Some(b'{') {
             return Err(format!(
-                "load map {source}: not a valid load-map file: neither the binary form (wrong magic {:?}, expected {:?}) nor JSON (an object)",
-                String::from_utf8_lossy(&bytes[..bytes.len().min(8)]),
-                String::from_utf8_lossy(&crate::loadmap_binary::MAGIC)
+                "load map {source}: not a valid load-map file: neither the binary form (its first 8 bytes are not the magic {:?}) nor JSON (an object){}",
+                String::from_utf8_lossy(&crate::loadmap_binary::MAGIC),
+                if first.is_none() {
+                    format!(": {total} bytes of blanks or nothing")
+                } else {
+                    String::new()
+                }
             ));
         }
-        let text = std::str::from_utf8(bytes)
-            .map_err(|e| format!("load map {source}: not a valid load-map file: not UTF-8 text ({e})"))?;
-        LoadMapFile::from_json(text, source)
+        serde_json::from_reader(json).map_err(|e| {
+            if e.is_io() {
+                // the reader's own words (a bound, a device error)
+                format!("load map {source}: not a valid load-map file: {e}")
+            } else {
+                format!("load map {source}: not a valid load-map file: {}", json_fault(&e))
+            }
+        })
     }
 
     /// Serialize to JSON.
@@ -694,7 +767,7 @@ impl LoadMap {
     pub fn from_file(file: &LoadMapFile, source: &str) -> Result<LoadMap, String> {
         let fail = |m: String| Err(format!("load map {source}: {m}"));
         if file.format != FORMAT {
-            return fail(format!("format is {:?}, not {FORMAT:?}", file.format));
+            return fail(format!("its format is not {FORMAT:?}"));
         }
         if file.format_version != FORMAT_VERSION {
             return fail(format!(

@@ -106,6 +106,78 @@ pub fn encode(file: &LoadMapFile) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
+/// The length of the whole file that a header declares \[bytes\] (`None`
+/// when `header` is shorter than [`HEADER`]): computed in u128, so no count
+/// wraps.
+fn declared_len(header: &[u8]) -> Option<u128> {
+    if header.len() < HEADER {
+        return None;
+    }
+    let (no, ni, na) = (
+        u32_at(header, 12) as u128,
+        u32_at(header, 16) as u128,
+        u32_at(header, 20) as u128,
+    );
+    let meta_len = u64::from_le_bytes(header[24..32].try_into().expect("8 bytes")) as u128;
+    Some(HEADER as u128 + 8 * (no + ni + na) + meta_len + 48 * no * ni * na + CHECKSUM as u128)
+}
+
+/// Read the rest of a binary map whose first bytes `head` (its magic) were
+/// read from `source`, holding no more than the header declares, and
+/// decode it ([`decode`]). A header that declares more than `max_bytes`
+/// is refused before the body is read; a file longer than its header says
+/// is refused after one byte more.
+pub(crate) fn read_rest(
+    head: &[u8],
+    source: &mut dyn std::io::Read,
+    max_bytes: u64,
+    name: &str,
+    io_fault: &dyn Fn(&std::io::Error) -> String,
+) -> Result<LoadMapFile, String> {
+    let fail = |m: String| Err(format!("load map {name}: {m}"));
+    let mut bytes = head.to_vec();
+    let fill = |bytes: &mut Vec<u8>, upto: usize, source: &mut dyn std::io::Read| -> Result<(), String> {
+        let need = upto.saturating_sub(bytes.len()) as u64;
+        std::io::Read::take(source, need)
+            .read_to_end(bytes)
+            .map(|_| ())
+            .map_err(|e| io_fault(&e))
+    };
+    use std::io::Read;
+    fill(&mut bytes, HEADER, source)?;
+    let Some(declared) = declared_len(&bytes) else {
+        return decode(&bytes, name);
+    };
+    if declared > max_bytes as u128 {
+        return fail(format!(
+            "its header declares {declared} bytes, more than the {max_bytes} a load-map file may have: refused before reading its body"
+        ));
+    }
+    let declared = declared as usize;
+    bytes
+        .try_reserve_exact(declared - bytes.len())
+        .map_err(|_| format!("load map {name}: out of memory for its {declared} bytes"))?;
+    fill(&mut bytes, declared, source)?;
+    if bytes.len() < declared {
+        // truncated: decode says so, with the figures
+        return decode(&bytes, name);
+    }
+    let mut one = [0u8; 1];
+    let more = loop {
+        match source.read(&mut one) {
+            Ok(n) => break n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(io_fault(&e)),
+        }
+    };
+    if more > 0 {
+        return fail(format!(
+            "over-long binary load map: more than the {declared} bytes its header declares"
+        ));
+    }
+    decode(&bytes, name)
+}
+
 fn u32_at(b: &[u8], at: usize) -> u32 {
     u32::from_le_bytes(b[at..at + 4].try_into().expect("4 bytes"))
 }
@@ -122,8 +194,7 @@ pub fn decode(bytes: &[u8], source: &str) -> Result<LoadMapFile, String> {
     let fail = |m: String| Err(format!("load map {source}: {m}"));
     if !is_binary(bytes) {
         return fail(format!(
-            "not a binary load map: wrong magic {:?} (expected {:?})",
-            String::from_utf8_lossy(&bytes[..bytes.len().min(8)]),
+            "not a binary load map: its first 8 bytes are not the magic {:?}",
             String::from_utf8_lossy(&MAGIC)
         ));
     }
@@ -149,8 +220,7 @@ pub fn decode(bytes: &[u8], source: &str) -> Result<LoadMapFile, String> {
     let reference_density = f64::from_le_bytes(bytes[32..40].try_into().expect("8 bytes"));
     // The sizes come from the file: computed in u128, so no count wraps.
     let n = no as u128 * ni as u128 * na as u128;
-    let axes_bytes = 8 * (no as u128 + ni as u128 + na as u128);
-    let expected = HEADER as u128 + axes_bytes + meta_len as u128 + 48 * n + CHECKSUM as u128;
+    let expected = declared_len(bytes).expect("the header is there");
     if expected != bytes.len() as u128 {
         return fail(format!(
             "{} binary load map: {} bytes, its header ({no} × {ni} × {na} nodes, {meta_len} bytes of metadata) needs {expected}",
@@ -180,7 +250,7 @@ pub fn decode(bytes: &[u8], source: &str) -> Result<LoadMapFile, String> {
     let meta = take(meta_len as usize);
     let mut file: LoadMapFile = match serde_json::from_slice(meta) {
         Ok(f) => f,
-        Err(e) => return fail(format!("metadata is not valid: {e}")),
+        Err(e) => return fail(format!("metadata is not valid: {}", crate::loadmap::json_fault(&e))),
     };
     file.reference_density = reference_density;
     file.axes = Axes {
@@ -210,7 +280,7 @@ mod tests {
             b.resize(len, 0);
             let e = decode(&b, "short.bin").unwrap_err();
             assert!(e.contains("short.bin"), "{e}");
-            assert!(e.contains("truncated") || e.contains("wrong magic"), "{len}: {e}");
+            assert!(e.contains("truncated") || e.contains("are not the magic"), "{len}: {e}");
         }
     }
 }

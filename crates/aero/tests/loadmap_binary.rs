@@ -147,18 +147,19 @@ fn damaged_binary_maps_are_refused_naming_the_file_and_the_fault() {
     // another magic (a binary file of some other kind)
     let mut b = good.clone();
     b[..8].copy_from_slice(b"PK\x03\x04zzzz");
-    refused(&b, "wrong magic");
+    refused(&b, "are not the magic");
     // another version, checksum valid
     let mut b = good.clone();
     b[8..12].copy_from_slice(&7u32.to_le_bytes());
     refused(&reseal(b), "binary format version 7 is not supported");
     // huge counts are refused by the size check, before any allocation
+    // (and, read from a file, before its body is read)
     let mut b = good.clone();
     b[12..24].copy_from_slice(&[0xff; 12]);
-    refused(&b, "truncated");
+    refused(&b, "its header declares");
     let mut b = good.clone();
     b[24..32].copy_from_slice(&u64::MAX.to_le_bytes());
-    refused(&b, "truncated");
+    refused(&b, "its header declares");
     // sealed but wrong inside: the JSON form's validation applies
     let nan_at = good.len() - 4 - 8; // the last pitching moment
     let mut b = good.clone();

@@ -14,6 +14,7 @@
 //! * [`model`] — the trait a model implements, and its static [`Interface`].
 //! * [`logging`] — log categories, the `"%s"` discipline, the model's log.
 //! * [`resource_uri`] — `fmuResourceLocation` → path.
+//! * [`parameter_file`] — the one policy for files that parameters name.
 //! * [`fmu_state`] — versioned, pointer-free serialized FMU states.
 //! * [`documentation`] — `documentation/index.html` from the table.
 //! * [`units`] — the units of every model, each defined once.
@@ -31,6 +32,7 @@ pub mod fmi2;
 pub mod fmu_state;
 pub mod logging;
 pub mod model;
+pub mod parameter_file;
 pub mod resource_uri;
 pub mod units;
 pub mod variables;

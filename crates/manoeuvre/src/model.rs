@@ -3,6 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
+use fmi_export::parameter_file::{FileParameter, Reach};
+
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
 use serde::{Deserialize, Serialize};
@@ -44,40 +46,32 @@ impl Default for Manoeuvre {
     }
 }
 
+/// The file `schedule_file` names (docs/ARCHITECTURE.md §5.6): a schedule
+/// inside the FMU's resources or at an absolute path (users keep their
+/// schedules beside their models), a regular file of at most 8 MiB (about
+/// 300,000 points).
+pub const SCHEDULE_FILE: FileParameter = FileParameter {
+    parameter: "schedule_file",
+    what: "schedule",
+    reach: Reach::ResourcesOrAbsolute,
+    max_bytes: 8 << 20,
+};
+
 /// Is `file` a valid `schedule_file`: a non-empty path, absolute, or
 /// relative inside the resources (without `..`)?
 pub fn check_schedule_file(file: &str) -> Result<(), String> {
-    let p = Path::new(file);
-    if file.is_empty() || (!p.is_absolute() && p.components().any(|c| matches!(c, std::path::Component::ParentDir))) {
-        return Err(format!(
-            "'{file}' must be an absolute path or a non-empty path inside the FMU's resources (without '..')"
-        ));
-    }
-    Ok(())
+    SCHEDULE_FILE.check_value(file)
 }
 
 impl Manoeuvre {
-    /// The path the schedule is read from.
-    pub fn schedule_path(&self) -> Result<PathBuf, String> {
-        let p = Path::new(&self.schedule_file);
-        if p.is_absolute() {
-            return Ok(p.to_path_buf());
-        }
-        match &self.resources {
-            Some(dir) => Ok(dir.join(p)),
-            None => Err(format!(
-                "schedule_file '{}' is relative to the FMU's resources, but the importer gave no resource location; give an absolute path",
-                self.schedule_file
-            )),
-        }
-    }
-
-    /// Read and parse the schedule file.
+    /// Read and parse the schedule file, by the policy of
+    /// [`SCHEDULE_FILE`]; messages name the parameter, the file and the
+    /// line, and quote nothing of a file before its header matched.
     pub fn read_schedule(&self) -> Result<Schedule, String> {
-        let path = self.schedule_path()?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("schedule_file: cannot read {}: {e}", path.display()))?;
-        Schedule::parse(&text, &path.display().to_string())
+        let file = SCHEDULE_FILE.open(&self.schedule_file, self.resources.as_deref())?;
+        let origin = SCHEDULE_FILE.named(&self.schedule_file);
+        // the file's read errors carry their own words (the bound, the size)
+        Schedule::read(std::io::BufReader::new(file), &origin, &|e| format!("{origin}: {e}"))
     }
 
     /// Set the time and the outputs there.
@@ -192,12 +186,12 @@ mod tests {
         let (_d, mut m) = with_file("signal,time,value\nphi_ref,1,0\nphi_ref,0,0\n");
         let e = m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap_err();
         assert!(
-            e.contains("schedule.csv line 3") && e.contains("must not decrease"),
+            e.contains("schedule_file 'schedule.csv' line 3") && e.contains("must not decrease"),
             "{e}"
         );
         m.schedule_file = "missing.csv".into();
         let e = m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap_err();
-        assert!(e.contains("cannot read") && e.contains("missing.csv"), "{e}");
+        assert!(e.contains("cannot be read") && e.contains("missing.csv"), "{e}");
         let mut bare = Manoeuvre::default();
         let e = bare.exit_initialization(0.0, &mut MemoryLog::default()).unwrap_err();
         assert!(e.contains("no resource location"), "{e}");

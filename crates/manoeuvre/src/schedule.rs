@@ -29,9 +29,14 @@
 //! Every fault names the file, the line and what is wrong; nothing of a
 //! faulty file is used.
 
+use fmi_export::parameter_file::excerpt;
 use serde::{Deserialize, Serialize};
 
 use crate::signals::{index, Kind, SIGNALS};
+
+/// The longest line of a schedule file \[bytes\]: far more than any
+/// `signal,time,value` line needs.
+pub const MAX_LINE_BYTES: usize = 1024;
 
 /// The header line of a schedule file.
 pub const HEADER: &str = "signal,time,value";
@@ -54,20 +59,63 @@ impl Schedule {
 
     /// Parse the text of a schedule file; `origin` names it in messages.
     pub fn parse(text: &str, origin: &str) -> Result<Schedule, String> {
+        Schedule::read(text.as_bytes(), origin, &|e| format!("{origin}: {e}"))
+    }
+
+    /// Parse a schedule as it is read, line by line, so that a file that is
+    /// not a schedule is refused after its first line and no line longer
+    /// than [`MAX_LINE_BYTES`] is held; `origin` names the source in
+    /// messages, `io_fault` words a read error. Nothing of a line is quoted
+    /// before the header matched (docs/ARCHITECTURE.md §5.6), and after it
+    /// only short excerpts.
+    pub fn read(
+        mut source: impl std::io::BufRead,
+        origin: &str,
+        io_fault: &dyn Fn(&std::io::Error) -> String,
+    ) -> Result<Schedule, String> {
+        use std::io::BufRead;
         let mut s = Schedule::empty();
         let mut header_seen = false;
         let mut line_of: Vec<Vec<usize>> = vec![Vec::new(); SIGNALS.len()];
-        for (n, raw) in text.lines().enumerate() {
-            let line_no = n + 1;
+        let mut raw_bytes = Vec::new();
+        let mut line_no = 0;
+        let mut blank_lines = 0;
+        loop {
+            raw_bytes.clear();
+            let n = std::io::Read::take(source.by_ref(), MAX_LINE_BYTES as u64 + 1)
+                .read_until(b'\n', &mut raw_bytes)
+                .map_err(|e| io_fault(&e))?;
+            if n == 0 {
+                break;
+            }
+            line_no += 1;
+            let at = |why: String| format!("{origin} line {line_no}: {why}");
+            if raw_bytes.len() > MAX_LINE_BYTES && raw_bytes.last() != Some(&b'\n') {
+                return Err(at(format!(
+                    "longer than the {MAX_LINE_BYTES} bytes a line of a schedule may have{}",
+                    if header_seen { "" } else { ": not a schedule file" }
+                )));
+            }
+            let Ok(raw) = std::str::from_utf8(&raw_bytes) else {
+                return Err(at(format!(
+                    "not UTF-8 text{}",
+                    if header_seen { "" } else { ": not a schedule file" }
+                )));
+            };
             let line = raw.trim();
             if line.is_empty() || line.starts_with('#') {
+                blank_lines += 1;
                 continue;
             }
-            let at = |why: String| format!("{origin} line {line_no}: {why}");
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
             if !header_seen {
                 if fields.join(",") != HEADER {
-                    return Err(at(format!("expected the header '{HEADER}', found '{line}'")));
+                    // nothing of the line is quoted: the file has not shown
+                    // it is a schedule (docs/ARCHITECTURE.md §5.6)
+                    return Err(at(format!(
+                        "expected the header '{HEADER}' (its first line that is neither blank nor a comment, {} bytes long, is not): not a schedule file",
+                        line.len()
+                    )));
                 }
                 header_seen = true;
                 continue;
@@ -81,14 +129,18 @@ impl Schedule {
             let i = index(name).ok_or_else(|| {
                 let names: Vec<&str> = SIGNALS.iter().map(|s| s.name).collect();
                 at(format!(
-                    "'{name}' is not a signal of Manoeuvre.fmu (one of {})",
+                    "'{}' is not a signal of Manoeuvre.fmu (one of {})",
+                    excerpt(name),
                     names.join(", ")
                 ))
             })?;
             let number = |what: &str, x: &str| -> Result<f64, String> {
                 match x.parse::<f64>() {
                     Ok(y) if y.is_finite() => Ok(y),
-                    _ => Err(at(format!("{name}: the {what} '{x}' is not a finite number"))),
+                    _ => Err(at(format!(
+                        "{name}: the {what} '{}' is not a finite number",
+                        excerpt(x)
+                    ))),
                 }
             };
             let (t, v) = (number("time", t)?, number("value", v)?);
@@ -114,7 +166,14 @@ impl Schedule {
             line_of[i].push(line_no);
         }
         if !header_seen {
-            return Err(format!("{origin}: no header '{HEADER}': not a schedule file"));
+            return Err(format!(
+                "{origin}: no header '{HEADER}' ({}): not a schedule file",
+                if line_no == 0 {
+                    "the file is empty".to_owned()
+                } else {
+                    format!("{blank_lines} lines of blanks and comments only")
+                }
+            ));
         }
         Ok(s)
     }

@@ -30,6 +30,7 @@ use super::rigid_body::RigidBodyState;
 use super::rotor_models::{QuadraticRotor, RotorModel};
 use super::surfaces::Surroundings;
 use fmi_export::logging::ModelLog;
+use fmi_export::parameter_file::{FileParameter, Reach};
 use fmi_export::FmuModel;
 use rotor_aero::bem::BladeElementRotor;
 use rotor_aero::loadmap::{LoadMap, LoadMapFile, RotorRecord};
@@ -157,13 +158,17 @@ impl RotorAero {
         )
     }
 
-    /// Read `file` from the resources directory `resources`: the file is
-    /// read and parsed once, validated once and the map built once
-    /// (docs/ARCHITECTURE.md §3.7); messages name the full path.
+    /// Read `file` from the resources directory `resources` by the policy
+    /// of [`LOADMAP_FILE`] (inside the resources, a regular file, bounded):
+    /// the file is read and parsed once, validated once and the map built
+    /// once (docs/ARCHITECTURE.md §3.7); messages name the parameter and
+    /// the file, never the file's contents.
     pub fn read(resources: &Path, file: &str) -> Result<RotorAero, String> {
-        let path = resources.join(file);
-        let data = LoadMapFile::read(&path)?;
-        RotorAero::from_file(&data, &path.display().to_string()).map(|mut a| {
+        let mut reader = LOADMAP_FILE.open(file, Some(resources))?;
+        let named = LOADMAP_FILE.named(file);
+        // the file's read errors carry their own words (the bound, the size)
+        let data = LoadMapFile::from_reader(&mut reader, &named, &|e| format!("{named}: {e}"))?;
+        RotorAero::from_file(&data, &named).map(|mut a| {
             a.file = file.to_owned();
             a
         })
@@ -306,17 +311,21 @@ impl Default for Quadrotor {
     }
 }
 
+/// The file `loadmap_file` names (docs/ARCHITECTURE.md §5.6): a load map
+/// inside the FMU's resources, at most
+/// [`rotor_aero::loadmap::LoadMapFile::MAX_FILE_BYTES`].
+pub const LOADMAP_FILE: FileParameter = FileParameter {
+    parameter: "loadmap_file",
+    what: "load map",
+    reach: Reach::Resources,
+    max_bytes: LoadMapFile::MAX_FILE_BYTES,
+};
+
 /// Is `file` a valid `loadmap_file`: a non-empty path inside the FMU's
 /// resources (relative, without `..`)? Checked by the setter and on the
 /// restore of a serialized FMU state.
 pub(crate) fn check_loadmap_file(file: &str) -> Result<(), String> {
-    let p = Path::new(file);
-    if file.is_empty() || p.is_absolute() || p.components().any(|c| matches!(c, std::path::Component::ParentDir)) {
-        return Err(format!(
-            "'{file}' must be a non-empty path inside the FMU's resources (relative, without '..')"
-        ));
-    }
-    Ok(())
+    LOADMAP_FILE.check_value(file)
 }
 
 impl Quadrotor {

@@ -291,7 +291,7 @@ fn the_map_file_round_trips_and_bad_files_are_refused_with_their_fault() {
         "reference_density",
     );
     let e = LoadMap::from_json(&json[..json.len() / 2], "cut.json").unwrap_err();
-    assert!(e.contains("cut.json") && e.contains("EOF"), "{e}");
+    assert!(e.contains("cut.json") && e.contains("the JSON ends early"), "{e}");
     let e = LoadMap::read(std::path::Path::new("/nonexistent/map.json")).unwrap_err();
     assert!(
         e.contains("/nonexistent/map.json") && e.contains("cannot be read"),

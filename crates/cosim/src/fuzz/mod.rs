@@ -23,6 +23,7 @@
 //! Aborts and hangs are the process's business: `cargo xtask fuzz` runs the
 //! cases in child processes.
 
+pub mod files;
 pub mod oracle;
 pub mod rng;
 
@@ -60,11 +61,22 @@ pub enum Category {
     /// A forbidden call like the others, counted apart so that a run can
     /// tolerate it (`--tolerate input-before-init`).
     InputBeforeInit,
+    /// A log message quoted the marker planted in the environment and in
+    /// the hostile files ([`files`]).
+    Leak,
+    /// A case grew the resident size past [`MEMORY_BOUND_KIB`] (or the
+    /// parent saw the child's resident size pass its backstop).
+    Memory,
 }
+
+/// The most a case may grow the process's resident size \[KiB\]: far
+/// more than two instances of our largest FMU need (the plant's map, 4 MB
+/// each), far less than a read of `/dev/zero` until the allocator fails.
+pub const MEMORY_BOUND_KIB: u64 = 256 * 1024;
 
 impl Category {
     /// Every category.
-    pub const ALL: [Category; 7] = [
+    pub const ALL: [Category; 9] = [
         Category::Abort,
         Category::Hang,
         Category::NonFiniteOk,
@@ -72,6 +84,8 @@ impl Category {
         Category::InvalidVrOk,
         Category::BadInputOk,
         Category::InputBeforeInit,
+        Category::Leak,
+        Category::Memory,
     ];
 
     /// The tag in the child's report lines.
@@ -84,6 +98,8 @@ impl Category {
             Category::InvalidVrOk => "invalid-vr-ok",
             Category::BadInputOk => "bad-input-ok",
             Category::InputBeforeInit => "input-before-init",
+            Category::Leak => "marker-leak",
+            Category::Memory => "memory",
         }
     }
 
@@ -158,6 +174,9 @@ pub enum Text {
     Bytes(Vec<u8>),
     /// `n` times the byte `b`.
     Repeat(u8, usize),
+    /// The absolute path of this file in the extracted resources (one of
+    /// [`files::IN_RESOURCES`]).
+    Resource(&'static str),
     /// NULL.
     Null,
 }
@@ -530,7 +549,13 @@ fn text(r: &mut Rng, v: Option<&ScalarVariable>) -> Text {
         "\u{1F681}",
         " ",
     ];
-    match r.below(12) {
+    match r.below(16) {
+        12 | 13 => Text::Bytes(r.pick(&files::IN_RESOURCES).as_bytes().to_vec()),
+        14 => Text::Bytes(r.pick(&files::ABSOLUTE).as_bytes().to_vec()),
+        15 => {
+            let name: &&'static str = r.pick(&files::IN_RESOURCES);
+            Text::Resource(name)
+        }
         0 => Text::Null,
         1 => Text::Repeat(b'x', 10 * 1024),
         2 => Text::Repeat(b'/', r.range(1, 5000) as usize),
@@ -989,9 +1014,10 @@ unsafe extern "C" fn count_sink(
     _category: *const c_char,
     message: *const c_char,
 ) {
-    // Touch the text (a bad pointer shows up here), keep nothing.
+    // Touch the text (a bad pointer shows up here); keep only a message
+    // that carries the planted marker.
     if !message.is_null() {
-        let _ = CStr::from_ptr(message).to_bytes().len();
+        files::note_message(CStr::from_ptr(message).to_bytes());
     }
     MESSAGES.fetch_add(1, Ordering::Relaxed);
 }
@@ -1023,10 +1049,13 @@ struct Buffer {
     pristine: bool,
 }
 
-fn c_text(t: &Text) -> Option<CString> {
+fn c_text(t: &Text, resources: &Path) -> Option<CString> {
     match t {
         Text::Bytes(b) => Some(CString::new(b.clone()).expect("generated texts have no NUL")),
         Text::Repeat(b, n) => Some(CString::new(vec![*b; *n]).expect("no NUL")),
+        Text::Resource(name) => {
+            Some(CString::new(resources.join(name).as_os_str().as_encoded_bytes()).expect("no NUL in the path"))
+        }
         Text::Null => None,
     }
 }
@@ -1041,6 +1070,8 @@ struct Runner<'a, 't> {
     lib: &'a FmiLibrary,
     extra: Extra,
     resource_uri: CString,
+    /// The extracted resources directory ([`Text::Resource`]).
+    resources: std::path::PathBuf,
     instances: [Option<Instance>; INSTANCE_SLOTS],
     states: Vec<Option<FmuState>>,
     buffers: Vec<Option<Buffer>>,
@@ -1200,7 +1231,7 @@ impl Runner<'_, '_> {
                 if self.instances[*slot as usize].is_some() {
                     self.free_instance(*slot);
                 }
-                let name = c_text(name);
+                let name = c_text(name, &self.resources);
                 let guid_c = match guid {
                     Guid::Right => Some(CString::new(self.target.model.guid.clone()).expect("GUID")),
                     Guid::Wrong(g) => Some(CString::new(g.clone()).expect("no NUL")),
@@ -1275,7 +1306,7 @@ impl Runner<'_, '_> {
                 categories,
                 null_array,
             } => {
-                let texts: Vec<Option<CString>> = categories.iter().map(c_text).collect();
+                let texts: Vec<Option<CString>> = categories.iter().map(|t| c_text(t, &self.resources)).collect();
                 let ptrs: Vec<*const c_char> = texts.iter().map(ptr_of).collect();
                 let array = if *null_array { std::ptr::null() } else { ptrs.as_ptr() };
                 let n = if *null_array { ptrs.len().max(1) } else { ptrs.len() };
@@ -1755,7 +1786,7 @@ impl Runner<'_, '_> {
                 }
                 Values::String(v) => {
                     kind = VarType::String;
-                    let texts: Vec<Option<CString>> = v.iter().map(c_text).collect();
+                    let texts: Vec<Option<CString>> = v.iter().map(|t| c_text(t, &self.resources)).collect();
                     let ptrs: Vec<*const c_char> = texts.iter().map(ptr_of).collect();
                     (f.set_string)(c, vr_ptr, n, if nul { std::ptr::null() } else { ptrs.as_ptr() })
                 }
@@ -1890,19 +1921,30 @@ impl Runner<'_, '_> {
     }
 }
 
-/// An FMU ready to be fuzzed: extracted (with its resources) once; each
-/// case `dlopen`s its binary afresh.
+/// An FMU ready to be fuzzed: extracted (with its resources, where the
+/// hostile files are planted: [`files`]) once; each case `dlopen`s its
+/// binary afresh.
 pub struct Harness {
     archive: FmuArchive,
     target: Target,
+    _files: files::HostileFiles,
 }
 
 impl Harness {
-    /// Extract the `.fmu` at `path` into a temporary directory.
+    /// Extract the `.fmu` at `path` into a temporary directory and plant
+    /// the hostile files with the run's marker ([`files::marker`]).
     pub fn open(path: &Path) -> Result<Harness, String> {
         let archive = FmuArchive::open(path).map_err(|e| e.to_string())?;
         let target = Target::new(archive.model.clone());
-        Ok(Harness { archive, target })
+        let resources = archive.dir().join("resources");
+        std::fs::create_dir_all(&resources).map_err(|e| format!("fuzz: {}: {e}", resources.display()))?;
+        let files = files::plant(&resources, &archive.dir().join("outside"), files::marker())
+            .map_err(|e| format!("fuzz: cannot plant the hostile files in {}: {e}", resources.display()))?;
+        Ok(Harness {
+            archive,
+            target,
+            _files: files,
+        })
     }
 
     /// The model under test.
@@ -1911,7 +1953,8 @@ impl Harness {
     }
 
     /// Generate and run case `index` of the run seeded `seed`; `trace`
-    /// receives each call and its status as it returns.
+    /// receives each call and its status as it returns. A case that grows
+    /// the resident size by more than [`MEMORY_BOUND_KIB`] is a finding.
     pub fn run<'t>(
         &self,
         seed: u64,
@@ -1920,7 +1963,31 @@ impl Harness {
     ) -> Result<CaseReport, String> {
         let calls = generate(&self.target, seed, index);
         let lib = FmiLibrary::load(&self.archive.binary_path()).map_err(|e| e.to_string())?;
-        run_case(&lib, &self.target, &self.archive.resource_uri(), &calls, trace)
+        let watch = files::reset_high_water_mark();
+        let before = files::resident_kib();
+        let mut report = run_case(
+            &lib,
+            &self.target,
+            &self.archive.resource_uri(),
+            &self.archive.dir().join("resources"),
+            &calls,
+            trace,
+        )?;
+        if let (true, Some((rss, _)), Some((_, hwm))) = (watch, before, files::resident_kib()) {
+            let growth = hwm.saturating_sub(rss);
+            if growth > MEMORY_BOUND_KIB {
+                report.findings.push(Finding {
+                    category: Category::Memory,
+                    call: report.calls as usize,
+                    text: format!(
+                        "the case grew the resident size by {} MiB (bound {} MiB)",
+                        growth / 1024,
+                        MEMORY_BOUND_KIB / 1024
+                    ),
+                });
+            }
+        }
+        Ok(report)
     }
 }
 
@@ -1930,6 +1997,7 @@ pub fn run_case<'t>(
     lib: &FmiLibrary,
     target: &Target,
     resource_uri: &str,
+    resources: &Path,
     calls: &[Call],
     trace: Option<&'t mut (dyn FnMut(&str) + 't)>,
 ) -> Result<CaseReport, String> {
@@ -1939,6 +2007,7 @@ pub fn run_case<'t>(
         lib,
         extra,
         resource_uri: CString::new(resource_uri).map_err(|_| "the resource URI has a NUL")?,
+        resources: resources.to_path_buf(),
         instances: [None, None],
         states: (0..STATE_SLOTS).map(|_| None).collect(),
         buffers: (0..BUFFER_SLOTS).map(|_| None).collect(),
@@ -1952,9 +2021,21 @@ pub fn run_case<'t>(
             t(&format!("#{i} {call:?}"));
         }
         runner.step(call);
+        for leak in files::take_leaks() {
+            runner.find(
+                Category::Leak,
+                format!("{call:?}: a log message quotes the planted marker: {leak}"),
+            );
+        }
     }
     runner.call_index = calls.len();
     runner.cleanup();
+    for leak in files::take_leaks() {
+        runner.find(
+            Category::Leak,
+            format!("cleanup: a log message quotes the planted marker: {leak}"),
+        );
+    }
     Ok(runner.report)
 }
 
@@ -2023,6 +2104,15 @@ mod tests {
             }
         )));
         assert!(has(&|c| matches!(c, Call::ModelExchange { .. })));
+        // the hostile files, by relative and by absolute name
+        assert!(has(&|c| matches!(
+            c,
+            Call::Set { values: Values::String(v), .. } if v.iter().any(|t| matches!(t, Text::Resource(_)))
+        )));
+        assert!(has(&|c| matches!(
+            c,
+            Call::Set { values: Values::String(v), .. } if v.contains(&Text::Bytes(b"/dev/zero".to_vec()))
+        )));
     }
 
     /// A fake FMU that answers fmi2OK to everything, driven through the
