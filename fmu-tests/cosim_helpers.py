@@ -1,6 +1,7 @@
 """Helpers of the co-simulation tests (test_master_agreement.py,
 test_examples_cosim.py, test_master_flights.py): the project's master through
-`cargo xtask`, the example scripts as modules, CSV reading."""
+the `quadrotor-fmu` command line, the example scripts as modules, CSV
+reading."""
 from __future__ import annotations
 
 import csv
@@ -30,8 +31,31 @@ def fmu_dir_with(tmp: Path, *fmus: Path) -> Path:
 
 
 def xtask(*args: str, timeout: float = 600) -> str:
-    """`cargo xtask ARGS` in the repository (the master, SSP building)."""
+    """`cargo xtask ARGS` in the repository (the demo, which packages)."""
     cmd = [os.environ.get("CARGO", "cargo"), "xtask", *args]
+    proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stdout}{proc.stderr}"
+    return proc.stdout
+
+
+def cli_binary() -> Path:
+    """The `quadrotor-fmu` binary: $QUADROTOR_FMU_CLI (`cargo xtask test`
+    sets it), else built here (`cargo build -p quadrotor-fmu`, a no-op when
+    it is current)."""
+    given = os.environ.get("QUADROTOR_FMU_CLI")
+    if given:
+        return Path(given)
+    subprocess.run([os.environ.get("CARGO", "cargo"), "build", "--quiet", "--package", "quadrotor-fmu"],
+                   cwd=REPO, check=True, timeout=900)
+    path = REPO / "target" / "debug" / "quadrotor-fmu"
+    assert path.is_file(), path
+    return path
+
+
+def cli(*args: str, timeout: float = 600) -> str:
+    """`quadrotor-fmu ARGS` in the repository (the master, SSP building,
+    the replay page)."""
+    cmd = [str(cli_binary()), *args]
     proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout)
     assert proc.returncode == 0, f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stdout}{proc.stderr}"
     return proc.stdout
@@ -44,7 +68,7 @@ def master_run(scenario: Path, fmu_dir: Path, csv_path: Path, *sets: str):
     args = ["cosim", str(scenario), "--fmu-dir", str(fmu_dir), "--csv", str(csv_path), "--csv-interval", repr(step)]
     for s in sets:
         args += ["--set", s]
-    xtask(*args)
+    cli(*args)
     return read_csv(csv_path)
 
 

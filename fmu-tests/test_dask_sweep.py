@@ -1,6 +1,6 @@
 """examples/dask_sweep.py: a sweep flown on a dask.distributed LocalCluster
 of two worker processes, in chunks, equals the one-machine sweep
-(`xtask sweep`, two threads) line for line.
+(`quadrotor-fmu sweep`, two threads) line for line.
 
 The sweep is a small Monte Carlo of the evaluation manoeuvre (5 runs,
 mass ±10 %, kp_phi ±20 %) shortened to 1 s: what is tested is that the
@@ -11,7 +11,7 @@ import os
 import subprocess
 from pathlib import Path
 
-from cosim_helpers import REPO, SCENARIOS, example, fmu_dir_with
+from cosim_helpers import SCENARIOS, cli_binary, example, fmu_dir_with
 
 SWEEP = f"""
 name = "dask_test"
@@ -27,32 +27,22 @@ uniform_relative = 0.20
 """
 
 
-def xtask_binary() -> Path:
-    """The master's binary (target/debug/xtask), built if needed (a no-op
-    under `cargo xtask test`, which runs from it)."""
-    subprocess.run([os.environ.get("CARGO", "cargo"), "build", "--quiet", "--package", "xtask"],
-                   cwd=REPO, check=True, timeout=900)
-    path = REPO / "target" / "debug" / "xtask"
-    assert path.is_file(), path
-    return path
-
-
 def test_dask_sweep_equals_the_single_machine_sweep(tmp_path, fmu_path, ap_fmu_path):
     from dask.distributed import Client, LocalCluster
 
     sweep = tmp_path / "dask_test.toml"
     sweep.write_text(SWEEP)
     fmu_dir = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path)
-    xtask = xtask_binary()
+    binary = cli_binary()
     single = tmp_path / "single.csv"
-    subprocess.run([str(xtask), "sweep", str(sweep), "--fmu-dir", str(fmu_dir), "--duration", "1",
+    subprocess.run([str(binary), "sweep", str(sweep), "--fmu-dir", str(fmu_dir), "--duration", "1",
                     "--jobs", "2", "--quiet", "--csv", str(single), "--out", str(tmp_path)],
                    check=True, timeout=300)
     dask_sweep = example("dask_sweep")
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
             Client(cluster) as client:
         assert len(client.scheduler_info()["workers"]) == 2
-        text = dask_sweep.dask_sweep(client, str(sweep), xtask=str(xtask), fmu_dir=str(fmu_dir), chunk=2,
+        text = dask_sweep.dask_sweep(client, str(sweep), cli=str(binary), fmu_dir=str(fmu_dir), chunk=2,
                                      duration=1.0)
     want = single.read_text().splitlines()
     got = text.splitlines()

@@ -16,7 +16,7 @@ from pathlib import Path
 import fmpy
 import pytest
 
-from cosim_helpers import EXAMPLES, REPO, SCENARIOS, example, fmu_dir_with, load_scenario, read_csv, xtask
+from cosim_helpers import EXAMPLES, REPO, SCENARIOS, cli, example, fmu_dir_with, load_scenario, read_csv, xtask
 
 FMI_HEADERS = Path(fmpy.__file__).resolve().parent / "c-code"
 
@@ -51,7 +51,7 @@ def rotor_step_ssp(request, fmu_dir, tmp_path_factory):
     Manoeuvre.fmu), and with the series left to the script."""
     ssp = tmp_path_factory.mktemp("ssp") / "plant_rotor_step.ssp"
     flags = ["--series-outside"] if request.param == "series-outside" else []
-    xtask("ssp", str(SCENARIOS / "plant_rotor_step.toml"), "--fmu-dir", str(fmu_dir), "--out", str(ssp), *flags)
+    cli("ssp", str(SCENARIOS / "plant_rotor_step.toml"), "--fmu-dir", str(fmu_dir), "--out", str(ssp), *flags)
     return ssp
 
 
@@ -129,7 +129,7 @@ def test_fmpy_cosim_example_evaluation_writes_the_figures(fmu_path, ap_fmu_path,
 def test_ssp_examples_fly_the_evaluation_archive(script, fmu_path, ap_fmu_path, mn_fmu_path, tmp_path):
     fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path)
     ssp = tmp_path / "QuadrotorSystem.ssp"
-    xtask("ssp", "--fmu-dir", str(fmus), "--out", str(ssp))
+    cli("ssp", "--fmu-dir", str(fmus), "--out", str(ssp))
     out = tmp_path / "run.csv"
     run_example(EXAMPLES / script, "--ssp", ssp, "--csv", out, timeout=900)
     names, t, rows = read_csv(out)
@@ -149,10 +149,10 @@ def test_demo_table_matches_a_second_run_through_fmpy(tmp_path):
     xtask("demo", timeout=900)
     table = json.loads((REPO / "target" / "demo" / "table.json").read_text())
     # the demo's replay page (from its 1 ms recordings) is the page that
-    # `cargo xtask replay` writes from the CSVs and table.json it left
+    # `quadrotor-fmu replay` writes from the CSVs and table.json it left
     # (test_replay_page.py drives such a page in a browser)
     again = tmp_path / "replay.html"
-    xtask("replay", "--from", str(REPO / "target" / "demo"), "--out", str(again))
+    cli("replay", "--from", str(REPO / "target" / "demo"), "--out", str(again))
     assert again.read_bytes() == (REPO / "target" / "demo" / "replay.html").read_bytes()
     fmpy_cosim = example("fmpy_cosim")
     base = load_scenario(SCENARIOS / "evaluation.toml")

@@ -1,7 +1,7 @@
 """The same co-simulation through the project's master (crates/cosim, run by
-`cargo xtask cosim`), fmpy (examples/fmpy_cosim.py: FMU2Slave driven in the
+`quadrotor-fmu cosim`), fmpy (examples/fmpy_cosim.py: FMU2Slave driven in the
 master's call order), libcosim and Ecos (examples/libcosim_cosim.py and
-examples/ecos_cosim.py, from the SSP archive `cargo xtask ssp --series-outside`
+examples/ecos_cosim.py, from the SSP archive `quadrotor-fmu ssp --series-outside`
 builds, the scripts driving the series; the self-contained archives, whose
 series Manoeuvre.fmu plays, are compared in test_ssp_tools.py).
 
@@ -29,7 +29,7 @@ rotor speed -> rotor command (fmu-tests/scenarios/two_plants.toml).
 import numpy as np
 import pytest
 
-from cosim_helpers import SCENARIOS, TEST_SCENARIOS, example, fmu_dir_with, load_scenario, master_run, xtask
+from cosim_helpers import SCENARIOS, TEST_SCENARIOS, cli, example, fmu_dir_with, load_scenario, master_run
 
 # libcosim and Ecos run native code in this process: a crash fails only its test
 ISOLATED = pytest.mark.isolated
@@ -72,7 +72,7 @@ def ssps(fmu_dir, tmp_path_factory):
     built = {}
     for s in PLANT_SCENARIOS:
         built[s.stem] = out / f"{s.stem}.ssp"
-        xtask("ssp", str(s), "--fmu-dir", str(fmu_dir), "--out", str(built[s.stem]), "--series-outside")
+        cli("ssp", str(s), "--fmu-dir", str(fmu_dir), "--out", str(built[s.stem]), "--series-outside")
     return built
 
 
@@ -105,7 +105,7 @@ def test_evaluation_manoeuvre_agrees_across_importers(fmu_path, ap_fmu_path, tmp
     _, _, f_rows = example("fmpy_cosim").run(load_scenario(scenario), fmus)
     _compare("fmpy", names, f_rows[:, keep], rows[:, keep], AGREEMENT)
     ssp = tmp_path / "QuadrotorSystem.ssp"
-    xtask("ssp", str(scenario), "--fmu-dir", str(fmus), "--out", str(ssp), "--series-outside")
+    cli("ssp", str(scenario), "--fmu-dir", str(fmus), "--out", str(ssp), "--series-outside")
     for name in ("libcosim_cosim", "ecos_cosim"):
         _, _, o_rows = example(name).run(ssp, load_scenario(scenario))
         _compare(name, names, o_rows[:, keep], rows[1:, keep], AGREEMENT)

@@ -1,5 +1,5 @@
-"""The flights of examples/scenarios/ through the project's master (`cargo
-xtask cosim`) with Quadrotor.fmu and Autopilot.fmu, checked against what the
+"""The flights of examples/scenarios/ through the project's master
+(`quadrotor-fmu cosim`) with Quadrotor.fmu and Autopilot.fmu, checked against what the
 operator demanded.
 
 The bounds are requirements on a working autopilot (written before it

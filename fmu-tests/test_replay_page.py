@@ -1,8 +1,8 @@
-"""The replay page of the evaluation flight (xtask/src/replay.rs,
-`cargo xtask replay`) in a real browser: Debian's headless chromium driven by
+"""The replay page of the evaluation flight (crates/cli/src/replay.rs,
+`quadrotor-fmu replay`) in a real browser: Debian's headless chromium driven by
 Playwright (never a browser build of Playwright's own).
 
-The CSVs come from two `cargo xtask cosim` runs of
+The CSVs come from two `quadrotor-fmu cosim` runs of
 examples/scenarios/evaluation.toml on the packaged FMUs, basic and enhanced
 (load-map rotors, as in the demo): that is the demo's flight without its
 release packaging and its two quadratic-rotor flights. The page is written
@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim_helpers import REPO, SCENARIOS, fmu_dir_with, read_csv, xtask
+from cosim_helpers import REPO, SCENARIOS, cli, fmu_dir_with, read_csv
 
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -38,15 +38,15 @@ def csv_dir(fmu_path, ap_fmu_path, tmp_path_factory) -> Path:
     out = tmp / "csv"
     scenario = str(SCENARIOS / "evaluation.toml")
     for name, sets in [("basic", []), ("enhanced", ENHANCED)]:
-        xtask("cosim", scenario, "--fmu-dir", str(fmus), "--csv", str(out / f"evaluation_{name}_loadmap.csv"), *sets)
+        cli("cosim", scenario, "--fmu-dir", str(fmus), "--csv", str(out / f"evaluation_{name}_loadmap.csv"), *sets)
     return out
 
 
 @pytest.fixture(scope="module")
 def page_path(csv_dir) -> Path:
-    """The page, written by `cargo xtask replay --from <csv_dir>`."""
+    """The page, written by `quadrotor-fmu replay --from <csv_dir>`."""
     out = csv_dir.parent / "replay.html"
-    xtask("replay", "--from", str(csv_dir), "--out", str(out))
+    cli("replay", "--from", str(csv_dir), "--out", str(out))
     return out
 
 
@@ -80,7 +80,7 @@ def test_page_embeds_the_flights_and_is_deterministic(page_path, csv_dir, flight
     assert size < 1_500_000, f"{size} bytes"
     # the same CSVs give the same page, byte for byte
     again = tmp_path / "again.html"
-    xtask("replay", "--from", str(csv_dir), "--out", str(again))
+    cli("replay", "--from", str(csv_dir), "--out", str(again))
     assert again.read_bytes() == page_path.read_bytes()
     # nothing loaded from anywhere: no external script, style sheet, image, font
     for needle in ["src=", "href=", "http://", "https://", "@import", "url("]:

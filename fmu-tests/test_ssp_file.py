@@ -1,4 +1,4 @@
-"""The SystemStructure.ssd that `cargo xtask ssp` writes, read as a file:
+"""The SystemStructure.ssd that `quadrotor-fmu ssp` writes, read as a file:
 valid against the SSP 1.0 schema (the XSDs fmpy ships), and carrying the
 OpenModelica vendor annotation OMSimulator needs to know the system's type
 (without it: "Unable to add System"), at the scenario's communication step.
@@ -11,7 +11,7 @@ import fmpy
 import pytest
 from lxml import etree
 
-from cosim_helpers import SCENARIOS, fmu_dir_with, load_scenario, xtask
+from cosim_helpers import SCENARIOS, cli, fmu_dir_with, load_scenario
 
 SCHEMA = Path(fmpy.__file__).resolve().parent / "ssp" / "schema" / "SystemStructureDescription.xsd"
 NS = {
@@ -31,7 +31,7 @@ def test_the_ssd_is_valid_ssp_1_0_with_the_omsimulator_annotation(scenario, flag
     # Wind.fmu for hover_turbulence.toml
     fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path, wind_fmu_path)
     out = tmp_path / "system.ssp"
-    xtask("ssp", str(SCENARIOS / scenario), "--fmu-dir", str(fmus), "--out", str(out), *flags)
+    cli("ssp", str(SCENARIOS / scenario), "--fmu-dir", str(fmus), "--out", str(out), *flags)
     with zipfile.ZipFile(out) as z:
         ssd = etree.fromstring(z.read("SystemStructure.ssd"))
     schema = etree.XMLSchema(file=str(SCHEMA))
@@ -54,7 +54,7 @@ def test_the_series_travel_in_the_archive_as_a_manoeuvre_schedule(scenario, fmu_
 
     fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path)
     out = tmp_path / "system.ssp"
-    xtask("ssp", str(SCENARIOS / scenario), "--fmu-dir", str(fmus), "--out", str(out))
+    cli("ssp", str(SCENARIOS / scenario), "--fmu-dir", str(fmus), "--out", str(out))
     s = load_scenario(SCENARIOS / scenario)
     with zipfile.ZipFile(out) as z:
         ssd = etree.fromstring(z.read("SystemStructure.ssd"))

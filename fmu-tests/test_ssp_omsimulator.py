@@ -7,7 +7,7 @@ $OMSIMULATOR at the `OMSimulator` executable, or put it on PATH; without it
 these tests are skipped, and nothing else in the suite depends on it.
 
 What is checked, as a user would run it: `OMSimulator --stopTime=40
-QuadrotorSystem.ssp` loads the archive `cargo xtask ssp` writes without a
+QuadrotorSystem.ssp` loads the archive `quadrotor-fmu ssp` writes without a
 warning (its SSP schema check included) and flies the evaluation: ISE_h and
 ISE_ψ from its result file equal our master's within the issue's 1e-9
 relative. OMSimulator's fixed-step master is Jacobi at the annotation's
@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim_helpers import SCENARIOS, fmu_dir_with, master_run, xtask
+from cosim_helpers import SCENARIOS, cli, fmu_dir_with, master_run
 
 OMSIMULATOR = os.environ.get("OMSIMULATOR") or shutil.which("OMSimulator")
 pytestmark = pytest.mark.skipif(
@@ -48,7 +48,7 @@ def test_omsimulator_runs_the_evaluation_archive_without_a_warning_and_agrees(fm
                                                                               tmp_path):
     fmus = fmu_dir_with(tmp_path / "fmus", fmu_path, ap_fmu_path, mn_fmu_path)
     ssp = tmp_path / "QuadrotorSystem.ssp"
-    xtask("ssp", "--fmu-dir", str(fmus), "--out", str(ssp))
+    cli("ssp", "--fmu-dir", str(fmus), "--out", str(ssp))
     run = tmp_path / "run"
     run.mkdir()
     # --stopTime: OMSimulator's command line overrides the archive's

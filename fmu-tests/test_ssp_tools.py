@@ -1,7 +1,7 @@
 """The evaluation manoeuvre from one self-contained SSP file in every SSP
 tool installable here, against the project's master.
 
-`cargo xtask ssp` writes the plant, the autopilot and a Manoeuvre.fmu that
+`quadrotor-fmu ssp` writes the plant, the autopilot and a Manoeuvre.fmu that
 plays the scenario's φ_ref/θ_ref ramps (and the autopilot's attitude mode),
 all connected: the archive is the whole flight, and each tool runs it
 unchanged. The master flies the scenario file itself, its series evaluated
@@ -33,7 +33,7 @@ import numpy as np
 import pytest
 from lxml import etree
 
-from cosim_helpers import SCENARIOS, example, fmu_dir_with, load_scenario, master_run, xtask
+from cosim_helpers import SCENARIOS, cli, example, fmu_dir_with, load_scenario, master_run
 
 ISOLATED = pytest.mark.isolated
 # The issue's bound for tools that step like the master.
@@ -68,7 +68,7 @@ def variant(request, fmu_path, ap_fmu_path, mn_fmu_path, tmp_path_factory):
     scenario_file = tmp / "evaluation.toml"
     scenario_file.write_text(text)
     ssp = tmp / "QuadrotorSystem.ssp"
-    xtask("ssp", str(scenario_file), "--fmu-dir", str(fmus), "--out", str(ssp))
+    cli("ssp", str(scenario_file), "--fmu-dir", str(fmus), "--out", str(ssp))
     names, _, rows = master_run(scenario_file, fmus, tmp / "master.csv")
     s = load_scenario(scenario_file)
     after_t0 = rows[1:]

@@ -13,9 +13,20 @@ use std::process::Command;
 use crate::repo_root;
 
 /// The crates that may link the co-simulation master's stack.
-const MASTER_CRATES: &[&str] = &["cosim", "xtask"];
+const MASTER_CRATES: &[&str] = &["cosim", "quadrotor-fmu", "xtask"];
 /// The master's stack: archives, XML, dynamic loading, scenario files.
 const MASTER_STACK: &[&str] = &["zip", "quick-xml", "libloading", "toml", "tempfile"];
+
+/// The crates that model something (the master and the fuzzer may reach
+/// none of them).
+const MODEL_CRATES: &[&str] = &[
+    "rotor-aero",
+    "quadrotor-plant",
+    "quadrotor-autopilot",
+    "quadrotor-linear",
+    "quadrotor-manoeuvre",
+    "quadrotor-wind",
+];
 
 /// Each workspace crate and the workspace crates it may depend on directly.
 const ALLOWED: &[(&str, &[&str])] = &[
@@ -33,14 +44,21 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("quadrotor-manoeuvre", &["flight-conventions", "fmi-export"]),
     // a signal source like the manoeuvre: knows the plant's input names only
     ("quadrotor-wind", &["fmi-export"]),
+    // the master knows no model: any FMI 2.0 Co-Simulation FMU
+    ("cosim", &["flight-conventions", "fmi-export"]),
+    // the user's command line: above the models and the master
     (
-        "cosim",
+        "quadrotor-fmu",
         &[
             "flight-conventions",
             "fmi-export",
             "rotor-aero",
             "quadrotor-plant",
             "quadrotor-autopilot",
+            "quadrotor-linear",
+            "quadrotor-manoeuvre",
+            "quadrotor-wind",
+            "cosim",
         ],
     ),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
@@ -59,6 +77,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-manoeuvre",
             "quadrotor-wind",
             "cosim",
+            "quadrotor-fmu",
         ],
     ),
 ];
@@ -175,6 +194,13 @@ impl Graph {
                         ));
                     }
                 }
+            }
+        }
+        // the master loads any FMU: no model crate anywhere below it
+        let master = self.closure("cosim");
+        for m in MODEL_CRATES {
+            if master.contains(*m) {
+                v.push(format!("cosim reaches {m}: the co-simulation master knows no model"));
             }
         }
         for (a, b) in [

@@ -1,4 +1,7 @@
-//! Project automation (the xtask convention: `cargo xtask <command>`).
+//! Project automation (the xtask convention: `cargo xtask <command>`): the
+//! developer's build and test tool. The user's commands are the
+//! `quadrotor-fmu` binary (`crates/cli`); `demo` is here as well, as the
+//! README's first command, because it packages the FMUs first.
 //!
 //! * `package` — release build of every FMU and `target/fmu/<Model>.fmu`.
 //! * `codegen [--check]` — write (or check) the committed generated files:
@@ -7,27 +10,9 @@
 //! * `test` — every test: the crate graph, the generated files, formatting, clippy, cargo doc
 //!   (warnings are errors), Rust tests, packaging, 60 s of `fuzz`, and the importer tests of
 //!   `fmu-tests/` in a virtual environment it creates.
-//! * `bench [--quick] [--repeats N]` — the speed table of issue #13 through the packaged FMUs
-//!   (C host), with targets and baselines timed in the same run (see `bench.rs`).
-//! * `loadmap` — generate the default load map into `target/loadmap/`.
-//! * `fit-autopilot-rotor [--map FILE] [--omega-hover W]` — fit the autopilot's thrust model
-//!   (flight-velocity coupling) to a load map; prints the coefficients and the fit's error.
-//! * `rotor-report` — the rotor model's validation against measurements.
-//! * `demo` — the paper's section 3 evaluation through the packaged FMUs:
-//!   CSVs, figures, the ISE table and the replay page in `target/demo/` (see `demo.rs`).
-//! * `replay [--from DIR] [--out FILE]` — the evaluation flight as one self-contained
-//!   HTML page (3-D replay of basic and enhanced, interactive plots, the table) from the
-//!   demo's CSVs (default `target/demo/` → `target/demo/replay.html`; see `replay.rs`).
-//! * `cosim SCENARIO.toml [--fmu-dir D] [--csv F] [--set inst.var=V]…` — any
-//!   scenario through the co-simulation master.
-//! * `sweep SWEEP.toml [--jobs N] [--runs a..b] [--duration S] [--csv F|-] [--quiet]` — a grid
-//!   or seeded Monte Carlo of a scenario through the packaged FMUs on all cores: one CSV row of
-//!   metrics per run, a summary and a histogram in `target/sweep/` (see `sweep.rs`).
-//! * `ssp [SCENARIO.toml] [--fmu-dir D] [--out F] [--series-outside]` — an SSP 1.0
-//!   archive of a scenario, its input series played by Manoeuvre.fmu (default:
-//!   the evaluation → `target/fmu/QuadrotorSystem.ssp`).
-//! * `linearize [--condition C] [--track DEG] [--wind N,E,D] [--rotor-model K]` — trim,
-//!   linearization and modes of the plant (`quadrotor_linear`), matrices into `target/linear/`.
+//! * `bench [--quick] [--repeats N]` — the speed table through the packaged FMUs (C host), with
+//!   targets and baselines timed in the same run (see `bench.rs`).
+//! * `demo [--confined]` — `package`, then `quadrotor-fmu demo` into `target/demo/`.
 //! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I]` — call-sequence
 //!   fuzzing of the packaged FMUs' C API in child processes (see `fuzz.rs`);
 //!   `--case` replays one case with every call traced.
@@ -36,18 +21,9 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 mod bench;
-mod demo;
-mod demo_confined;
-mod fit_rotor;
 mod fuzz;
-mod linearize;
-mod loadmap;
-mod manoeuvre;
 mod package;
 mod pytests;
-mod replay;
-mod ssp;
-mod sweep;
 
 pub(crate) use xtask::repo_root;
 
@@ -90,35 +66,18 @@ enum Command {
     Check,
     /// Every test: crate graph, generated files, fmt, clippy, cargo doc, Rust tests, fuzzing, importer tests.
     Test,
-    /// The speed table (issue #13): communication steps through the packaged FMUs, instantiation,
+    /// The speed table: communication steps through the packaged FMUs, instantiation,
     /// load-map generation, the evaluation flight; targets and baselines from the same run.
     Bench(bench::BenchArgs),
-    /// The paper's evaluation through the packaged FMUs: CSVs, figures, table, replay page in target/demo/.
+    /// Package the FMUs, then the paper's evaluation through them (`quadrotor-fmu demo`): CSVs,
+    /// figures, table, replay page in target/demo/.
     Demo {
-        /// Instead, the flights near the ground, a ceiling, a table edge and in turbulence
-        /// (issue #12): CSVs, figures, table in target/demo/confined/.
+        /// Instead, the flights near the ground, a ceiling, a table edge and in turbulence:
+        /// CSVs, figures, table in target/demo/confined/.
         #[arg(long)]
         confined: bool,
     },
-    /// The evaluation flight as one HTML page (3-D replay, plots, table) from the demo's CSVs.
-    Replay(replay::ReplayArgs),
-    /// Any scenario through the co-simulation master.
-    Cosim(demo::CosimArgs),
-    /// A grid or seeded Monte Carlo of a scenario on all cores: one CSV row per run, a summary,
-    /// a histogram (target/sweep/).
-    Sweep(sweep::SweepArgs),
-    /// An SSP 1.0 archive of a scenario (default: the evaluation -> target/fmu/QuadrotorSystem.ssp).
-    Ssp(ssp::SspArgs),
-    /// Generate the default load map into target/loadmap/.
-    Loadmap,
-    /// The rotor model against the UIUC measurements (tables).
-    RotorReport,
-    /// Fit the autopilot's thrust model (flight-velocity coupling) to a load map.
-    FitAutopilotRotor(fit_rotor::FitArgs),
-    /// Trim and linearize the plant for a flight condition; the mode table
-    /// and the matrices (target/linear/).
-    Linearize(linearize::LinearizeArgs),
-    /// Call-sequence fuzzing of the packaged FMUs' C API (issue #15).
+    /// Call-sequence fuzzing of the packaged FMUs' C API.
     Fuzz(fuzz::FuzzArgs),
     /// One batch of fuzz cases (started by `fuzz`).
     #[command(hide = true)]
@@ -133,17 +92,8 @@ fn main() -> ExitCode {
         Command::Check => xtask::crate_graph::check(),
         Command::Test => test(),
         Command::Bench(args) => bench::bench(args),
-        Command::Demo { confined: false } => demo::demo(),
-        Command::Demo { confined: true } => demo_confined::demo_confined(),
-        Command::Replay(args) => replay::replay(args),
-        Command::Cosim(args) => demo::cosim(args),
-        Command::Sweep(args) => sweep::sweep(args),
-        Command::Ssp(args) => ssp::ssp(args),
-        Command::Loadmap => loadmap::loadmap().map(|_| ()),
-        Command::RotorReport => loadmap::rotor_report(),
-        Command::FitAutopilotRotor(args) => fit_rotor::fit_autopilot_rotor(args),
+        Command::Demo { confined } => demo(confined),
         Command::Fuzz(args) => fuzz::fuzz(args),
-        Command::Linearize(args) => linearize::linearize_command(args),
         Command::FuzzChild(args) => fuzz::child(args),
     };
     match result {
@@ -152,6 +102,18 @@ fn main() -> ExitCode {
             eprintln!("xtask: error: {e}");
             ExitCode::FAILURE
         }
+    }
+}
+
+/// `cargo xtask demo [--confined]`: package, then the product's demo.
+fn demo(confined: bool) -> Result<(), String> {
+    package::package()?;
+    let root = repo_root();
+    let fmu_dir = root.join("target/fmu");
+    if confined {
+        quadrotor_fmu::demo_confined::run(&fmu_dir, &root.join("target/demo/confined"))
+    } else {
+        quadrotor_fmu::demo::run(&fmu_dir, &root.join("target/demo"))
     }
 }
 
@@ -214,7 +176,8 @@ fn test_stages(times: &mut Vec<(&'static str, f64)>, preparing: &mut Option<Prep
         run(doc, "cargo doc (warnings are errors: every intra-doc link resolves)")
     })?;
     // Packaging comes before the Rust tests: the co-simulation master's tests
-    // (crates/cosim/tests/) drive the packaged .fmu archives, as an importer does.
+    // (crates/cosim/tests/, crates/cli/tests/) drive the packaged .fmu
+    // archives, as an importer does.
     let fmus = stage(times, "package (release build, load map)", package::package)?;
     stage(times, "cargo test (build and run)", || {
         let mut t = cargo();
@@ -224,12 +187,16 @@ fn test_stages(times: &mut Vec<(&'static str, f64)>, preparing: &mut Option<Prep
             "cargo test (unit, physics, export layer, generated files, co-simulation master)",
         )
     })?;
-    // Call-sequence fuzzing of the packaged FMUs' C API (issue #15), 60 s
-    // split between them; any finding fails the test.
+    // Call-sequence fuzzing of the packaged FMUs' C API, 60 s split
+    // between them; any finding fails the test.
     stage(times, "fuzz (60 s)", || fuzz::fuzz(fuzz::FuzzArgs::for_test(60)))?;
     // the linear model's files, read by fmu-tests/test_linear_lqr.py
     stage(times, "linearize hover", || {
-        linearize::linearize_command(linearize::LinearizeArgs::hover())
+        let root = repo_root();
+        quadrotor_fmu::linearize::linearize_command(quadrotor_fmu::linearize::LinearizeArgs::hover(
+            &root.join("target/fmu"),
+            &root.join("target/linear"),
+        ))
     })?;
     let python = stage(times, "wait for the Python environment (own thread)", || {
         preparing

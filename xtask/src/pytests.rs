@@ -111,6 +111,12 @@ pub fn run_pytests(python: &std::path::Path, fmus: &[PathBuf]) -> Result<(), Str
             pytest.env("WIND_FMU", f);
         }
     }
+    // the command line the tests drive (a debug build, as `cargo test`
+    // left it: building it again is a no-op)
+    let mut build = crate::cargo();
+    build.args(["build", "--quiet", "--package", "quadrotor-fmu"]);
+    crate::run(build, "cargo build -p quadrotor-fmu (the command line the tests drive)")?;
+    pytest.env("QUADROTOR_FMU_CLI", root.join("target/debug/quadrotor-fmu"));
     run(
         pytest,
         "pytest fmu-tests (fmpy, fmutool, libcosim, ecos, C host, the replay page in chromium)",

@@ -76,3 +76,56 @@ fn a_forbidden_edge_is_reported() {
     assert!(text.contains("quadrotor-autopilot reaches quadrotor-plant"), "{text}");
     assert!(text.contains("quadrotor-fmu-autopilot links zip"), "{text}");
 }
+
+/// The master knows no model: an edge from `cosim` to a model crate, even
+/// one that the direct rules would not see (through another crate), is
+/// reported; and on the real graph nothing below `cosim` models anything.
+#[test]
+fn the_master_reaching_a_model_is_reported() {
+    let g = Graph::load().unwrap();
+    let below = g.closure("cosim");
+    for model in [
+        "rotor-aero",
+        "quadrotor-plant",
+        "quadrotor-autopilot",
+        "quadrotor-linear",
+    ] {
+        assert!(!below.contains(model), "cosim links {model}: {below:?}");
+    }
+    let mut v: serde_json::Value = serde_json::from_str(
+        &String::from_utf8(
+            std::process::Command::new(env!("CARGO"))
+                .current_dir(xtask::repo_root())
+                .args(["metadata", "--format-version", "1", "--locked"])
+                .output()
+                .unwrap()
+                .stdout,
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let id = |name: &str, v: &serde_json::Value| {
+        v["packages"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| p["name"] == name)
+            .map(|p| p["id"].clone())
+            .unwrap()
+    };
+    let (cosim, conventions, plant) = (id("cosim", &v), id("flight-conventions", &v), id("quadrotor-plant", &v));
+    // flight-conventions (which cosim may use) made to depend on the plant
+    for node in v["resolve"]["nodes"].as_array_mut().unwrap() {
+        if node["id"] == conventions {
+            node["deps"].as_array_mut().unwrap().push(serde_json::json!({
+                "name": "injected", "pkg": plant, "dep_kinds": [{"kind": null, "target": null}]
+            }));
+        }
+    }
+    let _ = cosim;
+    let text = Graph::from_metadata(&v).unwrap().violations().join("\n");
+    assert!(
+        text.contains("cosim reaches quadrotor-plant: the co-simulation master knows no model"),
+        "{text}"
+    );
+}

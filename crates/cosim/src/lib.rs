@@ -2,8 +2,9 @@
 //! through their C ABI exactly as any importer does: unzip the `.fmu`, read
 //! `modelDescription.xml`, `dlopen` `binaries/<platform>/<id>.so`, call the
 //! standard sequence (instantiate, setup, initialization mode, set/get,
-//! doStep, terminate, free). The master never reaches into the Rust models; the in-process
-//! [`closed_loop`] uses them only through their variable tables.
+//! doStep, terminate, free). It knows no model: any FMI 2.0 Co-Simulation
+//! FMU, any scenario (`cargo xtask check` forbids an edge from this crate
+//! to a model crate).
 //!
 //! * [`fmu_archive`] — extraction and the model description.
 //! * [`library`] — the shared library, the `fmi2*` functions, the logger.
@@ -14,16 +15,10 @@
 //! * [`scenario`] — scenario files (TOML) and running them.
 //! * [`recorder`] — recording and CSV.
 //! * [`metrics`] — integral square errors and peaks.
-//! * [`confined`] — the flights near the ground, a ceiling, a table edge
-//!   and in turbulence (issue #12), for `cargo xtask demo --confined` and
-//!   the tests.
 //! * [`sweep`] — grids and seeded Monte Carlo sweeps of a scenario on many
-//!   threads (`cargo xtask sweep`).
+//!   threads (`quadrotor-fmu sweep`).
 //! * [`fuzz`] — a call-sequence fuzzer over an FMU's C API, its oracles and
 //!   its own model of the FMI 2.0 state machine (`cargo xtask fuzz`).
-//! * [`closed_loop`] — two FMU models (plant and controller) co-simulated
-//!   in-process, wired through their variable tables by name; the
-//!   evaluation manoeuvre.
 //!
 //! ```no_run
 //! use cosim::{Scenario, Simulation};
@@ -35,8 +30,6 @@
 
 #![warn(missing_docs)]
 
-pub mod closed_loop;
-pub mod confined;
 pub mod error;
 pub mod fmu_archive;
 pub mod fuzz;

@@ -42,7 +42,7 @@
 //! autopilot before the plant, the plant flies this step on the commands the
 //! autopilot computed from the measurements at t_k, as an in-process loop
 //! that calls the controller and then the plant does
-//! (`cosim::closed_loop::ClosedLoop`).
+//! (`quadrotor_fmu::closed_loop::ClosedLoop`).
 //!
 //! Both schemes move the Reals batched: one fmi2GetReal per source slave
 //! and one fmi2SetReal per target slave and step (the export layer's

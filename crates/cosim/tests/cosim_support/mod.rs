@@ -9,31 +9,50 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi_export::FmuModel;
-use quadrotor_plant::Quadrotor;
-
 pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// The packaged Quadrotor.fmu, checked to be of this source tree.
-pub fn quadrotor_fmu() -> PathBuf {
-    let path = std::env::var_os("QUADROTOR_FMU")
+/// The packaged FMU `<model>.fmu` (`$<env>`, by default
+/// `target/fmu/<model>.fmu`), checked to be of this source tree: its GUID
+/// is the committed `modelDescription/<model>.xml`'s, which
+/// `cargo xtask codegen --check` keeps current. The master's tests need no
+/// model crate for that.
+fn packaged(model: &str, env: &str) -> PathBuf {
+    let path = std::env::var_os(env)
         .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("target/fmu/Quadrotor.fmu"));
+        .unwrap_or_else(|| repo().join(format!("target/fmu/{model}.fmu")));
     assert!(
         path.is_file(),
-        "\n\n*** {} not found: run `cargo xtask package` (cargo xtask test does) or set QUADROTOR_FMU ***\n",
+        "\n\n*** {} not found: run `cargo xtask package` (cargo xtask test does) or set {env} ***\n",
         path.display()
     );
+    let committed = repo().join(format!("modelDescription/{model}.xml"));
+    let xml = std::fs::read_to_string(&committed).expect("the committed modelDescription reads");
+    let expected = cosim::ModelDescription::parse(&xml, &committed).expect("the committed modelDescription parses");
     let archive = cosim::FmuArchive::open(&path).expect("the packaged FMU opens");
     assert_eq!(
         archive.model.guid,
-        Quadrotor::interface().guid,
+        expected.guid,
         "\n\n*** {} is stale (its GUID is not this source tree's): run `cargo xtask package` ***\n",
         path.display()
     );
     path
+}
+
+/// The packaged Quadrotor.fmu, checked to be of this source tree.
+pub fn quadrotor_fmu() -> PathBuf {
+    packaged("Quadrotor", "QUADROTOR_FMU")
+}
+
+/// The packaged Autopilot.fmu, checked to be of this source tree.
+pub fn autopilot_fmu() -> PathBuf {
+    packaged("Autopilot", "AUTOPILOT_FMU")
+}
+
+/// The packaged Wind.fmu, checked to be of this source tree.
+pub fn wind_fmu() -> PathBuf {
+    packaged("Wind", "WIND_FMU")
 }
 
 /// The directory holding the packaged FMUs (scenario files name them
@@ -64,46 +83,4 @@ pub fn rewrite_fmu(src: &Path, dst: &Path, mut edit: impl FnMut(&str, Vec<u8>) -
         }
     }
     zout.finish().unwrap();
-}
-
-/// The packaged Autopilot.fmu, checked to be of this source tree.
-pub fn autopilot_fmu() -> PathBuf {
-    use quadrotor_autopilot::Autopilot;
-    let path = std::env::var_os("AUTOPILOT_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("target/fmu/Autopilot.fmu"));
-    assert!(
-        path.is_file(),
-        "\n\n*** {} not found: run `cargo xtask package` (cargo xtask test does) or set AUTOPILOT_FMU ***\n",
-        path.display()
-    );
-    let archive = cosim::FmuArchive::open(&path).expect("the packaged FMU opens");
-    assert_eq!(
-        archive.model.guid,
-        Autopilot::interface().guid,
-        "\n\n*** {} is stale (its GUID is not this source tree's): run `cargo xtask package` ***\n",
-        path.display()
-    );
-    path
-}
-
-/// The packaged Wind.fmu, checked to be of this source tree.
-pub fn wind_fmu() -> PathBuf {
-    use wind::Wind;
-    let path = std::env::var_os("WIND_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("target/fmu/Wind.fmu"));
-    assert!(
-        path.is_file(),
-        "\n\n*** {} not found: run `cargo xtask package` (cargo xtask test does) or set WIND_FMU ***\n",
-        path.display()
-    );
-    let archive = cosim::FmuArchive::open(&path).expect("the packaged FMU opens");
-    assert_eq!(
-        archive.model.guid,
-        Wind::interface().guid,
-        "\n\n*** {} is stale (its GUID is not this source tree's): run `cargo xtask package` ***\n",
-        path.display()
-    );
-    path
 }

@@ -7,13 +7,13 @@
 
 mod cosim_support;
 
-use cosim::confined::{self, AltitudeError, Flight};
 use cosim::Simulation;
-use cosim_support::{autopilot_fmu, fmu_dir, repo};
+use cosim_support::{autopilot_fmu, fmu_dir};
+use quadrotor_fmu::confined::{self, AltitudeError, Flight};
 
-/// The flight `key` of the set (`cosim::confined`, which the demo draws).
+/// The flight `key` of the set (`quadrotor_fmu::confined`, which the demo draws).
 fn flight(key: &str) -> Flight {
-    confined::flights(&repo().join("examples/scenarios"), None)
+    confined::flights(None)
         .unwrap()
         .into_iter()
         .find(|f| f.key == key)

@@ -170,7 +170,7 @@ mod tests {
     fn load(name: &str) -> Scenario {
         Scenario::load(
             Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("../examples/scenarios")
+                .join("../../examples/scenarios")
                 .join(name),
         )
         .unwrap()

@@ -15,7 +15,7 @@
 //! steps (its commands computed from the measurements at t), its outputs are
 //! passed to the plant, and the plant steps over [t, t + h]. Time is
 //! t = k·h from the step index, never accumulated. This is exactly what the
-//! master of [`crate::system`] does with `algorithm = "gauss-seidel"` and
+//! master of [`cosim::system`] does with `algorithm = "gauss-seidel"` and
 //! the controller listed first; `fmu-tests/` checks that the packaged FMUs
 //! give the same figures.
 //!
@@ -28,7 +28,7 @@ use fmi_export::FmuModel;
 use quadrotor_autopilot::Autopilot;
 use quadrotor_plant::Quadrotor;
 
-use crate::metrics::{ise_trapezoid, wrap_angle};
+use cosim::metrics::{ise_trapezoid, wrap_angle};
 
 /// The getter of `M`'s Real variable `name`.
 pub fn real_getter<M: FmuModel>(name: &str) -> Result<fn(&M) -> f64, String> {
@@ -323,8 +323,8 @@ pub fn run_manoeuvre(
     Ok(ManoeuvreResult {
         ise_altitude: ise_trapezoid(&t, &eh),
         ise_azimuth: ise_trapezoid(&t, &epsi),
-        max_altitude_error: crate::metrics::peak_abs(&eh),
-        max_azimuth_error: crate::metrics::peak_abs(&epsi),
+        max_altitude_error: cosim::metrics::peak_abs(&eh),
+        max_azimuth_error: cosim::metrics::peak_abs(&epsi),
         peak_speed,
         peak_inclination,
         saturated_fraction: saturated as f64 / n as f64,

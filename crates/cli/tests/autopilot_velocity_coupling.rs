@@ -4,10 +4,10 @@
 //! excursions while accelerating (tilted, 2–14 s) and decelerating (level,
 //! coasting, 14–40 s).
 
-use cosim::closed_loop::{
+use quadrotor_autopilot::Autopilot;
+use quadrotor_fmu::closed_loop::{
     manoeuvre_reference, run_manoeuvre, set_by_name, set_real, ClosedLoop, Value, MANOEUVRE_DURATION,
 };
-use quadrotor_autopilot::Autopilot;
 use quadrotor_plant::Quadrotor;
 
 mod common;
@@ -144,7 +144,7 @@ fn case_plant(case: Case) -> Quadrotor {
     let mut q = plant();
     match case {
         Case::Mass(f) => {
-            let m = cosim::closed_loop::get_real(&q, "mass").unwrap();
+            let m = quadrotor_fmu::closed_loop::get_real(&q, "mass").unwrap();
             set_real(&mut q, "mass", m * f).unwrap();
         }
         Case::Wind { along, across } => {
@@ -158,7 +158,7 @@ fn case_plant(case: Case) -> Quadrotor {
             }
         }
         Case::Density(f) => {
-            let rho = cosim::closed_loop::get_real(&q, "rho").unwrap();
+            let rho = quadrotor_fmu::closed_loop::get_real(&q, "rho").unwrap();
             set_real(&mut q, "rho", rho * f).unwrap();
         }
     }
@@ -188,7 +188,7 @@ fn case_plant(case: Case) -> Quadrotor {
 /// add thrust there. Next least in the headwind: the coupling reads the
 /// velocity over ground, 5 m/s short of the airspeed along the track, and
 /// under-compensates the inflow (§4.7).
-fn robustness(case: Case) -> [cosim::closed_loop::ManoeuvreResult; 3] {
+fn robustness(case: Case) -> [quadrotor_fmu::closed_loop::ManoeuvreResult; 3] {
     let basic = run_manoeuvre(case_plant(case), Autopilot::default(), false, H).unwrap();
     let enhanced = run_manoeuvre(case_plant(case), Autopilot::default(), true, H).unwrap();
     let coupled_run = run_manoeuvre(case_plant(case), coupled(), true, H).unwrap();

@@ -11,9 +11,11 @@
 //! the specifications the default autopilot meets (issue #10, "no
 //! regression elsewhere").
 
-use cosim::closed_loop::{get_real, report, run_manoeuvre, set_by_name, set_real, ClosedLoop, QuadrotorLoop, Value};
 use cosim::metrics::wrap_angle as wrap_pi;
 use quadrotor_autopilot::Autopilot;
+use quadrotor_fmu::closed_loop::{
+    get_real, report, run_manoeuvre, set_by_name, set_real, ClosedLoop, QuadrotorLoop, Value,
+};
 use quadrotor_plant::Quadrotor;
 
 const H: f64 = 1e-3;

@@ -1,5 +1,5 @@
-//! `cargo xtask replay`: the evaluation flight as one self-contained HTML
-//! page, `target/demo/replay.html` (issue #14, "a flight you can watch").
+//! `quadrotor-fmu replay`: the evaluation flight as one self-contained HTML
+//! page, `target/demo/replay.html`.
 //!
 //! The page shows the basic and the enhanced autopilot (load-map rotors)
 //! side by side in two 3-D views — an "x" frame with its four rotor disks
@@ -16,8 +16,8 @@
 //! `file://` with no network. The same recordings give a byte-identical page
 //! (no time stamps, no paths, fixed decimals).
 //!
-//! `cargo xtask demo` writes the page from its recordings after the
-//! figures; `cargo xtask replay [--from DIR] [--out FILE]` writes it from the
+//! `quadrotor-fmu demo` writes the page from its recordings after the
+//! figures; `quadrotor-fmu replay [--from DIR] [--out FILE]` writes it from the
 //! demo's CSVs (`evaluation_{basic,enhanced}_loadmap.csv` in DIR), so a test
 //! need not fly the demo. The embedded JSON (units as in the CSVs):
 //!
@@ -38,7 +38,6 @@ use std::path::{Path, PathBuf};
 use cosim::Recording;
 
 use crate::demo::{Metrics, Variant};
-use crate::repo_root;
 
 /// Time between the rows embedded in the page \[s\].
 pub const SPACING: f64 = 0.02;
@@ -357,27 +356,26 @@ fn read_table_json(path: &Path) -> Result<Vec<(Variant, Metrics)>, String> {
 pub const DEMO_METRICS_NOTE: &str = "Figures of merit as cargo xtask demo computed them (table.json): \
      trapezoid rule over every 1 ms communication point.";
 
-/// The arguments of `cargo xtask replay`.
+/// The arguments of `quadrotor-fmu replay`.
 #[derive(clap::Args)]
 pub struct ReplayArgs {
     /// The directory with evaluation_{basic,enhanced}_loadmap.csv (and the
-    /// quadratic ones and table.json, if there) [default: target/demo].
-    #[arg(long)]
-    from: Option<PathBuf>,
-    /// The page to write [default: target/demo/replay.html].
+    /// quadratic ones and table.json, if there), as `demo` writes it.
+    #[arg(long, default_value = "target/demo")]
+    from: PathBuf,
+    /// The page to write [default: FROM/replay.html].
     #[arg(long)]
     out: Option<PathBuf>,
 }
 
-/// `cargo xtask replay [--from DIR] [--out FILE]`: the page from the demo's
+/// `quadrotor-fmu replay [--from DIR] [--out FILE]`: the page from the demo's
 /// CSVs. The table shows `DIR/table.json` when it exists (the demo's
 /// metrics, from every 1 ms point); otherwise the metrics of every
 /// `evaluation_*.csv` in DIR, computed from its rows (10 ms apart: the
 /// integrals differ from the demo's in the third or fourth digit).
 pub fn replay(args: ReplayArgs) -> Result<(), String> {
-    let root = repo_root();
-    let from = args.from.unwrap_or_else(|| root.join("target/demo"));
-    let out = args.out.unwrap_or_else(|| root.join("target/demo/replay.html"));
+    let from = args.from;
+    let out = args.out.unwrap_or_else(|| from.join("replay.html"));
     let read = |v: Variant| {
         let path = from.join(format!("{}.csv", v.stem()));
         path.is_file()
@@ -397,7 +395,7 @@ pub fn replay(args: ReplayArgs) -> Result<(), String> {
             .map(|(_, r)| r)
             .ok_or_else(|| {
                 format!(
-                    "{} has no evaluation_{}_loadmap.csv (cargo xtask demo writes it)",
+                    "{} has no evaluation_{}_loadmap.csv (quadrotor-fmu demo writes it)",
                     from.display(),
                     if enhanced { "enhanced" } else { "basic" }
                 )
@@ -415,7 +413,7 @@ pub fn replay(args: ReplayArgs) -> Result<(), String> {
         table_html(
             &runs,
             "Figures of merit computed from the CSVs' rows (trapezoid rule over their 10 ms points; \
-             cargo xtask demo integrates every 1 ms point).",
+             the demo integrates every 1 ms point).",
         )
     };
     let bytes = write_page(&out, basic, enhanced, &table)?;
@@ -577,7 +575,7 @@ mod tests {
         let out = dir.path().join("page.html");
         for _ in 0..2 {
             replay(ReplayArgs {
-                from: Some(dir.path().to_path_buf()),
+                from: dir.path().to_path_buf(),
                 out: Some(out.clone()),
             })
             .unwrap();
@@ -589,7 +587,7 @@ mod tests {
         // without table.json: the metrics of the CSVs' rows
         std::fs::remove_file(dir.path().join("table.json")).unwrap();
         replay(ReplayArgs {
-            from: Some(dir.path().to_path_buf()),
+            from: dir.path().to_path_buf(),
             out: Some(out.clone()),
         })
         .unwrap();
@@ -598,7 +596,7 @@ mod tests {
         // a directory without the CSVs is an error naming the file
         let empty = tempfile::tempdir().unwrap();
         let e = replay(ReplayArgs {
-            from: Some(empty.path().to_path_buf()),
+            from: empty.path().to_path_buf(),
             out: Some(out),
         })
         .unwrap_err();

@@ -1,4 +1,4 @@
-//! `cargo xtask linearize`: trim the plant for a flight condition, linearize
+//! `quadrotor-fmu linearize`: trim the plant for a flight condition, linearize
 //! it there, print the trim and the mode table, and write the matrices
 //! (docs/ARCHITECTURE.md §12).
 //!
@@ -11,15 +11,13 @@
 //! * `<stem>_A.csv` … `<stem>_D.csv` — the bare matrices, for
 //!   `numpy.loadtxt(f, delimiter=",")` or MATLAB `readmatrix(f)`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use quadrotor_linear::{linearize, modes, trim, FlightCondition};
 use quadrotor_plant::quadrotor::{Quadrotor, RotorAero, RotorModelKind};
 
-use crate::repo_root;
-
-/// `cargo xtask linearize`.
+/// `quadrotor-fmu linearize`.
 #[derive(clap::Args, Debug)]
 pub struct LinearizeArgs {
     /// The flight condition: hover, level:V (m/s over the ground), climb:R
@@ -36,27 +34,34 @@ pub struct LinearizeArgs {
     /// rotor_model codes).
     #[arg(long, default_value_t = 2)]
     rotor_model: i32,
-    /// Output directory [default: target/linear].
+    /// Output directory.
+    #[arg(long, default_value = "target/linear")]
+    out: PathBuf,
+    /// The load map (binary or JSON) [default: the one packaged in FMU_DIR/Quadrotor.fmu].
     #[arg(long)]
-    out: Option<PathBuf>,
-    /// Also fly this scenario file through the packaged FMUs twice, on
-    /// Quadrotor.fmu and on QuadrotorLinear.fmu trimmed for the condition,
-    /// and report where the two flights part (e.g.
-    /// examples/scenarios/evaluation.toml, the 45°/45° manoeuvre).
+    map: Option<PathBuf>,
+    /// Where the packaged FMUs are (the default map; --compare).
+    #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
+    fmu_dir: PathBuf,
+    /// Also fly this scenario (a file or a built-in name such as evaluation, the 45°/45°
+    /// manoeuvre) through the packaged FMUs twice, on Quadrotor.fmu and on QuadrotorLinear.fmu
+    /// trimmed for the condition, and report where the two flights part.
     #[arg(long)]
     compare: Option<PathBuf>,
 }
 
 impl LinearizeArgs {
-    /// Hover with the load-map rotors into `target/linear/` (what
-    /// `cargo xtask test` writes for the importer-side tests).
-    pub fn hover() -> Self {
+    /// Hover with the load-map rotors of the FMUs in `fmu_dir` into `out`
+    /// (what `cargo xtask test` writes for the importer-side tests).
+    pub fn hover(fmu_dir: &Path, out: &Path) -> Self {
         LinearizeArgs {
             condition: "hover".to_owned(),
             track: 0.0,
             wind: vec![0.0; 3],
             rotor_model: 2,
-            out: None,
+            out: out.to_path_buf(),
+            map: None,
+            fmu_dir: fmu_dir.to_path_buf(),
             compare: None,
         }
     }
@@ -96,11 +101,8 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
         .with_track(args.track.to_radians())
         .with_wind(wind);
     let kind = RotorModelKind::from_code(args.rotor_model).map_err(|e| format!("--rotor-model: {e}"))?;
-    let map = crate::loadmap::loadmap_cached()?;
-    let aero = RotorAero::read(
-        map.parent().expect("a file in a directory"),
-        rotor_aero::DEFAULT_LOADMAP_FILE,
-    )?;
+    let file = crate::loadmap::given_or_packaged(args.map.as_deref(), &args.fmu_dir)?;
+    let aero = RotorAero::from_file(&file, rotor_aero::DEFAULT_LOADMAP_FILE)?;
     let mut plant = Quadrotor::with_aero(Arc::new(aero));
     plant.rotor_model = kind;
     let t = trim(&plant, &condition)?;
@@ -137,8 +139,8 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
     println!("Modes:");
     print!("{}", modes::table(&m));
 
-    let dir = args.out.unwrap_or_else(|| repo_root().join("target/linear"));
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let dir = args.out.clone();
+    crate::create_dir(&dir)?;
     let stem = condition.file_stem();
     let modes_json: Vec<serde_json::Value> = m
         .iter()
@@ -173,11 +175,11 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
         std::fs::write(&p, csv(mat)).map_err(|e| format!("{}: {e}", p.display()))?;
     }
     eprintln!(
-        "xtask: wrote {} and {stem}_A.csv … {stem}_D.csv beside it",
+        "linearize: wrote {} and {stem}_A.csv … {stem}_D.csv beside it",
         path.display()
     );
     if let Some(scenario) = &args.compare {
-        compare(scenario, &condition, args.rotor_model, &dir)?;
+        compare(scenario, &condition, args.rotor_model, &args.fmu_dir, &dir)?;
     }
     Ok(())
 }
@@ -186,16 +188,16 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
 /// `condition`) and print where the flights part; both recordings go to
 /// `dir` as CSV.
 fn compare(
-    scenario: &std::path::Path,
+    scenario: &Path,
     condition: &FlightCondition,
     rotor_model: i32,
-    dir: &std::path::Path,
+    fmu_dir: &Path,
+    dir: &Path,
 ) -> Result<(), String> {
     use cosim::metrics::{parting_table, partings, FLIGHT_SIGNALS};
-    use cosim::{FmuArchive, Scenario, Simulation};
-    crate::package::package()?;
-    let fmu_dir = repo_root().join("target/fmu");
-    let mut base = Scenario::load(scenario).map_err(|e| e.to_string())?;
+    use cosim::{FmuArchive, Simulation};
+    let fmu_dir = crate::fmu_dir_with(fmu_dir, &["Quadrotor", "QuadrotorLinear", "Autopilot"])?;
+    let mut base = crate::scenarios::load(scenario)?;
     base.set_start("plant", "rotor_model", rotor_model as i64)
         .map_err(|e| e.to_string())?;
     let linear_model = FmuArchive::open(fmu_dir.join("QuadrotorLinear.fmu"))
@@ -219,7 +221,7 @@ fn compare(
         let path = dir.join(format!("compare_{}_{what}.csv", base.name));
         rec.write_csv(&path, Simulation::csv_every(s))
             .map_err(|e| e.to_string())?;
-        eprintln!("xtask: wrote {}", path.display());
+        eprintln!("linearize: wrote {}", path.display());
         recordings.push(rec);
     }
     println!(

@@ -1,5 +1,5 @@
 //! The master through the C ABI against the in-process closed loop of the
-//! FMU models (`cosim::closed_loop`, the two models wired by variable name). The in-process loop calls the autopilot, then the plant
+//! FMU models (`quadrotor_fmu::closed_loop`, the two models wired by variable name). The in-process loop calls the autopilot, then the plant
 //! with the fresh commands: the master's Gauss-Seidel scheme with the
 //! autopilot first makes the very same calls on the very same models, so
 //! the figures of merit must agree; in the master's default Jacobi scheme
@@ -10,11 +10,11 @@ mod cosim_support;
 
 use std::sync::Arc;
 
-use cosim::closed_loop::run_manoeuvre;
 use cosim::metrics::{ise_trapezoid, peak_norm, wrap_angle};
 use cosim::{Algorithm, FmuArchive, Recording, Scenario, Simulation};
 use cosim_support::{autopilot_fmu, fmu_dir, quadrotor_fmu, repo};
 use quadrotor_autopilot::Autopilot;
+use quadrotor_fmu::closed_loop::run_manoeuvre;
 use quadrotor_plant::quadrotor::RotorAero;
 use quadrotor_plant::Quadrotor;
 

@@ -1,8 +1,8 @@
-//! The flights of issue #12 near surfaces and in turbulence: the scenario
-//! files of `examples/scenarios/` and the variants flown from them, in one
-//! list that `cargo xtask demo --confined` draws and tabulates and
-//! `crates/cosim/tests/confined_scenarios.rs` checks against the issue's
-//! targets (docs/ARCHITECTURE.md §2.6–2.7 for the surfaces and the gear,
+//! The flights near surfaces and in turbulence: the built-in scenarios
+//! ([`crate::scenarios`], the files of `examples/scenarios/`) and the
+//! variants flown from them, in one list that `quadrotor-fmu demo
+//! --confined` draws and tabulates and `crates/cli/tests/confined_scenarios.rs`
+//! checks against the design targets (docs/ARCHITECTURE.md §2.6–2.7 for the surfaces and the gear,
 //! §14 for the wind).
 //!
 //! Each flight is judged by the autopilot's altitude error, altitude −
@@ -10,9 +10,9 @@
 //! that the surfaces push up or down shows as the error the loop has not
 //! yet taken out.
 
-use std::path::Path;
+use cosim::{Recording, Scenario};
 
-use crate::{Error, Recording, Result, Scenario};
+type Result<T> = std::result::Result<T, String>;
 
 /// Rotor radius R of the default vehicle \[m\] (the paper's 15″ propeller):
 /// the hover heights below are fractions of its diameter.
@@ -38,17 +38,18 @@ pub struct Flight {
 /// with or without the landing gear, under a ceiling at `ceiling` \[m\].
 fn hover(base: &Scenario, h: f64, gear: bool, ceiling: Option<f64>) -> Result<Scenario> {
     let mut s = base.clone();
-    s.set_start("plant", "z0", -h)?;
-    s.set_start("plant", "ground_contact", gear)?;
+    let e = |e: cosim::Error| e.to_string();
+    s.set_start("plant", "z0", -h).map_err(e)?;
+    s.set_start("plant", "ground_contact", gear).map_err(e)?;
     if let Some(c) = ceiling {
-        s.set_start("plant", "ceiling_present", true)?;
-        s.set_start("plant", "ceiling_altitude", c)?;
+        s.set_start("plant", "ceiling_present", true).map_err(e)?;
+        s.set_start("plant", "ceiling_altitude", c).map_err(e)?;
     }
     Ok(s)
 }
 
-/// The flights, in the order flown, from the scenario files in `dir`
-/// (normally `examples/scenarios/`):
+/// The flights, in the order flown, from the built-in scenarios (the files
+/// of `examples/scenarios/`):
 /// * `hover_0_5m`: `hover_near_ground.toml` as it is, 0.5 m above the
 ///   ground with the gear modelled (its feet do not touch);
 /// * `hover_0_2d`, `hover_0_5d`, `hover_1d`: the same at 0.2, 0.5 and 1
@@ -60,10 +61,11 @@ fn hover(base: &Scenario, h: f64, gear: bool, ceiling: Option<f64>) -> Result<Sc
 /// * `table_edge`: `table_edge_pass.toml`, 1 m/s at 1 m over a 0.5 m table;
 /// * `turbulence`: `hover_turbulence.toml`, with Wind.fmu, for `turbulence_duration` \[s\]
 ///   (the file's 60 s, or fewer for a test).
-pub fn flights(dir: &Path, turbulence_duration: Option<f64>) -> Result<Vec<Flight>> {
+pub fn flights(turbulence_duration: Option<f64>) -> Result<Vec<Flight>> {
     let d = 2.0 * ROTOR_RADIUS;
-    let near_ground = Scenario::load(dir.join("hover_near_ground.toml"))?;
-    let mut turbulence = Scenario::load(dir.join("hover_turbulence.toml"))?;
+    let scenario = |name: &str| crate::scenarios::builtin(name).expect("a built-in scenario");
+    let near_ground = scenario("hover_near_ground")?;
+    let mut turbulence = scenario("hover_turbulence")?;
     if let Some(t) = turbulence_duration {
         turbulence.duration = t;
     }
@@ -102,13 +104,13 @@ pub fn flights(dir: &Path, turbulence_duration: Option<f64>) -> Result<Vec<Fligh
         flight(
             "takeoff",
             "take-off from the ground to 1 m",
-            Scenario::load(dir.join("takeoff_from_ground.toml"))?,
+            scenario("takeoff_from_ground")?,
             10.0,
         ),
         flight(
             "table_edge",
             "1 m/s pass over a 0.5 m table edge at 1 m",
-            Scenario::load(dir.join("table_edge_pass.toml"))?,
+            scenario("table_edge_pass")?,
             3.0,
         ),
         flight(
@@ -126,7 +128,7 @@ pub fn flights(dir: &Path, turbulence_duration: Option<f64>) -> Result<Vec<Fligh
 pub fn altitude_error(f: &Flight, r: &Recording) -> Result<Vec<f64>> {
     let col = |n: &str| {
         r.column(n)
-            .ok_or_else(|| Error::scenario(&f.scenario.source, format!("the recording has no column {n}")))
+            .ok_or_else(|| format!("{}: the recording has no column {n}", f.scenario.source.display()))
     };
     let (h, hold) = (col("plant.altitude")?, col("autopilot.altitude_hold")?);
     Ok(h.iter().zip(&hold).map(|(h, r)| h - r).collect())
@@ -155,12 +157,11 @@ impl AltitudeError {
         let k = from(f.steady_from);
         let tail = &e[k..];
         if tail.is_empty() {
-            return Err(Error::scenario(
-                &f.scenario.source,
-                format!(
-                    "{}: the recording ends at {t_end} s, before its steady window from {} s",
-                    f.key, f.steady_from
-                ),
+            return Err(format!(
+                "{}: {}: the recording ends at {t_end} s, before its steady window from {} s",
+                f.scenario.source.display(),
+                f.key,
+                f.steady_from
             ));
         }
         Ok(AltitudeError {

@@ -1,4 +1,4 @@
-//! Hover in moderate turbulence (issue #12, `examples/scenarios/hover_turbulence.toml`):
+//! Hover in moderate turbulence (`examples/scenarios/hover_turbulence.toml`):
 //! Quadrotor.fmu, Autopilot.fmu and Wind.fmu through the master, connected
 //! by name (the plant's altitude to the wind, the wind to the plant). The
 //! flight must end without an error (an envelope error of the plant fails
@@ -7,9 +7,9 @@
 
 mod cosim_support;
 
-use cosim::confined::{self, AltitudeError};
+use quadrotor_fmu::confined::{self, AltitudeError};
 use cosim::Simulation;
-use cosim_support::{autopilot_fmu, fmu_dir, repo, wind_fmu};
+use cosim_support::{autopilot_fmu, fmu_dir, wind_fmu};
 
 #[test]
 fn the_autopilot_holds_its_hover_in_moderate_turbulence() {
@@ -17,7 +17,7 @@ fn the_autopilot_holds_its_hover_in_moderate_turbulence() {
     wind_fmu();
     // 30 s of the file's 60: the turbulence's longest time scale is
     // L_u/V ≈ 28 s, so the run sees its whole spectrum once
-    let f = confined::flights(&repo().join("examples/scenarios"), Some(30.0))
+    let f = confined::flights(Some(30.0))
         .unwrap()
         .into_iter()
         .find(|f| f.key == "turbulence")

@@ -1,14 +1,13 @@
-//! `cargo xtask demo`: the paper's section 3 evaluation through the two
-//! packaged FMUs, and `cargo xtask cosim`: any scenario file through the
-//! co-simulation master.
+//! `quadrotor-fmu demo` (and `cargo xtask demo`, which packages the FMUs
+//! first): the paper's section 3 evaluation through the two packaged FMUs.
 //!
-//! The demo packages the FMUs (cargo's incremental release build: a no-op
-//! when nothing changed), then flies `examples/scenarios/evaluation.toml`
-//! five times through `quadrotor_fmu::cosim` — the basic, the enhanced and
+//! It flies the built-in `evaluation` scenario
+//! (`examples/scenarios/evaluation.toml`) five times through the
+//! co-simulation master — the basic, the enhanced and
 //! the enhanced + flight-velocity coupling autopilot (§4.7) with the
 //! load-map rotors of the file (`rotor_model = 2`), the basic and the
 //! enhanced again with the quadratic ones (`rotor_model = 1`) — and writes
-//! to `target/demo/`:
+//! to its output directory (`target/demo/` by default):
 //! * `evaluation_<autopilot>_<rotors>.csv`, one row per 10 ms
 //!   (`<autopilot>` basic, enhanced or coupled);
 //! * `fig15_roll.png` … `fig20_azimuth.png`, the three autopilots on the
@@ -16,19 +15,15 @@
 //! * `table.md` and `table.json`: the table printed at the end;
 //! * `replay.html`: the basic and the enhanced flight (load-map rotors) in
 //!   3-D with interactive plots and the table, one self-contained page
-//!   (`replay.rs`; `cargo xtask replay` writes it again from the CSVs).
-//!
-//! Figures are drawn by plotters' bitmap backend; text is rendered by
-//! ab_glyph from the DejaVu Sans font compiled into the binary (the `dejavu`
-//! crate), so no system font, fontconfig or freetype is needed.
+//!   (`replay.rs`; `quadrotor-fmu replay` writes it again from the CSVs).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use cosim::metrics::FlightMetrics;
 use cosim::{Recording, Scenario, Simulation};
 
-use crate::{package, repo_root};
+use crate::figures::draw_figures;
 
 /// One flight of the evaluation manoeuvre.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -134,12 +129,6 @@ pub struct Metrics {
     pub altitude_loss: f64,
 }
 
-/// Column of a recording, or an error naming it.
-fn column(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
-    r.column(name)
-        .ok_or_else(|| format!("the recording has no column {name}"))
-}
-
 impl Metrics {
     /// From a recording with `plant.{v_n,v_e,inclination,altitude,psi}` and
     /// `autopilot.psi_ref`: the figures of [`FlightMetrics::of`], the one
@@ -156,18 +145,18 @@ impl Metrics {
     }
 }
 
-/// `cargo xtask demo`.
-pub fn demo() -> Result<(), String> {
-    let root = repo_root();
-    let out = root.join("target/demo");
+/// The evaluation scenario every variant starts from.
+pub fn evaluation() -> Result<Scenario, String> {
+    crate::scenarios::builtin("evaluation").expect("the evaluation scenario is built in")
+}
+
+/// `quadrotor-fmu demo`: fly the five variants through the FMUs in
+/// `fmu_dir` and write the CSVs, figures, table and page into `out`.
+pub fn run(fmu_dir: &Path, out: &Path) -> Result<(), String> {
     let started = Instant::now();
-    let fmus = package::package()?;
-    let fmu_dir = root.join("target/fmu");
-    let autopilot = fmu_dir.join("Autopilot.fmu");
-    if !fmus.iter().any(|f| f.ends_with("Autopilot.fmu")) || !autopilot.is_file() {
-        return Err(format!("`cargo xtask package` did not write {}", autopilot.display()));
-    }
-    let base = Scenario::load(root.join("examples/scenarios/evaluation.toml")).map_err(|e| e.to_string())?;
+    let fmu_dir = crate::fmu_dir_with(fmu_dir, &["Quadrotor", "Autopilot"])?;
+    crate::create_dir(out)?;
+    let base = evaluation()?;
     let steps = base.steps().map_err(|e| e.to_string())?;
     let bar = indicatif::ProgressBar::new(steps * Variant::ALL.len() as u64);
     bar.set_style(
@@ -201,7 +190,7 @@ pub fn demo() -> Result<(), String> {
         .filter(|(v, ..)| v.rotor_model == 2)
         .map(|(v, r, ..)| (v.label(), r))
         .collect();
-    let figures = draw_figures(&out, &recs)?;
+    let figures = draw_figures(out, &recs)?;
     let table = table(
         &runs
             .iter()
@@ -337,263 +326,6 @@ pub fn table_json(runs: &[(Variant, Metrics)]) -> String {
     s
 }
 
-/// One figure: a signal of every run against time.
-pub struct Figure {
-    /// File name.
-    pub file: &'static str,
-    /// Title (the paper's caption).
-    pub title: &'static str,
-    /// y-axis label.
-    pub y_label: &'static str,
-    /// The value plotted, from a recording.
-    pub signal: fn(&Recording) -> Result<Vec<f64>, String>,
-}
-
-fn deg(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
-    Ok(column(r, name)?.into_iter().map(f64::to_degrees).collect())
-}
-
-/// The paper's Figs. 15–20.
-pub const FIGURES: [Figure; 6] = [
-    Figure {
-        file: "fig15_roll.png",
-        title: "Fig. 15 Roll angle for basic and enhanced autopilot",
-        y_label: "roll φ [deg]",
-        signal: |r| deg(r, "plant.phi"),
-    },
-    Figure {
-        file: "fig16_pitch.png",
-        title: "Fig. 16 Pitch angle for basic and enhanced autopilot",
-        y_label: "pitch θ [deg]",
-        signal: |r| deg(r, "plant.theta"),
-    },
-    Figure {
-        file: "fig17_horizontal_speed.png",
-        title: "Fig. 17 Horizontal speed for basic and enhanced autopilot",
-        y_label: "horizontal speed [m/s]",
-        signal: |r| {
-            let (n, e) = (column(r, "plant.v_n")?, column(r, "plant.v_e")?);
-            Ok(n.iter().zip(&e).map(|(a, b)| a.hypot(*b)).collect())
-        },
-    },
-    Figure {
-        file: "fig18_inclination.png",
-        title: "Fig. 18 Inclination angle for basic and enhanced autopilot",
-        y_label: "inclination γ [deg]",
-        signal: |r| deg(r, "plant.inclination"),
-    },
-    Figure {
-        file: "fig19_altitude.png",
-        title: "Fig. 19 Altitude for basic and enhanced autopilot",
-        y_label: "altitude h [m]",
-        signal: |r| column(r, "plant.altitude"),
-    },
-    Figure {
-        file: "fig20_azimuth.png",
-        title: "Fig. 20 Azimuth angle for basic and enhanced autopilot",
-        y_label: "azimuth ψ [deg]",
-        signal: |r| deg(r, "plant.psi"),
-    },
-];
-
-pub(crate) fn register_font() -> Result<(), String> {
-    use plotters::style::{register_font, FontStyle};
-    static ONCE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
-    ONCE.get_or_init(|| {
-        register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
-            .map_err(|_| "the embedded DejaVu Sans font is not a valid TrueType font".to_string())
-    })
-    .clone()
-}
-
-/// Draw every figure of [`FIGURES`] for the labelled recordings into `dir`;
-/// returns the files written.
-pub fn draw_figures(dir: &Path, runs: &[(&str, &Recording)]) -> Result<Vec<PathBuf>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let mut written = Vec::new();
-    for f in &FIGURES {
-        let path = dir.join(f.file);
-        let series: Vec<(&str, &[f64], Vec<f64>)> = runs
-            .iter()
-            .map(|(label, r)| (f.signal)(r).map(|y| (*label, r.time.as_slice(), y)))
-            .collect::<Result<_, _>>()?;
-        draw(&path, f.title, f.y_label, &series).map_err(|e| format!("{}: {e}", path.display()))?;
-        written.push(path);
-    }
-    Ok(written)
-}
-
-/// One PNG (1000 × 560) of `series` (label, t, y) against time.
-pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Vec<f64>)]) -> Result<(), String> {
-    use plotters::prelude::*;
-    register_font()?;
-    let err = |e: &dyn std::fmt::Display| e.to_string();
-    let (mut t_max, mut y_min, mut y_max) = (0.0f64, f64::INFINITY, f64::NEG_INFINITY);
-    for (_, t, y) in series {
-        t_max = t_max.max(t.last().copied().unwrap_or(0.0));
-        for v in y {
-            y_min = y_min.min(*v);
-            y_max = y_max.max(*v);
-        }
-    }
-    if !(y_min.is_finite() && y_max.is_finite()) {
-        return Err(format!("{title}: no finite values to plot"));
-    }
-    let pad = ((y_max - y_min) * 0.08).max(1e-6 * y_max.abs().max(1.0));
-    let root = BitMapBackend::new(path, (1000, 560)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 22))
-        .margin(14)
-        .x_label_area_size(44)
-        .y_label_area_size(72)
-        .build_cartesian_2d(0.0..t_max.max(1e-9), (y_min - pad)..(y_max + pad))
-        .map_err(|e| err(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc("time t [s]")
-        .y_desc(y_label)
-        .label_style(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(&e))?;
-    let colours = [
-        RGBColor(200, 30, 30),
-        RGBColor(20, 80, 200),
-        RGBColor(20, 150, 60),
-        RGBColor(120, 60, 160),
-        RGBColor(230, 140, 20),
-        RGBColor(20, 160, 170),
-    ];
-    for (i, (label, t, y)) in series.iter().enumerate() {
-        let c = colours[i % colours.len()];
-        // Each sample-to-sample segment is its own two-point path: plotters
-        // 0.3 joins a 2-px polyline with miters, and at a sharp corner (a
-        // step in the data, e.g. the take-off's altitude hold re-latching)
-        // the miter spikes far outside the data, even below the axis
-        // (plotters-rs/plotters#549). A lone segment has no join.
-        let points: Vec<(f64, f64)> = t.iter().copied().zip(y.iter().copied()).collect();
-        chart
-            .draw_series(
-                points
-                    .windows(2)
-                    .map(|w| PathElement::new(vec![w[0], w[1]], c.stroke_width(2))),
-            )
-            .map_err(|e| err(&e))?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", 16))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
-}
-
-/// The arguments of `cargo xtask cosim`.
-#[derive(clap::Args)]
-pub struct CosimArgs {
-    /// The scenario file (TOML), e.g. examples/scenarios/hover.toml.
-    scenario: PathBuf,
-    /// Where the scenario's FMUs are [default: target/fmu].
-    #[arg(long)]
-    fmu_dir: Option<PathBuf>,
-    /// The recording's CSV [default: target/cosim/<scenario name>.csv].
-    #[arg(long)]
-    csv: Option<PathBuf>,
-    /// A start value, instance.variable=VALUE (TOML syntax for the value); repeatable.
-    #[arg(long)]
-    set: Vec<String>,
-    /// Time between CSV rows [s] (a multiple of the communication step).
-    #[arg(long)]
-    csv_interval: Option<f64>,
-    /// Also step the same FMUs bare and print the master's cost per step.
-    #[arg(long)]
-    overhead: bool,
-}
-
-/// `cargo xtask cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]… [--csv-interval S] [--overhead]`:
-/// run one scenario through the master and write its recording. With
-/// `--overhead`, the same FMUs are then stepped bare (doStep only: no
-/// transfer, no inputs, no recording) for as many steps, and the master's
-/// cost per communication step is printed (xtask's build profile applies
-/// to the master; the FMUs are release builds).
-pub fn cosim(args: CosimArgs) -> Result<(), String> {
-    let CosimArgs {
-        scenario: scenario_path,
-        fmu_dir,
-        csv,
-        set: sets,
-        csv_interval,
-        overhead,
-    } = args;
-    let fmu_dir = fmu_dir.unwrap_or_else(|| repo_root().join("target/fmu"));
-    let usage = "--set takes instance.variable=VALUE";
-    let mut scenario = Scenario::load(&scenario_path).map_err(|e| e.to_string())?;
-    for s in &sets {
-        let (target, value) = s.split_once('=').ok_or(usage)?;
-        let (instance, variable) = target.split_once('.').ok_or(usage)?;
-        let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
-            .map_err(|e| format!("--set {s}: {e}"))?
-            .remove("v")
-            .ok_or(usage)?;
-        scenario
-            .set_start(instance, variable, value)
-            .map_err(|e| e.to_string())?;
-    }
-    if csv_interval.is_some() {
-        scenario.output.csv_interval = csv_interval;
-    }
-    let t = Instant::now();
-    let sim = Simulation::new(&scenario, &fmu_dir).map_err(|e| e.to_string())?;
-    let load = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let rec = sim.run(|_, _| {}).map_err(|e| e.to_string())?;
-    let wall = t.elapsed().as_secs_f64();
-    let csv = csv.unwrap_or_else(|| repo_root().join("target/cosim").join(format!("{}.csv", scenario.name)));
-    rec.write_csv(&csv, Simulation::csv_every(&scenario))
-        .map_err(|e| e.to_string())?;
-    let steps = rec.time.len().saturating_sub(1);
-    println!(
-        "{}: loaded in {load:.3} s; {steps} steps of {} s in {wall:.3} s ({:.2} µs per step); wrote {}",
-        scenario.name,
-        scenario.step,
-        wall / steps.max(1) as f64 * 1e6,
-        csv.display()
-    );
-    if overhead {
-        let mut system = Simulation::new(&scenario, &fmu_dir)
-            .and_then(Simulation::into_initialized_system)
-            .map_err(|e| e.to_string())?;
-        let h = system.step_size();
-        let n = system.slaves().len();
-        let t = Instant::now();
-        for k in 0..steps as u64 {
-            let tk = system.time_at(k);
-            for i in 0..n {
-                system.slave_at_mut(i).do_step(tk, h).map_err(|e| e.to_string())?;
-            }
-        }
-        let bare = t.elapsed().as_secs_f64();
-        let per = |x: f64| x / steps.max(1) as f64 * 1e6;
-        println!(
-            "bare doStep of the {n} slave(s): {:.2} µs per step; the master ({} build: transfer of {} connection(s), \
-             {} input series, {} recorded values) adds {:.2} µs per step",
-            per(bare),
-            if cfg!(debug_assertions) { "debug" } else { "release" },
-            scenario.connections.explicit.len() + scenario.connections.by_name.len(),
-            scenario.inputs.len(),
-            scenario.output.variables.len(),
-            per(wall - bare)
-        );
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -630,7 +362,7 @@ mod tests {
     #[test]
     fn figures_render_without_system_fonts() {
         let dir = tempfile::tempdir().unwrap();
-        let dir = std::env::var_os("DEMO_FIGURE_DIR").map_or(dir.path().to_path_buf(), PathBuf::from);
+        let dir = std::env::var_os("DEMO_FIGURE_DIR").map_or(dir.path().to_path_buf(), std::path::PathBuf::from);
         let dir = dir.as_path();
         let (a, b) = (recording(0.7), recording(0.5));
         let files = draw_figures(dir, &[("basic", &a), ("enhanced", &b)]).unwrap();
@@ -680,7 +412,7 @@ mod tests {
 
     #[test]
     fn variants_override_the_scenario() {
-        let base = Scenario::load(repo_root().join("examples/scenarios/evaluation.toml")).unwrap();
+        let base = evaluation().unwrap();
         let s = Variant::new(true, false, 1).apply(&base).unwrap();
         let ap = s.fmus.iter().find(|f| f.instance == "autopilot").unwrap();
         assert_eq!(ap.start["enhanced_altitude"], toml::Value::Boolean(true));

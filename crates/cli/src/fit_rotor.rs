@@ -1,4 +1,4 @@
-//! `cargo xtask fit-autopilot-rotor`: the coefficients of the autopilot's
+//! `quadrotor-fmu fit-autopilot-rotor`: the coefficients of the autopilot's
 //! thrust model (VC-1 of `quadrotor_autopilot::rotor_inflow`) fitted to the
 //! default rotor's load map, the fit's error over the flight envelope, and
 //! whether they equal the autopilot's defaults (docs/ARCHITECTURE.md §4.7).
@@ -20,7 +20,7 @@
 //! minimised), then c = β/k_T. R is the map's propeller radius.
 //!
 //! **Another rotor.** Generate its load map (docs/ARCHITECTURE.md §3.8), run
-//! `cargo xtask fit-autopilot-rotor --map FILE [--omega-hover W]`, and set
+//! `quadrotor-fmu fit-autopilot-rotor --map FILE [--omega-hover W]`, and set
 //! the printed `thrust_model_*` values as the autopilot's parameters.
 
 use std::path::PathBuf;
@@ -29,14 +29,15 @@ use quadrotor_autopilot::params::AutopilotParams;
 use quadrotor_autopilot::rotor_inflow::ThrustModel;
 use rotor_aero::loadmap::{LoadMap, LoadMapFile};
 
-use crate::repo_root;
-
-/// Options of `cargo xtask fit-autopilot-rotor`.
-#[derive(clap::Args, Debug, Default)]
+/// Options of `quadrotor-fmu fit-autopilot-rotor`.
+#[derive(clap::Args, Debug)]
 pub struct FitArgs {
-    /// A load map file (default: the default rotor's, from target/loadmap/).
+    /// A load map file (binary or JSON) [default: the one packaged in FMU_DIR/Quadrotor.fmu].
     #[arg(long)]
     pub map: Option<PathBuf>,
+    /// Where Quadrotor.fmu is, when no --map is given.
+    #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
+    pub fmu_dir: PathBuf,
     /// Hover rotor speed of the vehicle [rad/s] (sets the thrust band; default: the autopilot's omega_hover).
     #[arg(long)]
     pub omega_hover: Option<f64>,
@@ -223,13 +224,16 @@ pub fn errors(fit: &Fit, samples: &[Sample], region: &Region) -> (usize, f64, f6
 
 /// Load the map, fit, and the text of the report.
 pub fn run(args: &FitArgs) -> Result<(Fit, String), String> {
-    let file = match &args.map {
-        Some(p) => LoadMapFile::read(p)?,
-        None => rotor_aero::default_loadmap_cached(&repo_root().join("target/loadmap"))?,
-    };
-    let map = LoadMap::from_file(&file, "load map")?;
+    let file = crate::loadmap::given_or_packaged(args.map.as_deref(), &args.fmu_dir)?;
+    run_on(&file, args.omega_hover)
+}
+
+/// Fit the map `file`, and the text of the report; `omega_hover` sets the
+/// thrust band (default: the autopilot's `omega_hover`).
+pub fn run_on(file: &LoadMapFile, omega_hover: Option<f64>) -> Result<(Fit, String), String> {
+    let map = LoadMap::from_file(file, "load map")?;
     let radius = 0.5 * file.propeller.diameter;
-    let omega_hover = args.omega_hover.unwrap_or(AutopilotParams::default().omega_hover);
+    let omega_hover = omega_hover.unwrap_or(AutopilotParams::default().omega_hover);
     let s = samples(&map, omega_hover, &file.axes);
     let fit = fit(&s, radius)?;
     let m = rounded(&fit.model);
@@ -298,11 +302,11 @@ mod tests {
 
     /// The defaults in params.rs are the command's output for the default
     /// map, to the printed precision (DECIMALS decimals: rounding the fit
-    /// gives the defaults exactly), so `cargo xtask fit-autopilot-rotor`
+    /// gives the defaults exactly), so `quadrotor-fmu fit-autopilot-rotor`
     /// reproduces them.
     #[test]
     fn the_defaults_are_the_fit() {
-        let (fit, text) = run(&FitArgs::default()).unwrap();
+        let (fit, text) = run_on(&default_map(), None).unwrap();
         println!("{text}");
         let defaults = AutopilotParams::default().thrust_model;
         assert_eq!(rounded(&fit.model), defaults, "{text}");
@@ -314,8 +318,14 @@ mod tests {
         assert!(rms < 0.03 && max < 0.15, "evaluation region: max {max}, rms {rms}");
     }
 
+    /// The default map, from the repository's cache (generated when stale).
+    fn default_map() -> LoadMapFile {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/loadmap");
+        rotor_aero::default_loadmap_cached(&dir).unwrap()
+    }
+
     fn samples_default() -> Vec<Sample> {
-        let file = rotor_aero::default_loadmap_cached(&repo_root().join("target/loadmap")).unwrap();
+        let file = default_map();
         let map = LoadMap::from_file(&file, "default").unwrap();
         samples(&map, AutopilotParams::default().omega_hover, &file.axes)
     }

@@ -1,4 +1,4 @@
-//! `cargo xtask sweep SWEEP.toml`: a grid or a seeded Monte Carlo of a
+//! `quadrotor-fmu sweep SWEEP.toml`: a grid or a seeded Monte Carlo of a
 //! scenario through the packaged FMUs on all cores (`cosim::sweep`).
 //!
 //! Writes into `--out` (default `target/sweep/`):
@@ -14,8 +14,9 @@
 //!
 //! `--count` prints the number of runs of the whole sweep and exits.
 //!
-//! The FMUs are not built here: `cargo xtask package` writes them (the
-//! command says so when one is missing). A progress bar goes to stderr when
+//! The FMUs are not built here: `--fmu-dir` names them (in a clone,
+//! `cargo xtask package` writes them to `target/fmu`; the command says so
+//! when one is missing). A progress bar goes to stderr when
 //! it is a terminal and `--quiet` is not given.
 
 use std::io::{IsTerminal, Write};
@@ -27,16 +28,14 @@ use cosim::scenario::load_fmus;
 use cosim::sweep::{self, Summary, Sweep, SweepFile, METRICS};
 use cosim::Scenario;
 
-use crate::repo_root;
-
-/// Arguments of `cargo xtask sweep`.
+/// Arguments of `quadrotor-fmu sweep`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct SweepArgs {
     /// The sweep file (TOML), e.g. examples/sweeps/monte_carlo_mass_gains.toml.
     pub file: PathBuf,
-    /// Where the scenario's FMUs are [default: target/fmu].
-    #[arg(long)]
-    pub fmu_dir: Option<PathBuf>,
+    /// Where the scenario's FMUs are.
+    #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
+    pub fmu_dir: PathBuf,
     /// Threads [default: the number of cores].
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -46,9 +45,9 @@ pub struct SweepArgs {
     /// Override the scenario's duration [s] (e.g. short test sweeps).
     #[arg(long)]
     pub duration: Option<f64>,
-    /// Output directory [default: target/sweep].
-    #[arg(long)]
-    pub out: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long, default_value = "target/sweep")]
+    pub out: PathBuf,
     /// The CSV file [default: <out>/<name>.csv]; `-` writes it to stdout.
     #[arg(long)]
     pub csv: Option<PathBuf>,
@@ -93,20 +92,18 @@ fn absolute(p: &Path) -> PathBuf {
     }
 }
 
-/// `cargo xtask sweep`.
+/// `quadrotor-fmu sweep`.
 pub fn sweep(args: SweepArgs) -> Result<(), String> {
-    let root = repo_root();
-    let fmu_dir = args
-        .fmu_dir
-        .as_deref()
-        .map(absolute)
-        .unwrap_or_else(|| root.join("target/fmu"));
+    let fmu_dir = absolute(&args.fmu_dir);
     let file = SweepFile::load(absolute(&args.file)).map_err(|e| e.to_string())?;
     let base = Scenario::load(file.scenario_path()).map_err(|e| e.to_string())?;
     for entry in &base.fmus {
         let f = cosim::scenario::fmu_file(entry, &fmu_dir);
         if !f.is_file() {
-            return Err(format!("{} is missing: run `cargo xtask package` first", f.display()));
+            return Err(format!(
+                "{} is missing: give the directory of the packaged FMUs with --fmu-dir (in a clone, `cargo xtask package` writes them to target/fmu)",
+                f.display()
+            ));
         }
     }
     let fmus = load_fmus(&base, &fmu_dir).map_err(|e| e.to_string())?;
@@ -124,11 +121,7 @@ pub fn sweep(args: SweepArgs) -> Result<(), String> {
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    let out = args
-        .out
-        .as_deref()
-        .map(absolute)
-        .unwrap_or_else(|| root.join("target/sweep"));
+    let out = absolute(&args.out);
     let to_stdout = args.csv.as_deref() == Some(Path::new("-"));
 
     let show_bar = !args.quiet && std::io::stderr().is_terminal();
@@ -259,7 +252,7 @@ pub fn histogram(path: &Path, plan: &Sweep, rows: &[sweep::RunRow], metric: &str
     if x.is_empty() {
         return Err(format!("{metric}: no finite value to draw"));
     }
-    crate::demo::register_font()?;
+    crate::figures::register_font()?;
     let (lo, hi) = x
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));

@@ -1,7 +1,8 @@
-//! `cargo xtask demo --confined`: the flights of issue #12 near the ground,
-//! under a ceiling, over a table edge and in turbulence
-//! (`cosim::confined`, the same list the tests fly), through the packaged
-//! FMUs. Writes to `target/demo/confined/`:
+//! `quadrotor-fmu demo --confined` (and `cargo xtask demo --confined`): the
+//! flights near the ground, under a ceiling, over a table edge and in
+//! turbulence ([`crate::confined`], the same list the tests fly), through
+//! the packaged FMUs. Writes to its output directory
+//! (`target/demo/confined/` by default):
 //! * `<key>.csv`, one row per 10 ms of each flight;
 //! * `hover_altitude_error.png`: the altitude error of the five hovers
 //!   (0.5 m; 0.2, 0.5 and 1 D above the ground; 0.5 D below a ceiling);
@@ -11,16 +12,16 @@
 //! * `turbulence.png`: the altitude error and the vertical wind in turbulence;
 //! * `table.md`: the altitude error of each flight (printed at the end).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cosim::confined::{self, altitude_error, AltitudeError, Flight};
 use cosim::{Recording, Simulation};
 
-use crate::demo::draw;
-use crate::{package, repo_root};
+use crate::confined::{self, altitude_error, AltitudeError, Flight};
+use crate::figures::draw;
 
-/// The issue's target for a flight, as the table states it.
+/// The design target of a flight, as the table states it
+/// (docs/ARCHITECTURE.md §2.6–2.7).
 fn target(key: &str) -> &'static str {
     match key {
         "hover_0_5m" => "steady < 10 mm",
@@ -33,7 +34,7 @@ fn target(key: &str) -> &'static str {
 /// The table of the flights (Markdown), errors in mm.
 pub fn table(runs: &[(Flight, AltitudeError)]) -> String {
     let mut s = String::from(
-        "| flight | issue #12 target | max over the flight | steady (from) | last 2 s | steady rms |\n\
+        "| flight | target | max over the flight | steady (from) | last 2 s | steady rms |\n\
          |---|---|---:|---:|---:|---:|\n",
     );
     for (f, e) in runs {
@@ -62,15 +63,13 @@ fn mm(x: Vec<f64>) -> Vec<f64> {
     x.into_iter().map(|v| v * 1e3).collect()
 }
 
-/// `cargo xtask demo --confined`.
-pub fn demo_confined() -> Result<(), String> {
-    let root = repo_root();
-    let out = root.join("target/demo/confined");
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+/// `quadrotor-fmu demo --confined`: fly the confined flights through the
+/// FMUs in `fmu_dir`, write CSVs, figures and the table into `out`.
+pub fn run(fmu_dir: &Path, out: &Path) -> Result<(), String> {
+    let fmu_dir = crate::fmu_dir_with(fmu_dir, &["Quadrotor", "Autopilot", "Wind"])?;
+    crate::create_dir(out)?;
     let started = Instant::now();
-    package::package()?;
-    let fmu_dir = root.join("target/fmu");
-    let flights = confined::flights(&root.join("examples/scenarios"), None).map_err(|e| e.to_string())?;
+    let flights = confined::flights(None)?;
     let steps: Vec<u64> = flights
         .iter()
         .map(|f| f.scenario.steps())
@@ -101,7 +100,7 @@ pub fn demo_confined() -> Result<(), String> {
         runs.push((f, rec, e));
     }
     bar.finish_and_clear();
-    let figures = figures(&out, &runs)?;
+    let figures = figures(out, &runs)?;
     let rows: Vec<(Flight, AltitudeError)> = runs.iter().map(|(f, _, e)| (f.clone(), *e)).collect();
     let table = table(&rows);
     std::fs::write(out.join("table.md"), &table).map_err(|e| e.to_string())?;
@@ -117,7 +116,7 @@ pub fn demo_confined() -> Result<(), String> {
 }
 
 /// The four figures; returns the files written.
-fn figures(out: &std::path::Path, runs: &[(Flight, Recording, AltitudeError)]) -> Result<Vec<PathBuf>, String> {
+fn figures(out: &Path, runs: &[(Flight, Recording, AltitudeError)]) -> Result<Vec<PathBuf>, String> {
     let find = |key: &str| {
         runs.iter()
             .find(|(f, ..)| f.key == key)
@@ -201,7 +200,7 @@ mod tests {
 
     #[test]
     fn the_table_has_a_row_per_flight_in_millimetres() {
-        let flights = confined::flights(&repo_root().join("examples/scenarios"), None).unwrap();
+        let flights = confined::flights(None).unwrap();
         let e = AltitudeError {
             max: 0.052,
             steady: 0.00024,

@@ -1,0 +1,71 @@
+//! # quadrotor-fmu, the command line
+//!
+//! The user's commands over the packaged FMUs and the models: the library
+//! behind the `quadrotor-fmu` binary (`cargo install --path crates/cli`),
+//! which `cargo xtask demo` calls too. Every command reads the FMUs from a
+//! directory (`--fmu-dir`, by default `target/fmu` as `cargo xtask package`
+//! writes it) and writes into a directory of the user's (`--out`).
+//!
+//! * [`demo`] — the paper's evaluation through Quadrotor.fmu and
+//!   Autopilot.fmu: CSVs, the Figs. 15–20, the ISE table, the replay page;
+//!   [`demo_confined`] the flights near surfaces and in turbulence.
+//! * [`replay`] — one self-contained HTML page of a flight: 3-D replay,
+//!   interactive plots, the table.
+//! * [`cosim_cmd`] — any scenario through the co-simulation master;
+//!   [`sweep`] grids and Monte Carlo sweeps of a scenario on all cores;
+//!   [`ssp`] an SSP 1.0 archive of a scenario, its inputs played by
+//!   Manoeuvre.fmu ([`manoeuvre`]).
+//! * [`linearize`] — trim, linearization and modes of the plant.
+//! * [`loadmap`] — the default load map and the rotor model's report
+//!   against the measurements; [`fit_rotor`] the autopilot's thrust model
+//!   fitted to a map.
+//! * [`scenarios`] — the example scenarios, built into the binary.
+//! * [`figures`] — PNG figures of recorded flights.
+//! * [`fmu_package`] — writing an `.fmu` archive (model description,
+//!   binary, resources, documentation).
+//! * [`closed_loop`] and [`confined`] — the plant and its autopilot flown
+//!   in-process (the models through their variable tables, no C ABI), and
+//!   the list of confined flights: what the tests of the pair use.
+#![warn(missing_docs)]
+
+pub mod closed_loop;
+pub mod confined;
+pub mod cosim_cmd;
+pub mod demo;
+pub mod demo_confined;
+pub mod figures;
+pub mod fit_rotor;
+pub mod fmu_package;
+pub mod linearize;
+pub mod loadmap;
+pub mod manoeuvre;
+pub mod replay;
+pub mod scenarios;
+pub mod ssp;
+pub mod sweep;
+
+use std::path::{Path, PathBuf};
+
+/// The default directory of the packaged FMUs, relative to the working
+/// directory: where `cargo xtask package` writes them in a clone.
+pub const DEFAULT_FMU_DIR: &str = "target/fmu";
+
+/// `dir`, checked to hold `<model>.fmu` for each of `models`: the message
+/// says where the FMUs come from when one is missing.
+pub fn fmu_dir_with(dir: &Path, models: &[&str]) -> Result<PathBuf, String> {
+    for m in models {
+        let f = dir.join(format!("{m}.fmu"));
+        if !f.is_file() {
+            return Err(format!(
+                "{} not found: give the directory of the packaged FMUs with --fmu-dir (in a clone of the repository, `cargo xtask package` writes them to target/fmu)",
+                f.display()
+            ));
+        }
+    }
+    Ok(dir.to_path_buf())
+}
+
+/// Create `dir` (and its parents), naming it on failure.
+pub(crate) fn create_dir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))
+}
