@@ -27,11 +27,7 @@ fn binary() -> Command {
 /// Run the binary in `cwd` with `args`; its stdout, or a panic with both
 /// streams.
 fn run(cwd: &Path, args: &[&str]) -> String {
-    let out = binary()
-        .current_dir(cwd)
-        .args(args)
-        .output()
-        .expect("the binary runs");
+    let out = binary().current_dir(cwd).args(args).output().expect("the binary runs");
     let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
     assert!(
         out.status.success(),
@@ -74,7 +70,10 @@ fn help_lists_every_user_command_in_the_users_words() {
     for c in COMMANDS {
         let h = run(Path::new("."), &[c, "--help"]);
         assert!(!h.contains("issue #"), "{c} --help cites an issue:\n{h}");
-        assert!(!h.contains("xtask ") || h.contains("cargo xtask package"), "{c} --help:\n{h}");
+        assert!(
+            !h.contains("xtask ") || h.contains("cargo xtask package"),
+            "{c} --help:\n{h}"
+        );
     }
 }
 
@@ -88,14 +87,20 @@ fn a_missing_fmu_directory_says_where_the_fmus_come_from() {
         .unwrap();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("quadrotor-fmu: error:") && err.contains("Quadrotor.fmu"), "{err}");
+    assert!(
+        err.contains("quadrotor-fmu: error:") && err.contains("Quadrotor.fmu"),
+        "{err}"
+    );
     let out = binary()
         .current_dir(cwd.path())
         .args(["cosim", "no_such_scenario"])
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("nor a built-in scenario (one of evaluation, hover"), "{err}");
+    assert!(
+        err.contains("nor a built-in scenario (one of evaluation, hover"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -147,12 +152,27 @@ fn cosim_flies_a_builtin_scenario_with_overrides_from_any_directory() {
     let cwd = tempfile::tempdir().unwrap();
     let printed = run(
         cwd.path(),
-        &["cosim", "hover", "--fmu-dir", &fmus, "--csv", "h.csv", "--set", "plant.mass=8.0"],
+        &[
+            "cosim",
+            "hover",
+            "--fmu-dir",
+            &fmus,
+            "--csv",
+            "h.csv",
+            "--set",
+            "plant.mass=8.0",
+        ],
     );
-    assert!(printed.contains("hover: loaded") && printed.contains("wrote h.csv"), "{printed}");
+    assert!(
+        printed.contains("hover: loaded") && printed.contains("wrote h.csv"),
+        "{printed}"
+    );
     let csv = std::fs::read_to_string(cwd.path().join("h.csv")).unwrap();
     let header = csv.lines().next().unwrap();
-    assert!(header.starts_with("time,") && header.contains("plant.altitude"), "{header}");
+    assert!(
+        header.starts_with("time,") && header.contains("plant.altitude"),
+        "{header}"
+    );
     assert!(csv.lines().count() > 100);
 }
 
@@ -187,7 +207,9 @@ fn ssp_writes_an_archive_with_the_system_and_its_fmus() {
     let cwd = tempfile::tempdir().unwrap();
     run(cwd.path(), &["ssp", "--fmu-dir", &fmus, "--out", "s.ssp"]);
     let mut zip = zip::ZipArchive::new(std::fs::File::open(cwd.path().join("s.ssp")).unwrap()).unwrap();
-    let names: Vec<String> = (0..zip.len()).map(|i| zip.by_index(i).unwrap().name().to_owned()).collect();
+    let names: Vec<String> = (0..zip.len())
+        .map(|i| zip.by_index(i).unwrap().name().to_owned())
+        .collect();
     for n in [
         "SystemStructure.ssd",
         "resources/Quadrotor.fmu",
@@ -203,7 +225,10 @@ fn linearize_writes_the_matrices_and_prints_the_modes() {
     let fmus = fmu_dir();
     let cwd = tempfile::tempdir().unwrap();
     let printed = run(cwd.path(), &["linearize", "--fmu-dir", &fmus, "--out", "lin"]);
-    assert!(printed.contains("Trim: ground speed 0 m/s") && printed.contains("Modes:"), "{printed}");
+    assert!(
+        printed.contains("Trim: ground speed 0 m/s") && printed.contains("Modes:"),
+        "{printed}"
+    );
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(cwd.path().join("lin/hover.json")).unwrap()).unwrap();
     let n = json["states"].as_array().unwrap().len();

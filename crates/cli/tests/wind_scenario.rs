@@ -7,9 +7,9 @@
 
 mod cosim_support;
 
-use quadrotor_fmu::confined::{self, AltitudeError};
 use cosim::Simulation;
 use cosim_support::{autopilot_fmu, fmu_dir, wind_fmu};
+use quadrotor_fmu::confined::{self, AltitudeError};
 
 #[test]
 fn the_autopilot_holds_its_hover_in_moderate_turbulence() {
