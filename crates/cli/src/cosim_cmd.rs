@@ -33,7 +33,7 @@ pub struct CosimArgs {
     /// Where the scenario's FMUs are.
     #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
     fmu_dir: PathBuf,
-    /// The recording's CSV [default: target/cosim/<scenario name>.csv].
+    /// The recording's CSV [default: target/cosim/NAME.csv, NAME the scenario's].
     #[arg(long)]
     csv: Option<PathBuf>,
     /// A start value, instance.variable=VALUE (TOML syntax for the value); repeatable.

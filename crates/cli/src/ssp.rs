@@ -409,7 +409,7 @@ pub struct SspArgs {
     /// Where the scenario's FMUs are.
     #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
     fmu_dir: PathBuf,
-    /// The archive to write [default: <fmu-dir>/QuadrotorSystem.ssp for the evaluation, <fmu-dir>/<name>.ssp otherwise].
+    /// The archive to write [default: FMU_DIR/QuadrotorSystem.ssp for the evaluation, FMU_DIR/NAME.ssp otherwise].
     #[arg(long)]
     out: Option<PathBuf>,
     /// Leave the input series to the tool that runs the archive (no

@@ -42,13 +42,13 @@ pub struct SweepArgs {
     /// Fly only runs a..b (0-based, b excluded), e.g. for one worker of a cluster.
     #[arg(long)]
     pub runs: Option<String>,
-    /// Override the scenario's duration [s] (e.g. short test sweeps).
+    /// Override the scenario's duration, in seconds (e.g. short test sweeps).
     #[arg(long)]
     pub duration: Option<f64>,
     /// Output directory.
     #[arg(long, default_value = "target/sweep")]
     pub out: PathBuf,
-    /// The CSV file [default: <out>/<name>.csv]; `-` writes it to stdout.
+    /// The CSV file [default: OUT/NAME.csv, NAME the sweep's]; `-` writes it to stdout.
     #[arg(long)]
     pub csv: Option<PathBuf>,
     /// The metric of the histogram figure (a CSV column: ise_h, ise_psi, ise_v, ...).
