@@ -65,7 +65,7 @@ def chunks(total: int, size: int) -> list[tuple[int, int]]:
     return [(a, min(a + size, total)) for a in range(0, total, size)]
 
 
-def dask_sweep(client, sweep: str, cli: str = str(DEFAULT_XTASK), fmu_dir: str = str(DEFAULT_FMU_DIR),
+def dask_sweep(client, sweep: str, cli: str = DEFAULT_CLI, fmu_dir: str = str(DEFAULT_FMU_DIR),
                chunk: int = 10, duration: float | None = None) -> str:
     """The sweep's whole CSV text, flown in chunks of `chunk` runs on the
     workers of `client` (a dask.distributed.Client)."""
