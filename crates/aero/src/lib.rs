@@ -11,6 +11,7 @@
 //! | [`bem`] | the blade-element solution: six loads for (Ω, V_ip, V_ax, ρ) |
 //! | [`measurements`] | UIUC static and J-sweep data, the 14×4.8 bench test |
 //! | [`propellers`] | the built-in APC propellers, the derived 15×4″, their airfoils |
+//! | [`sources`] | propeller data from files a user names: UIUC and APC PE0 geometry, a generic planform, UIUC and thrust-stand measurements |
 //! | [`calibration`] | the fit of lift/drag factors on static data, sweep predictions |
 //! | [`validation`] | the figures against measurements and momentum theory, the printed report |
 //! | [`loadmap`] | the map file format, its generator, validation and trilinear lookup |
@@ -27,6 +28,7 @@ pub mod loads;
 pub mod measurements;
 pub mod polar;
 pub mod propellers;
+pub mod sources;
 pub mod validation;
 
 /// File name of the default load map's JSON form (the documented,
@@ -101,6 +103,7 @@ pub fn default_loadmap_fingerprint() -> String {
         include_str!("lib.rs"),
         include_str!("polar.rs"),
         include_str!("propellers.rs"),
+        include_str!("sources.rs"),
         include_str!("validation.rs"),
         include_str!("loads.rs"),
     ];

@@ -57,7 +57,7 @@ fn rows(name: &str, text: &str, columns: usize) -> Result<Vec<Vec<f64>>, String>
 }
 
 /// Parse a UIUC static file (`RPM CT CP`).
-fn parse_static(name: &str, text: &str) -> Result<Vec<StaticPoint>, String> {
+pub(crate) fn parse_static(name: &str, text: &str) -> Result<Vec<StaticPoint>, String> {
     Ok(rows(name, text, 3)?
         .into_iter()
         .map(|r| StaticPoint {
@@ -69,7 +69,7 @@ fn parse_static(name: &str, text: &str) -> Result<Vec<StaticPoint>, String> {
 }
 
 /// Parse a UIUC J-sweep file (`J CT CP eta`) measured at `rpm`.
-fn parse_sweep(name: &str, rpm: f64, text: &str) -> Result<Sweep, String> {
+pub(crate) fn parse_sweep(name: &str, rpm: f64, text: &str) -> Result<Sweep, String> {
     let points = rows(name, text, 3)?
         .into_iter()
         .map(|r| SweepPoint {
@@ -110,7 +110,7 @@ fn parse_bench(name: &str, text: &str) -> Result<Vec<BenchPoint>, String> {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredPropeller {
     /// Name.
-    pub name: &'static str,
+    pub name: String,
     /// Diameter \[m\].
     pub diameter: f64,
     /// Static test.
@@ -143,7 +143,7 @@ fn measured(
         .map(|(f, rpm, text)| parse_sweep(f, *rpm, text).expect("embedded sweep parses"))
         .collect();
     MeasuredPropeller {
-        name,
+        name: name.to_owned(),
         diameter: diameter_in * 0.0254,
         static_points,
         sweeps,

@@ -24,7 +24,7 @@
 
 use super::bem::{BladeElementRotor, Calibration, Discretization};
 use super::calibration::{calibrate, CalibrationResult};
-use super::geometry::{PropellerGeometry, Section};
+use super::geometry::PropellerGeometry;
 use super::measurements::{apc_11x3_8sf, MeasuredPropeller};
 use super::polar::{Airfoil, PolarTable};
 
@@ -76,19 +76,6 @@ fn apc_airfoils() -> Vec<Airfoil> {
     vec![eppler_e63(), clark_y()]
 }
 
-/// The four sections (see the module documentation), from hub cut-out
-/// `hub` to the tip.
-fn apc_sections(hub: f64) -> Vec<Section> {
-    let edges = [hub, 0.35, 0.55, 0.75, 1.0];
-    (0..4)
-        .map(|i| Section {
-            r_start: edges[i],
-            r_end: edges[i + 1],
-            airfoil: if i < 2 { 0 } else { 1 },
-        })
-        .collect()
-}
-
 fn uiuc_geometry(name: &str, file: &str, text: &str, diameter_in: f64) -> PropellerGeometry {
     let (r, chord, beta_deg) = PropellerGeometry::parse_uiuc(file, text).expect("embedded geometry parses");
     let g = PropellerGeometry {
@@ -96,7 +83,7 @@ fn uiuc_geometry(name: &str, file: &str, text: &str, diameter_in: f64) -> Propel
         source: format!("UIUC Propeller Database Vol. 1, measured geometry ({file})"),
         radius: 0.5 * diameter_in * 0.0254,
         blades: 2,
-        sections: apc_sections(r[0]),
+        sections: crate::sources::apc_sections(r[0]),
         r,
         chord,
         beta_deg,

@@ -1,0 +1,175 @@
+//! A vehicle file with a fault is refused naming the file, the field, the
+//! line and the column, and saying what is wrong; nothing is resolved.
+
+use std::path::{Path, PathBuf};
+
+use vehicle::Vehicle;
+
+/// A small valid vehicle: a 1.2 kg quadrotor on 10x4.5 in propellers
+/// known by diameter and pitch only (uncalibrated).
+const GOOD: &str = r#"name = "Small"
+[frame]
+arm_length = "0.225 m"
+mass = "1.2 kg"
+inertia = ["0.012 kg m2", "0.012 kg m2", "0.022 kg m2"]
+drag_areas = ["0.02 m2", "0.02 m2", "0.04 m2"]
+[motor]
+time_constant = "0.02 s"
+max_speed = "1100 rad/s"
+rotor_inertia = "2e-5 kg m2"
+[propeller]
+blades = 2
+diameter = "10 in"
+[propeller.geometry]
+pitch = "4.5 in"
+"#;
+
+fn dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/vehicles")
+}
+
+fn parse(text: &str) -> Result<Vehicle, vehicle::VehicleError> {
+    Vehicle::parse(text, &dir().join("test.toml"))
+}
+
+/// The fault of `text`, as printed: `…/test.toml:LINE:COL: FIELD: message`.
+fn fault(text: &str) -> String {
+    let e = parse(text).expect_err("the file has a fault");
+    let s = e.to_string();
+    assert!(s.contains("test.toml:"), "the message names the file: {s}");
+    assert!(e.position.is_some(), "the message has a line and column: {s}");
+    s
+}
+
+#[test]
+fn the_good_file_resolves_uncalibrated() {
+    let v = parse(GOOD).unwrap_or_else(|e| panic!("{e}"));
+    assert!(matches!(v.calibration, vehicle::CalibrationOutcome::Uncalibrated));
+    assert!((v.rotor.geometry.radius - 0.127).abs() < 1e-12);
+    assert!(v.hover.thrust_to_weight > 1.3, "{:?}", v.hover);
+    // the envelope scales with the motor limit and the tip speed
+    assert_eq!(v.envelope.omega.last().copied(), Some(1100.0));
+}
+
+#[test]
+fn an_unknown_or_misspelt_key_is_an_error_at_its_line() {
+    let s = fault(&GOOD.replace("mass = ", "masss = "));
+    assert!(
+        s.contains("test.toml:4:1") && s.contains("unknown field `masss`"),
+        "{s}"
+    );
+    let s = fault(&format!("{GOOD}colour = \"red\"\n"));
+    assert!(s.contains("unknown field `colour`"), "{s}");
+}
+
+#[test]
+fn a_number_without_its_unit_or_with_a_wrong_one_is_refused() {
+    let s = fault(&GOOD.replace("mass = \"1.2 kg\"", "mass = 1.2"));
+    assert!(s.contains("test.toml:4:8: frame.mass: '1.2' has no unit"), "{s}");
+    let s = fault(&GOOD.replace("\"1100 rad/s\"", "\"1100 m/s\""));
+    assert!(s.contains("motor.max_speed: 'm/s' is not a unit of rotor speed"), "{s}");
+    let s = fault(&GOOD.replace("\"0.02 s\"", "\"-0.02 s\""));
+    assert!(s.contains("motor.time_constant: must not be negative"), "{s}");
+}
+
+#[test]
+fn a_missing_field_is_named() {
+    let s = fault(&GOOD.replace("max_speed = \"1100 rad/s\"\n", ""));
+    assert!(s.contains("missing field `max_speed`"), "{s}");
+    let s = fault(&GOOD.replace("pitch = \"4.5 in\"\n", ""));
+    assert!(s.contains("propeller.geometry: give one of uiuc"), "{s}");
+}
+
+#[test]
+fn a_geometry_file_that_does_not_parse_is_named_with_its_line() {
+    let tmp = tempdir();
+    std::fs::write(
+        tmp.join("geom.txt"),
+        "r/R c/R beta\n0.15 0.1 30\n0.5 x 20\n1.0 0.05 10\n",
+    )
+    .unwrap();
+    let text = GOOD.replace(
+        "pitch = \"4.5 in\"",
+        &format!("uiuc = \"{}\"", tmp.join("geom.txt").display()),
+    );
+    let s = fault(&text);
+    assert!(
+        s.contains("propeller.geometry.uiuc") && s.contains("geom.txt, line 3"),
+        "{s}"
+    );
+    let text = GOOD.replace("pitch = \"4.5 in\"", "uiuc = \"no_such_file.txt\"");
+    let s = fault(&text);
+    assert!(s.contains("cannot read") && s.contains("no_such_file.txt"), "{s}");
+}
+
+#[test]
+fn calibration_data_of_another_diameter_are_refused() {
+    let text = format!(
+        "{GOOD}[calibration]\nname = \"APC 11x4.7SF\"\nuiuc_static = \"../../data/uiuc_apcsf_11x4.7/apcsf_11x4.7_static.txt\"\ndiameter = \"11 in\"\n"
+    );
+    let s = fault(&text);
+    assert!(
+        s.contains("calibration.diameter: the data are of a 11.00 in propeller, the vehicle's is 10.00 in"),
+        "{s}"
+    );
+}
+
+#[test]
+fn a_vehicle_that_cannot_fly_is_refused_with_the_figures() {
+    let s = fault(&GOOD.replace("\"1.2 kg\"", "\"8 kg\""));
+    assert!(
+        s.contains("motor.max_speed: the vehicle cannot fly") && s.contains("times its weight of 78.45 N"),
+        "{s}"
+    );
+}
+
+#[test]
+fn mass_and_inertia_from_components() {
+    // four 0.1 kg motors at the rotor positions and a 0.8 kg box at the centre
+    let a = 0.225 / 2f64.sqrt();
+    let mut text = GOOD
+        .replace("mass = \"1.2 kg\"\n", "")
+        .replace("inertia = [\"0.012 kg m2\", \"0.012 kg m2\", \"0.022 kg m2\"]\n", "");
+    text.push_str("[[frame.component]]\nname = \"body\"\nmass = \"0.8 kg\"\nposition = [\"0 m\", \"0 m\", \"0 m\"]\nsize = [\"0.15 m\", \"0.10 m\", \"0.06 m\"]\n");
+    for (x, y) in [(a, a), (-a, a), (-a, -a), (a, -a)] {
+        text.push_str(&format!(
+            "[[frame.component]]\nname = \"motor\"\nmass = \"0.1 kg\"\nposition = [\"{x} m\", \"{y} m\", \"0 m\"]\n"
+        ));
+    }
+    // the frame section is before the others: move the components there
+    let v = parse(&text).unwrap_or_else(|e| panic!("{e}"));
+    assert!(v.airframe.from_components);
+    assert!((v.airframe.mass - 1.2).abs() < 1e-12);
+    // Ixx = 0.8 (0.10² + 0.06²)/12 + 4 · 0.1 · a²  (point masses at y = ±a)
+    let ixx = 0.8 * (0.01 + 0.0036) / 12.0 + 0.4 * a * a;
+    let izz = 0.8 * (0.0225 + 0.01) / 12.0 + 0.4 * 0.225 * 0.225;
+    assert!(
+        (v.airframe.inertia[0] - ixx).abs() < 1e-12 && (v.airframe.inertia[2] - izz).abs() < 1e-12,
+        "{:?}",
+        v.airframe.inertia
+    );
+    // a lopsided set has products of inertia the plant cannot take
+    let lop = text.replace(
+        "position = [\"0 m\", \"0 m\", \"0 m\"]",
+        "position = [\"0.1 m\", \"0.1 m\", \"0 m\"]",
+    );
+    let s = fault(&lop);
+    assert!(s.contains("products of inertia"), "{s}");
+}
+
+#[test]
+fn the_layouts_the_plant_cannot_fly_yet_are_refused_plainly() {
+    let s = fault(&GOOD.replace("arm_length", "layout = \"+\"\narm_length"));
+    assert!(s.contains("frame.layout: the \"+\" layout is not supported"), "{s}");
+    let s = fault(&GOOD.replace("arm_length", "rotor_height = \"0.02 m\"\narm_length"));
+    assert!(s.contains("frame.rotor_height"), "{s}");
+}
+
+fn tempdir() -> &'static Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("vehicle-tests-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    })
+}
