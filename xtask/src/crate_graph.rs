@@ -12,8 +12,9 @@ use std::process::Command;
 
 use crate::repo_root;
 
-/// The crates that may link the co-simulation master's stack.
-const MASTER_CRATES: &[&str] = &["cosim", "xtask"];
+/// The crates that may link the co-simulation master's stack: the master,
+/// the fuzzer (which loads FMUs through it) and xtask.
+const MASTER_CRATES: &[&str] = &["cosim", "fmi-fuzz", "xtask"];
 /// The master's stack: archives, XML, dynamic loading, scenario files.
 const MASTER_STACK: &[&str] = &["zip", "quick-xml", "libloading", "toml", "tempfile"];
 
@@ -43,6 +44,9 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-autopilot",
         ],
     ),
+    // fuzzes any FMU through its C API: loads it with the master, knows no
+    // model (its state machine is its own, not the export layer's)
+    ("fmi-fuzz", &["cosim", "fmi-export"]),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
     ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),
@@ -59,6 +63,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-manoeuvre",
             "quadrotor-wind",
             "cosim",
+            "fmi-fuzz",
         ],
     ),
 ];

@@ -28,9 +28,10 @@
 //!   the evaluation → `target/fmu/QuadrotorSystem.ssp`).
 //! * `linearize [--condition C] [--track DEG] [--wind N,E,D] [--rotor-model K]` — trim,
 //!   linearization and modes of the plant (`quadrotor_linear`), matrices into `target/linear/`.
-//! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I]` — call-sequence
-//!   fuzzing of the packaged FMUs' C API in child processes (see `fuzz.rs`);
-//!   `--case` replays one case with every call traced.
+//! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I] [--reference]` — call-sequence
+//!   fuzzing of the packaged FMUs' C API in `fmi-fuzz` child processes (`crates/fuzz`);
+//!   `--case` replays one case with every call traced, `--reference` adds the
+//!   Reference-FMUs of `$REFERENCE_FMUS` and a benchmark table.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -118,11 +119,8 @@ enum Command {
     /// Trim and linearize the plant for a flight condition; the mode table
     /// and the matrices (target/linear/).
     Linearize(linearize::LinearizeArgs),
-    /// Call-sequence fuzzing of the packaged FMUs' C API (issue #15).
+    /// Call-sequence fuzzing of the packaged FMUs' C API (crates/fuzz, `fmi-fuzz`).
     Fuzz(fuzz::FuzzArgs),
-    /// One batch of fuzz cases (started by `fuzz`).
-    #[command(hide = true)]
-    FuzzChild(fuzz::ChildArgs),
 }
 
 fn main() -> ExitCode {
@@ -144,7 +142,6 @@ fn main() -> ExitCode {
         Command::FitAutopilotRotor(args) => fit_rotor::fit_autopilot_rotor(args),
         Command::Fuzz(args) => fuzz::fuzz(args),
         Command::Linearize(args) => linearize::linearize_command(args),
-        Command::FuzzChild(args) => fuzz::child(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

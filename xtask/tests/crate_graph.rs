@@ -57,13 +57,20 @@ fn a_forbidden_edge_is_reported() {
             .unwrap()
     };
     let (plant, autopilot, zip) = (id("quadrotor-plant", &v), id("quadrotor-autopilot", &v), id("zip", &v));
+    let fuzz = id("fmi-fuzz", &v);
     for node in v["resolve"]["nodes"].as_array_mut().unwrap() {
-        if node["id"] == autopilot {
-            for target in [&plant, &zip] {
-                node["deps"].as_array_mut().unwrap().push(serde_json::json!({
-                    "name": "injected", "pkg": target, "dep_kinds": [{"kind": null, "target": null}]
-                }));
-            }
+        let targets = if node["id"] == autopilot {
+            vec![&plant, &zip]
+        } else if node["id"] == fuzz {
+            // the fuzzer knows no model
+            vec![&plant]
+        } else {
+            continue;
+        };
+        for target in targets {
+            node["deps"].as_array_mut().unwrap().push(serde_json::json!({
+                "name": "injected", "pkg": target, "dep_kinds": [{"kind": null, "target": null}]
+            }));
         }
     }
     let violations = Graph::from_metadata(&v).unwrap().violations();
@@ -75,4 +82,5 @@ fn a_forbidden_edge_is_reported() {
     assert!(text.contains("quadrotor-autopilot links zip"), "{text}");
     assert!(text.contains("quadrotor-autopilot reaches quadrotor-plant"), "{text}");
     assert!(text.contains("quadrotor-fmu-autopilot links zip"), "{text}");
+    assert!(text.contains("fmi-fuzz depends on quadrotor-plant"), "{text}");
 }

@@ -19,8 +19,6 @@
 //!   the tests.
 //! * [`sweep`] — grids and seeded Monte Carlo sweeps of a scenario on many
 //!   threads (`cargo xtask sweep`).
-//! * [`fuzz`] — a call-sequence fuzzer over an FMU's C API, its oracles and
-//!   its own model of the FMI 2.0 state machine (`cargo xtask fuzz`).
 //! * [`closed_loop`] — two FMU models (plant and controller) co-simulated
 //!   in-process, wired through their variable tables by name; the
 //!   evaluation manoeuvre.
@@ -39,7 +37,6 @@ pub mod closed_loop;
 pub mod confined;
 pub mod error;
 pub mod fmu_archive;
-pub mod fuzz;
 pub mod library;
 pub mod metrics;
 pub mod recorder;

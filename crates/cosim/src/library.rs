@@ -107,7 +107,14 @@ pub fn callbacks(env: *mut LogEnvironment) -> CallbackFunctions {
     }
 }
 
-type FnInstantiate = unsafe extern "C" fn(
+// The function-pointer types of `fmi2FunctionTypes.h`, one per signature,
+// statuses as `c_int` (see the module docs): the one set of the workspace's
+// importers (the master here, the fuzzer `fmi-fuzz` for the rest of the
+// API). Enumerations passed in (`fmi2Type`, `fmi2StatusKind`) are `c_int`,
+// `fmi2FMUstate` is `*mut c_void`, `fmi2EventInfo` an opaque pointer.
+
+/// `fmi2InstantiateTYPE`.
+pub type FnInstantiate = unsafe extern "C" fn(
     *const c_char,
     c_int,
     *const c_char,
@@ -116,18 +123,67 @@ type FnInstantiate = unsafe extern "C" fn(
     c_int,
     c_int,
 ) -> Component;
-type FnFree = unsafe extern "C" fn(Component);
-type FnSimple = unsafe extern "C" fn(Component) -> c_int;
-type FnSetup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
-type FnDebug = unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int;
-type FnGetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_int;
-type FnSetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> c_int;
-type FnGetInt = unsafe extern "C" fn(Component, *const c_uint, usize, *mut c_int) -> c_int;
-type FnSetInt = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_int;
-type FnGetString = unsafe extern "C" fn(Component, *const c_uint, usize, *mut *const c_char) -> c_int;
-type FnSetString = unsafe extern "C" fn(Component, *const c_uint, usize, *const *const c_char) -> c_int;
-type FnDoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
-type FnVersion = unsafe extern "C" fn() -> *const c_char;
+/// `fmi2FreeInstanceTYPE`.
+pub type FnFree = unsafe extern "C" fn(Component);
+/// A function of the instance alone: `fmi2EnterInitializationModeTYPE`,
+/// `fmi2ExitInitializationModeTYPE`, `fmi2TerminateTYPE`, `fmi2ResetTYPE`,
+/// `fmi2CancelStepTYPE`, `fmi2EnterEventModeTYPE`,
+/// `fmi2EnterContinuousTimeModeTYPE`.
+pub type FnSimple = unsafe extern "C" fn(Component) -> c_int;
+/// `fmi2SetupExperimentTYPE`.
+pub type FnSetup = unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int;
+/// `fmi2SetDebugLoggingTYPE`.
+pub type FnDebug = unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int;
+/// `fmi2GetRealTYPE`.
+pub type FnGetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *mut f64) -> c_int;
+/// `fmi2SetRealTYPE`.
+pub type FnSetReal = unsafe extern "C" fn(Component, *const c_uint, usize, *const f64) -> c_int;
+/// `fmi2GetIntegerTYPE`, `fmi2GetBooleanTYPE`.
+pub type FnGetInt = unsafe extern "C" fn(Component, *const c_uint, usize, *mut c_int) -> c_int;
+/// `fmi2SetIntegerTYPE`, `fmi2SetBooleanTYPE`.
+pub type FnSetInt = unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int) -> c_int;
+/// `fmi2GetStringTYPE`.
+pub type FnGetString = unsafe extern "C" fn(Component, *const c_uint, usize, *mut *const c_char) -> c_int;
+/// `fmi2SetStringTYPE`.
+pub type FnSetString = unsafe extern "C" fn(Component, *const c_uint, usize, *const *const c_char) -> c_int;
+/// `fmi2DoStepTYPE`.
+pub type FnDoStep = unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
+/// `fmi2GetVersionTYPE`, `fmi2GetTypesPlatformTYPE`.
+pub type FnVersion = unsafe extern "C" fn() -> *const c_char;
+/// `fmi2GetFMUstateTYPE`, `fmi2FreeFMUstateTYPE`.
+pub type FnGetFmuState = unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int;
+/// `fmi2SetFMUstateTYPE`.
+pub type FnSetFmuState = unsafe extern "C" fn(Component, *mut c_void) -> c_int;
+/// `fmi2SerializedFMUstateSizeTYPE`.
+pub type FnStateSize = unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_int;
+/// `fmi2SerializeFMUstateTYPE`.
+pub type FnSerialize = unsafe extern "C" fn(Component, *mut c_void, *mut u8, usize) -> c_int;
+/// `fmi2DeSerializeFMUstateTYPE`.
+pub type FnDeSerialize = unsafe extern "C" fn(Component, *const u8, usize, *mut *mut c_void) -> c_int;
+/// `fmi2GetDirectionalDerivativeTYPE`.
+pub type FnDirectionalDerivative =
+    unsafe extern "C" fn(Component, *const c_uint, usize, *const c_uint, usize, *const f64, *mut f64) -> c_int;
+/// `fmi2SetRealInputDerivativesTYPE`.
+pub type FnSetInputDerivatives =
+    unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> c_int;
+/// `fmi2GetRealOutputDerivativesTYPE`.
+pub type FnGetOutputDerivatives =
+    unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *mut f64) -> c_int;
+/// `fmi2GetStatusTYPE`, `fmi2GetRealStatusTYPE`, `fmi2GetIntegerStatusTYPE`,
+/// `fmi2GetBooleanStatusTYPE`, `fmi2GetStringStatusTYPE` (the value as an
+/// untyped pointer: each writes its own type).
+pub type FnStatus = unsafe extern "C" fn(Component, c_int, *mut c_void) -> c_int;
+/// `fmi2SetTimeTYPE`.
+pub type FnSetTime = unsafe extern "C" fn(Component, f64) -> c_int;
+/// `fmi2NewDiscreteStatesTYPE` (the `fmi2EventInfo` struct as an opaque pointer).
+pub type FnNewDiscreteStates = unsafe extern "C" fn(Component, *mut c_void) -> c_int;
+/// `fmi2CompletedIntegratorStepTYPE`.
+pub type FnCompletedIntegratorStep = unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> c_int;
+/// `fmi2SetContinuousStatesTYPE`.
+pub type FnSetContinuousStates = unsafe extern "C" fn(Component, *const f64, usize) -> c_int;
+/// `fmi2GetDerivativesTYPE`, `fmi2GetEventIndicatorsTYPE`,
+/// `fmi2GetContinuousStatesTYPE`, `fmi2GetNominalsOfContinuousStatesTYPE`.
+pub type FnGetArray = unsafe extern "C" fn(Component, *mut f64, usize) -> c_int;
 
 /// The `fmi2*` functions the master calls.
 #[derive(Clone, Copy)]

@@ -4,7 +4,7 @@
 //! written from the standard independently of the export layer's table: it
 //! judges the FMU, so it must not share the FMU's mistakes.
 
-use crate::fmu_archive::{Causality, ScalarVariable, Variability};
+use cosim::{Causality, ScalarVariable, Variability};
 
 /// Where a Co-Simulation slave is in the standard's state machine, as the
 /// host sees it from the statuses it got back.
@@ -258,7 +258,9 @@ pub fn forbidden_ok(
 
 /// The host's view of one instance through a sequence of calls and the
 /// statuses they returned: the state it is in and every call the state
-/// machine forbids that was answered OK.
+/// machine forbids that was answered OK (the table's own tests: the runner
+/// keeps this view per instance slot, with the call's context).
+#[cfg(test)]
 #[derive(Debug, Clone)]
 pub struct Host {
     /// The current state.
@@ -268,6 +270,7 @@ pub struct Host {
     calls: usize,
 }
 
+#[cfg(test)]
 impl Default for Host {
     fn default() -> Self {
         Host {
@@ -278,6 +281,7 @@ impl Default for Host {
     }
 }
 
+#[cfg(test)]
 impl Host {
     /// Observe `func` returning `status` (for fmi2Instantiate: 0 for an
     /// instance, 3 for NULL). After a violation the state is unknown.

@@ -6,13 +6,14 @@
 //! resources and to `/proc/self/environ` and `/dev/zero`, a file that grows
 //! while the cases run, a file the process may not read, an empty file, and
 //! files that hold a planted marker. The generator's String pool names
-//! them (relative, and absolute through [`super::Text::Resource`]), so that
+//! them (relative, and absolute through [`crate::generation::Text::Resource`]), so that
 //! any String parameter that names a file meets them.
 //!
 //! The oracles: the log sink flags any log message that
 //! carries the marker (planted here and, by the parent, in the child's
-//! environment: [`MARKER_ENV`]); the child reports each case's resident
-//! size high-water mark, and the parent its memory (`cargo xtask fuzz`).
+//! environment: [`MARKER_ENV`]); the harness measures each case's resident
+//! size high-water mark ([`crate::process`]), and the parent its child's
+//! ([`crate::campaign`]).
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -150,7 +151,7 @@ static LEAKS: Mutex<Vec<String>> = Mutex::new(Vec::new());
 
 /// The sink's check of one message: one that carries the marker is kept
 /// (cut short: the finding names the call, the text is for the reader).
-pub(super) fn note_message(message: &[u8]) {
+pub(crate) fn note_message(message: &[u8]) {
     let m = marker().as_bytes();
     if !m.is_empty() && message.windows(m.len()).any(|w| w == m) {
         let text = String::from_utf8_lossy(&message[..message.len().min(300)]).into_owned();
@@ -159,26 +160,6 @@ pub(super) fn note_message(message: &[u8]) {
 }
 
 /// The messages that carried the marker since the last call.
-pub(super) fn take_leaks() -> Vec<String> {
+pub(crate) fn take_leaks() -> Vec<String> {
     std::mem::take(&mut *LEAKS.lock().unwrap_or_else(|e| e.into_inner()))
-}
-
-/// The process's resident size and its high-water mark \[KiB\]
-/// (`/proc/self/status`), None where there is none.
-pub fn resident_kib() -> Option<(u64, u64)> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let field = |key: &str| {
-        status
-            .lines()
-            .find_map(|l| l.strip_prefix(key))
-            .and_then(|r| r.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
-    };
-    Some((field("VmRSS:")?, field("VmHWM:")?))
-}
-
-/// Reset the process's resident-size high-water mark to its resident size
-/// (Linux: `5` into `/proc/self/clear_refs`); false where that is not
-/// possible.
-pub fn reset_high_water_mark() -> bool {
-    std::fs::write("/proc/self/clear_refs", b"5").is_ok()
 }
