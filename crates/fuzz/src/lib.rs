@@ -83,7 +83,7 @@ pub use generation::{
     generate, Call, Callbacks, Guid, ModelExchange, Mutation, NullArg, Optional, Slot, Source, StepTime, Target, Text,
     Uri, Values, MAX_CALLS,
 };
-pub use oracle::state_machine::{next_state, permitted, State};
+pub use oracle::state_machine::{next_state, permitted, Func, State};
 pub use oracle::{CaseReport, Category, Finding, MEMORY_BOUND_KIB};
 pub use replay::replay;
 pub use runner::{run_case, Harness};
