@@ -12,8 +12,9 @@ use std::process::Command;
 
 use crate::repo_root;
 
-/// The crates that may link the co-simulation master's stack.
-const MASTER_CRATES: &[&str] = &["cosim", "quadrotor-fmu", "xtask"];
+/// The crates that may link the co-simulation master's stack: the master,
+/// the command line and the fuzzer (which load FMUs through it) and xtask.
+const MASTER_CRATES: &[&str] = &["cosim", "quadrotor-fmu", "fmi-fuzz", "xtask"];
 /// The master's stack: archives, XML, dynamic loading, scenario files.
 const MASTER_STACK: &[&str] = &["zip", "quick-xml", "libloading", "toml", "tempfile"];
 
@@ -61,6 +62,9 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "cosim",
         ],
     ),
+    // fuzzes any FMU through its C API: loads it with the master, knows no
+    // model (its state machine is its own, not the export layer's)
+    ("fmi-fuzz", &["cosim", "fmi-export"]),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
     ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),
@@ -78,6 +82,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-wind",
             "cosim",
             "quadrotor-fmu",
+            "fmi-fuzz",
         ],
     ),
 ];
@@ -196,11 +201,14 @@ impl Graph {
                 }
             }
         }
-        // the master loads any FMU: no model crate anywhere below it
-        let master = self.closure("cosim");
-        for m in MODEL_CRATES {
-            if master.contains(*m) {
-                v.push(format!("cosim reaches {m}: the co-simulation master knows no model"));
+        // the master and the fuzzer load any FMU: no model crate anywhere
+        // below them
+        for (tool, what) in [("cosim", "the co-simulation master"), ("fmi-fuzz", "the fuzzer")] {
+            let below = self.closure(tool);
+            for m in MODEL_CRATES {
+                if below.contains(*m) {
+                    v.push(format!("{tool} reaches {m}: {what} knows no model"));
+                }
             }
         }
         for (a, b) in [

@@ -13,9 +13,10 @@
 //! * `bench [--quick] [--repeats N]` — the speed table through the packaged FMUs (C host), with
 //!   targets and baselines timed in the same run (see `bench.rs`).
 //! * `demo [--confined]` — `package`, then `quadrotor-fmu demo` into `target/demo/`.
-//! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I]` — call-sequence
-//!   fuzzing of the packaged FMUs' C API in child processes (see `fuzz.rs`);
-//!   `--case` replays one case with every call traced.
+//! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I] [--reference]` — call-sequence
+//!   fuzzing of the packaged FMUs' C API in `fmi-fuzz` child processes (`crates/fuzz`);
+//!   `--case` replays one case with every call traced, `--reference` adds the
+//!   Reference-FMUs of `$REFERENCE_FMUS` and a benchmark table.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -77,11 +78,8 @@ enum Command {
         #[arg(long)]
         confined: bool,
     },
-    /// Call-sequence fuzzing of the packaged FMUs' C API.
+    /// Call-sequence fuzzing of the packaged FMUs' C API (crates/fuzz, `fmi-fuzz`).
     Fuzz(fuzz::FuzzArgs),
-    /// One batch of fuzz cases (started by `fuzz`).
-    #[command(hide = true)]
-    FuzzChild(fuzz::ChildArgs),
 }
 
 fn main() -> ExitCode {
@@ -94,7 +92,6 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::bench(args),
         Command::Demo { confined } => demo(confined),
         Command::Fuzz(args) => fuzz::fuzz(args),
-        Command::FuzzChild(args) => fuzz::child(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
