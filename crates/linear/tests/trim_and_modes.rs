@@ -337,9 +337,13 @@ fn rotor_steps_match_the_nonlinear_plant_within_1_percent_with_smooth_rotors() {
 /// while the target is missed.
 #[test]
 #[should_panic(expected = "largest disagreement")]
-fn a_one_rotor_step_from_hover_matches_the_nonlinear_plant_within_1_percent() {
+fn a_one_rotor_step_from_hover_parts_from_the_nonlinear_plant_by_more_than_1_percent_with_the_map_rotors() {
     let (worst, report) = hover_steps(&map_plant(), &[("0.1 rad/s on rotor 1", ONE_ROTOR)]);
-    assert!(worst < 0.01, "largest disagreement {:.3} %:\n{report}", 100.0 * worst);
+    assert!(
+        worst < 0.01,
+        "expected failure (the map's cone in V_ip; measured 6.6 % in psi): largest disagreement {:.3} %:\n{report}",
+        100.0 * worst
+    );
 }
 
 /// STRICT EXPECTED FAILURE (the target, unreachable at exactly zero
@@ -352,7 +356,11 @@ fn a_one_rotor_step_from_hover_matches_the_nonlinear_plant_within_1_percent() {
 /// flight with some airspeed (level:2, or hover in wind) for gust studies.
 #[test]
 #[should_panic(expected = "largest disagreement")]
-fn a_gust_at_hover_matches_the_nonlinear_plant_within_1_percent() {
+fn a_gust_at_hover_parts_from_the_nonlinear_plant_by_more_than_1_percent() {
     let (worst, report) = hover_steps(&map_plant(), &[("a 0.5 m/s gust from the north", GUST)]);
-    assert!(worst < 0.01, "largest disagreement {:.3} %:\n{report}", 100.0 * worst);
+    assert!(
+        worst < 0.01,
+        "expected failure (zero slope of drag and map at zero airspeed; measured 100 % in z and w): largest disagreement {:.3} %:\n{report}",
+        100.0 * worst
+    );
 }
