@@ -2,8 +2,9 @@
 //! `modelDescription/<Model>.xml` (from its variable table) and
 //! `include/quadrotor_fmu_fmi2.h` (cbindgen over the entry points of
 //! `fmi_export::export_fmi2_cosimulation!`). `cargo xtask codegen` writes
-//! them; `cargo xtask codegen --check` and `xtask/tests/generated_files.rs`
-//! fail when a committed copy is stale.
+//! them; `cargo xtask codegen --check`, each FMU crate's
+//! `tests/model_description.rs` and `xtask/tests/generated_files.rs` (the
+//! header) fail when a committed copy is stale.
 
 use std::path::PathBuf;
 

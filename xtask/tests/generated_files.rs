@@ -1,5 +1,6 @@
-//! Committed generated files match what the code generates, and the
-//! interface carries every variable of docs/ARCHITECTURE.md §5 with its unit.
+//! The committed C header matches what the code generates, and the
+//! interface carries every variable of docs/ARCHITECTURE.md §5 with its unit
+//! (the committed modelDescription/*.xml: fmus/*/tests/model_description.rs).
 
 use fmi_export::logging::MemoryLog;
 use fmi_export::variables::{Access, BaseType, Causality};
@@ -13,29 +14,9 @@ fn repo(path: &str) -> String {
     std::fs::read_to_string(xtask::repo_root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-#[test]
-fn committed_model_description_is_current() {
-    assert!(
-        repo("modelDescription/Quadrotor.xml") == Quadrotor::interface().model_description,
-        "modelDescription/Quadrotor.xml is stale: run `cargo xtask codegen`"
-    );
-}
-
-#[test]
-fn committed_autopilot_model_description_is_current() {
-    assert!(
-        repo("modelDescription/Autopilot.xml") == Autopilot::interface().model_description,
-        "modelDescription/Autopilot.xml is stale: run `cargo xtask codegen`"
-    );
-}
-
-#[test]
-fn committed_wind_model_description_is_current() {
-    assert!(
-        repo("modelDescription/Wind.xml") == wind::Wind::interface().model_description,
-        "modelDescription/Wind.xml is stale: run `cargo xtask codegen`"
-    );
-}
+// The five committed modelDescription/*.xml are checked by each FMU
+// crate's own test (fmus/*/tests/model_description.rs), so that plain
+// `cargo test` checks them.
 
 #[test]
 fn committed_c_header_is_current() {
