@@ -6,9 +6,10 @@ against the official FMI 2.0 headers), for each FMU:
 * repeated life cycles (instantiate, fly, FMU state round trip, reset, free)
   keep the resident memory flat;
 * under valgrind (Debian's package, on every machine of this project), life
-  cycles make no invalid access and lose no byte per cycle. The number of
-  cycles is $QUADROTOR_VALGRIND_CYCLES (default 20 and 40: valgrind runs the
-  plant ~50x slower, mostly the load-map parse of every fmi2Instantiate).
+  cycles make no invalid access and lose no byte, and what the library keeps
+  does not grow with the cycles. The number of cycles is
+  $QUADROTOR_VALGRIND_CYCLES (default 20 and 40: valgrind runs the plant ~50x
+  slower, mostly the load-map parse of every fmi2Instantiate).
 """
 import os
 import shutil
@@ -92,14 +93,16 @@ def test_resident_memory_stays_flat_over_many_life_cycles(lifecycle_binary, mode
     assert late - early < 2048, f"{name}: resident memory grew from {early} to {late} KiB"
 
 
-def lost_bytes(stderr):
-    """valgrind's 'definitely lost' and 'indirectly lost' totals [bytes]."""
-    total = 0
+def leak_summary(stderr):
+    """valgrind's LEAK SUMMARY: bytes per kind ('definitely lost', 'indirectly
+    lost', 'possibly lost', 'still reachable'); a kind not reported is 0."""
+    kinds = ("definitely lost", "indirectly lost", "possibly lost", "still reachable")
+    summary = dict.fromkeys(kinds, 0)
     for line in stderr.splitlines():
-        for kind in ("definitely lost:", "indirectly lost:"):
-            if kind in line:
-                total += int(line.split(kind)[1].split("bytes")[0].replace(",", "").strip())
-    return total
+        for kind in kinds:
+            if f"{kind}:" in line:
+                summary[kind] = int(line.split(f"{kind}:")[1].split("bytes")[0].replace(",", "").strip())
+    return summary
 
 
 @pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind is not installed")
@@ -107,25 +110,39 @@ def lost_bytes(stderr):
 # worker): not a hang
 @pytest.mark.timeout(900)
 def test_life_cycles_under_valgrind_lose_nothing(lifecycle_binary, model):
-    """No invalid access, and no byte lost per life cycle: the loss with 2N
-    cycles equals the loss with N. What valgrind does count as lost is the
-    per-process interface cache (variable table, modelDescription text, a
-    few tens of kB, built once per loaded library), unreachable once the
-    host dlclose()s the library: once per load, never per instance."""
+    """No invalid access, no byte lost, and nothing kept per life cycle.
+
+    The C host runs the cycles in its `leaks` mode, which leaves the library
+    loaded at exit: the per-process interface cache (variable table,
+    modelDescription text, some 76 kB for the autopilot, built once per
+    loaded library) is then still reachable from the library's statics, and
+    valgrind's count is exact and the same on every run. After a dlclose()
+    the cache is unreachable, and how much of it valgrind counts as lost
+    varies from run to run with what happens to still point at it (70534
+    bytes lost after 20 cycles, 21994 after 40, in one run of three): a
+    count that says nothing about the cycles. So: with N and with 2N cycles,
+    nothing definitely, indirectly or possibly lost (a cycle that lost a block
+    shows at any N), and what is still reachable at exit the same after 2N
+    cycles as after N (what the library keeps does not grow per cycle)."""
     name, (unzip, md, input_name) = model
     cycles = int(os.environ.get("QUADROTOR_VALGRIND_CYCLES", "20"))
     if name == "QuadrotorLinear":
         # the plant's map parse plus a trim and a linearization per instance
         # under valgrind: half the cycles (a loss per cycle shows at any N)
         cycles = max(1, cycles // 2)
-    lost = []
+    summaries = []
     for n in (cycles, 2 * cycles):
         cmd = ["valgrind", "--leak-check=full", "--errors-for-leak-kinds=none", "--error-exitcode=3"] + \
-            args_for(lifecycle_binary, "cycles", n, 20, unzip, md, input_name)
+            args_for(lifecycle_binary, "leaks", n, 20, unzip, md, input_name)
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
         assert proc.returncode == 0, f"{name}: valgrind exit {proc.returncode}\n{proc.stderr[-4000:]}"
         assert proc.stdout.rstrip().endswith("LIFECYCLE PASS")
         assert "ERROR SUMMARY: 0 errors" in proc.stderr, proc.stderr[-4000:]
-        lost.append(lost_bytes(proc.stderr))
-    print(f"{name}: lost {lost[0]} bytes after {cycles} cycles, {lost[1]} after {2 * cycles}")
-    assert lost[0] == lost[1], f"{name}: {lost[1] - lost[0]} bytes lost per {cycles} life cycles"
+        assert "LEAK SUMMARY" in proc.stderr or "All heap blocks were freed" in proc.stderr, proc.stderr[-4000:]
+        summaries.append(leak_summary(proc.stderr))
+    print(f"{name}: after {cycles} cycles {summaries[0]}, after {2 * cycles} {summaries[1]}")
+    for n, s in zip((cycles, 2 * cycles), summaries):
+        lost = {k: v for k, v in s.items() if k != "still reachable" and v}
+        assert not lost, f"{name}: lost after {n} life cycles: {lost}"
+    kept = [s["still reachable"] for s in summaries]
+    assert kept[1] == kept[0], f"{name}: {kept[1] - kept[0]} bytes more kept after {2 * cycles} cycles than after {cycles}"

@@ -11,6 +11,13 @@
  *              terminate -> free. Prints the resident set size (from
  *              /proc/self/statm) after cycle N/10 and after cycle N, so a
  *              test can see it stay flat; under valgrind it shows what leaks.
+ *   leaks N    the N life cycles of `cycles`, the library left loaded at
+ *              exit: what the FMU keeps for as long as it is loaded (its
+ *              interface cache, built once per load) is still reachable
+ *              then, so all that valgrind counts as lost is what the cycles
+ *              lost. (After dlclose() the cache is unreachable, and how much
+ *              of it valgrind counts as lost varies from run to run with
+ *              what happens to still point at it.)
  *   threads T  T threads, each flying its own instance STEPS steps with a
  *              command offset of its own; the same T flights then run one
  *              after the other; every Real output of every flight must be
@@ -195,7 +202,7 @@ static void *run_flight(void *arg) {
 
 int main(int argc, char **argv) {
     if (argc != 9) {
-        fprintf(stderr, "usage: %s cycles|threads COUNT UNZIPDIR MODEL_ID GUID STEPS INPUT_VR OUTPUT_VRS\n",
+        fprintf(stderr, "usage: %s cycles|leaks|threads COUNT UNZIPDIR MODEL_ID GUID STEPS INPUT_VR OUTPUT_VRS\n",
                 argv[0]);
         return 2;
     }
@@ -230,7 +237,8 @@ int main(int argc, char **argv) {
     api.DeSerializeFMUstate = (fmi2DeSerializeFMUstateTYPE *)bind(lib, "fmi2DeSerializeFMUstate");
     api.DoStep = (fmi2DoStepTYPE *)bind(lib, "fmi2DoStep");
 
-    if (strcmp(mode, "cycles") == 0) {
+    int keep_loaded = strcmp(mode, "leaks") == 0;
+    if (strcmp(mode, "cycles") == 0 || keep_loaded) {
         int probe = count / 10 > 0 ? count / 10 : 1;
         for (int i = 1; i <= count; i++) {
             one_cycle(i);
@@ -266,9 +274,9 @@ int main(int argc, char **argv) {
         free(serial);
         free(tid);
     } else {
-        fail("mode must be cycles or threads");
+        fail("mode must be cycles, leaks or threads");
     }
-    dlclose(lib);
+    if (!keep_loaded) dlclose(lib);
     printf("LIFECYCLE PASS\n");
     return 0;
 }
