@@ -99,8 +99,10 @@ def test_bad_resource_location_does_not_crash(unzipdir, md, fmu_log):
 
 # ---------------------------------------------------------------- doStep
 
-@pytest.mark.parametrize("h", [0.0, -0.001])
-def test_do_step_non_positive_step_is_error(running, h, fmu_log):
+# a step of exactly 0 is no misuse: it is taken and changes nothing
+# (test_host_grids.py)
+@pytest.mark.parametrize("h", [-0.001, -5e-324])
+def test_do_step_negative_step_is_error(running, h, fmu_log):
     with pytest.raises(FMICallException) as excinfo:
         running.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=h)
     assert_error_status(excinfo, "fmi2DoStep")

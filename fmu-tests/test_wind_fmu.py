@@ -2,9 +2,11 @@
 (fmpy, fmutool), its outputs connect by name to Quadrotor.fmu's wind inputs
 and its input to the plant's altitude output, the same seed gives the same
 wind bit for bit at communication steps of 1 ms and 10 ms (internal step
-1 ms), an FMU state restores the turbulence exactly, and a bad parameter or
-a step that is not a multiple of the internal step is refused with a
-message naming the variable."""
+1 ms), an FMU state restores the turbulence exactly, a bad parameter is
+refused with a message naming the variable, and only a step that would hang
+the host (more than 10^7 internal steps) is refused, naming the step and
+internal_step. Steps that are no multiple of the internal step, on real
+hosts' time grids: test_host_grids.py."""
 import subprocess
 
 import numpy as np
@@ -101,12 +103,13 @@ def test_an_fmu_state_restores_the_turbulence_exactly(wind_fmu_path, tmp_path):
         f.freeInstance()
 
 
-def test_a_step_not_a_multiple_of_the_internal_step_is_refused(wind_fmu_path, tmp_path, capfd):
+def test_only_a_step_that_would_hang_the_host_is_refused(wind_fmu_path, tmp_path, capfd):
     fmu, vrs = _fresh(wind_fmu_path, tmp_path, **MODERATE)
+    fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.0015)  # no multiple: taken
     with pytest.raises(Exception):
-        fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.0015)
+        fmu.doStep(currentCommunicationPoint=0.0015, communicationStepSize=1e5)  # 10^8 internal steps
     text = capfd.readouterr().err
-    assert "communicationStepSize = 0.0015" in text and "internal_step = 0.001" in text, text
+    assert "communicationStepSize = 100000" in text and "internal_step = 0.001" in text, text
     fmu.freeInstance()
 
 

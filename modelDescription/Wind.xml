@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{f3d1e7e8-9a8c-5a0f-8d8e-9a15d1c9ac5f}" description="Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu&apos;s wind inputs" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{374c94f6-7f8b-5199-ac4a-f72f0f8c74d0}" description="Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu&apos;s wind inputs" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Wind" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -141,7 +141,7 @@
       <Integer start="1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="internal_step" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Internal step of the turbulence filters: every communication step must be a whole multiple of it (else fmi2DoStep is refused)">
+    <ScalarVariable name="internal_step" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Sample time of the wind: the outputs are the wind at the last grid point t0 + k*internal_step at or before the communication point (any communication step is taken, the remainder carried)">
       <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>

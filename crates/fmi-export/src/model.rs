@@ -31,11 +31,13 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     /// initial outputs, for a model whose outputs depend on time.
     fn exit_initialization(&mut self, start_time: f64, log: &mut dyn ModelLog) -> Result<(), String>;
 
-    /// Advance from `time` by `h` > 0 seconds. On `Err` the model must be
-    /// left exactly as it was before the call (the models integrate into
-    /// temporaries and commit only on success); the export layer then moves
-    /// the instance to the Error state, from which Reset or SetFMUstate
-    /// recovers it.
+    /// Advance from `time` by `h` > 0 seconds: any positive `h` a host's
+    /// time grid gives, down to a rounding remainder of 1e-13 s (a step of
+    /// 0 never reaches the model: the export layer answers it). On `Err`
+    /// the model must be left exactly as it was before the call (the models
+    /// integrate into temporaries and commit only on success); the export
+    /// layer then moves the instance to the Error state, from which Reset or
+    /// SetFMUstate recovers it.
     fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String>;
 
     /// The model's part of an FMU state: everything that defines its future

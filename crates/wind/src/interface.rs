@@ -312,7 +312,7 @@ fn variables() -> Vec<Variable<W>> {
             Ok(())
         },
     ));
-    real!("internal_step", 216, "s", 1e-6, 1.0, "Internal step of the turbulence filters: every communication step must be a whole multiple of it (else fmi2DoStep is refused)", internal_step);
+    real!("internal_step", 216, "s", 1e-6, 1.0, "Sample time of the wind: the outputs are the wind at the last grid point t0 + k*internal_step at or before the communication point (any communication step is taken, the remainder carried)", internal_step);
     v
 }
 

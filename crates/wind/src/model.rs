@@ -2,14 +2,20 @@
 //! components, the altitude input, the turbulence on its fixed internal
 //! grid and the outputs at the last communication point.
 //!
-//! **Time.** The turbulence advances on the grid t_0 + k·`internal_step`.
-//! fmi2DoStep(t, h) takes n = h/`internal_step` internal steps and refuses
-//! an h that is not a whole multiple of it (to a relative 1e-6), with a
-//! message naming both: so every communication step that is a multiple of
-//! the internal step samples the same sequence, bit for bit, at their common
-//! points. The altitude input is held over the step (the value set before
-//! it); the outputs after the step are the wind at t + h for that altitude,
-//! and do not change until the next step (no direct feedthrough).
+//! **Time.** The wind is sampled on the grid t_k = t_0 + k·`internal_step`
+//! (t_0 the start time). After fmi2DoStep(t, h) the model has taken
+//! k(t + h) internal steps ([`Wind::grid_steps`]): the whole internal steps
+//! that fall in [t_0, t + h], the remainder t + h − t_k carried to the next
+//! step. So any positive step is taken, whatever rounding the host's time
+//! grid has (a last step of 1e-13 s, steps that sum 0.01 ten times), and
+//! **the outputs at a communication point T depend on T alone, not on how
+//! the host chopped [t_0, T]** (for the same altitude over each internal
+//! step): the same bits at the same T whether the host steps 1 ms,
+//! 0.9999999 ms plus remainders, or 10 ms. The altitude input is held over
+//! the step (the value set before it); the outputs change only when a grid
+//! point is crossed, to the wind at t_k for that altitude, and do not
+//! change until the next one (a sample and hold at `internal_step`; no
+//! direct feedthrough).
 
 use std::path::Path;
 
@@ -23,6 +29,17 @@ use crate::{dryden, gust, shear, steady};
 /// The most internal steps one fmi2DoStep takes (about a second of CPU): a
 /// longer step is refused rather than hanging the importer.
 pub const MAX_SUBSTEPS: f64 = 1e7;
+
+/// How far before a grid point \[internal steps\] a communication point
+/// still counts as on it: k(T) = ⌊(T − t_0)/`internal_step` + `GRID_SLACK`⌋.
+/// A host that sums its steps (t += h) drifts from the exact n·h by its
+/// rounding: 1.1e-10 internal steps after 2000 steps of 1 ms, 1.7e-5 after
+/// 10⁶ (measured), so that a point meant to be a grid point may lie a hair
+/// before it; 10⁻³ covers 10⁶ such steps 60-fold. What it costs: a point
+/// up to a thousandth of an internal step (1 µs at 1 ms) early samples the
+/// grid point, far below the turbulence's time scales (L/V ≥ 10 ms within
+/// the parameters' bounds: L_w = 10 ft at V = 300 m/s).
+pub const GRID_SLACK: f64 = 1e-3;
 
 /// One knot \[m/s\].
 pub const KNOT: f64 = 1852.0 / 3600.0;
@@ -93,7 +110,10 @@ pub struct Wind {
     // ----- state -----
     /// The start time t_0 of the internal grid \[s\].
     pub start_time: f64,
-    /// Internal steps taken since t_0.
+    /// Internal steps taken since t_0: k(T) of the last communication point
+    /// T. The remainder T − t_k is not stored: the next step counts from the
+    /// time the host passes ([`Wind::substeps`]), and a saved FMU state
+    /// holds T beside k.
     pub steps: u64,
     /// The noise generator and the filter states.
     pub turb: Turbulence,
@@ -174,21 +194,28 @@ impl Wind {
         Ok(())
     }
 
-    /// The number of internal steps in a communication step `h`, or why `h`
-    /// is refused.
-    pub fn substeps(&self, h: f64) -> Result<u64, String> {
-        let n = (h / self.internal_step).round();
-        if !(n >= 1.0 && (h / self.internal_step - n).abs() <= 1e-6) {
-            return Err(format!(
-                "communicationStepSize = {h} s is not a whole multiple of internal_step = {} s: \
-                 Wind.fmu advances its turbulence on a fixed grid; use a step of n × internal_step \
-                 (or set internal_step to a divisor of the step)",
-                self.internal_step
-            ));
-        }
+    /// k(T): the internal steps from t_0 to the communication point `t`
+    /// [s], ⌊(t − t_0)/`internal_step` + [`GRID_SLACK`]⌋ (0 before t_0).
+    /// A function of `t` alone: this is what makes the outputs at `t`
+    /// independent of the host's steps before it.
+    pub fn grid_steps(&self, t: f64) -> f64 {
+        ((t - self.start_time) / self.internal_step + GRID_SLACK)
+            .floor()
+            .max(0.0)
+    }
+
+    /// The internal steps fmi2DoStep(`time`, `h`) takes: those from the last
+    /// grid point reached to k(`time` + `h`), none when the step ends before
+    /// the next grid point (its remainder is carried), or why the step is
+    /// refused (more than [`MAX_SUBSTEPS`]: it would hang the host).
+    pub fn substeps(&self, time: f64, h: f64) -> Result<u64, String> {
+        let target = self.grid_steps(time + h);
+        // a host time a hair behind ours (the export layer allows 1e-9
+        // relative) never steps the grid back
+        let n = (target - self.steps as f64).max(0.0);
         if n > MAX_SUBSTEPS {
             return Err(format!(
-                "communicationStepSize = {h} s is {n:e} internal steps of {} s, more than the {MAX_SUBSTEPS:e} one step may take",
+                "communicationStepSize = {h} s from t = {time} s is {n:e} internal steps of internal_step = {} s, more than the {MAX_SUBSTEPS:e} one step may take",
                 self.internal_step
             ));
         }
@@ -304,7 +331,12 @@ impl FmuModel for Wind {
     }
 
     fn do_step(&mut self, time: f64, h: f64, log: &mut dyn ModelLog) -> Result<(), String> {
-        let n = self.substeps(h)?;
+        let n = self.substeps(time, h)?;
+        if n == 0 {
+            // no grid point in (t_k, time + h]: the remainder grows, the
+            // outputs hold
+            return Ok(());
+        }
         let alt = self.altitude;
         let steps = self
             .steps
@@ -319,8 +351,7 @@ impl FmuModel for Wind {
         self.steps = steps;
         self.warn_altitude(alt, log);
         self.evaluated_altitude = alt;
-        // the grid time, not time + h: the same point whatever the steps
-        let _ = time;
+        // the grid time t_k, not time + h: the same point whatever the steps
         self.out = self.evaluate(self.grid_time(steps), alt);
         if self.out.wind.iter().any(|w| w.abs() >= WIND_RANGE) {
             log.warning(&format!(

@@ -1,7 +1,7 @@
 //! Wind.fmu's model through the FmuModel interface (docs/ARCHITECTURE.md
 //! §14): the components' analytic forms at the outputs, determinism across
-//! runs and communication steps, the FMU state round trip and the refusal
-//! of bad parameters and steps.
+//! runs and communication steps, the outputs on real hosts' time grids,
+//! the FMU state round trip and the refusal of bad parameters.
 
 use fmi_export::fmu_state::{decode, encode, Envelope};
 use fmi_export::logging::MemoryLog;
@@ -90,24 +90,202 @@ fn every_multiple_of_the_internal_step_samples_the_same_wind() {
     }
 }
 
+/// A host's time grid: the (communication point, step) pairs it sends.
+type Grid = Vec<(f64, f64)>;
+
+/// fmpy's: t_n = n·h, each step computed as t_(n+1) − t_n (steps that
+/// differ from h by a few ulps).
+fn fmpy_grid(h: f64, n: usize) -> Grid {
+    (0..n)
+        .map(|k| (k as f64 * h, (k + 1) as f64 * h - k as f64 * h))
+        .collect()
+}
+
+/// OMSimulator's: t += h, and a last step to the stop time of what the sum
+/// fell short (1.09e-13 s after 2000 steps of 1 ms).
+fn omsimulator_grid(h: f64, stop: f64) -> Grid {
+    let mut grid = Vec::new();
+    let mut t = 0.0;
+    while t < stop {
+        let s = h.min(stop - t);
+        grid.push((t, s));
+        t += s;
+    }
+    grid
+}
+
+/// Steps a hair short of the internal step (0.9999999 ms), each followed by
+/// its remainder to the next millisecond.
+fn short_and_remainder_grid(n: usize) -> Grid {
+    let mut grid = Vec::new();
+    for k in 0..n {
+        let t = k as f64 * 1e-3;
+        grid.push((t, 0.9999999e-3));
+        grid.push((t + 0.9999999e-3, (k + 1) as f64 * 1e-3 - (t + 0.9999999e-3)));
+    }
+    grid
+}
+
+/// 0.1 s steps, each the sum of ten 0.01 (0.09999999999999999).
+fn summed_grid(n: usize) -> Grid {
+    let h = (0..10).fold(0.0, |s, _| s + 0.01);
+    assert_ne!(h, 0.1, "the sum is not 0.1: the case this grid is for");
+    let mut t = 0.0;
+    (0..n)
+        .map(|_| {
+            let p = (t, h);
+            t += h;
+            p
+        })
+        .collect()
+}
+
+/// Steps that are no multiple of the internal step at all.
+fn irregular_grid(stop: f64) -> Grid {
+    let steps = [1.5e-3, 3e-4, 2.7e-3, 1e-3, 4.1e-3, 7e-5];
+    let mut grid = Vec::new();
+    let mut t = 0.0;
+    for k in 0.. {
+        let s = steps[k % steps.len()];
+        if t + s > stop {
+            break;
+        }
+        grid.push((t, s));
+        t += s;
+    }
+    grid
+}
+
+/// The communication points and the output bits after each step of `grid`.
+fn fly_grid(mut m: Wind, grid: &Grid) -> Vec<(f64, [u64; 3], u64)> {
+    let mut log = MemoryLog::default();
+    grid.iter()
+        .map(|&(t, h)| {
+            m.do_step(t, h, &mut log).unwrap();
+            (t + h, m.out.wind.map(f64::to_bits), m.steps)
+        })
+        .collect()
+}
+
+/// The invariant of docs/ARCHITECTURE.md §14.5: the outputs at a
+/// communication point T are those of the clean 1 ms grid after k(T)
+/// internal steps, bit for bit, whatever steps led to T — fmpy's, OMSimulator's
+/// (its 1.09e-13 s last step), 0.9999999 ms steps with their remainders,
+/// 0.1 s steps summed from 0.01, and steps that are no multiple of 1 ms.
+/// k(T) is the nearest whole number of milliseconds for the grids that
+/// mean to hit them (their error, a few ulps or the 1e-10 s the short steps
+/// fall short, is inside `GRID_SLACK`), the whole milliseconds passed for
+/// the irregular one.
 #[test]
-fn a_step_that_is_not_a_multiple_of_the_internal_step_is_refused_and_changes_nothing() {
+fn the_outputs_at_a_time_do_not_depend_on_how_the_host_chopped_the_time_before_it() {
+    let clean = fly(init(all_on()), 1e-3, 2100);
+    let at = |k: u64| {
+        if k == 0 {
+            init(all_on()).out.wind.map(f64::to_bits)
+        } else {
+            clean[k as usize - 1]
+        }
+    };
+    let grids: [(&str, Grid); 5] = [
+        ("fmpy", fmpy_grid(1e-3, 2000)),
+        ("OMSimulator", omsimulator_grid(1e-3, 2.0)),
+        ("0.9999999 ms + remainder", short_and_remainder_grid(2000)),
+        ("0.1 s summed from 0.01", summed_grid(20)),
+        ("irregular", irregular_grid(2.0)),
+    ];
+    for (name, grid) in &grids {
+        let mut moved = 0;
+        let mut last = None;
+        for (t, bits, k) in fly_grid(init(all_on()), grid) {
+            assert_eq!(
+                k as f64,
+                (t / 1e-3 + wind::model::GRID_SLACK).floor(),
+                "{name}: t = {t} s"
+            );
+            if *name != "irregular" {
+                // a grid meant to hit whole milliseconds hits them: its
+                // error (ulps; 1e-10 s for the short steps) is inside the slack
+                assert_eq!(k as f64, (t / 1e-3).round(), "{name}: t = {t} s");
+            }
+            assert_eq!(bits, at(k), "{name}: at t = {t} s ({k} internal steps)");
+            if last != Some(bits) {
+                moved += 1;
+            }
+            last = Some(bits);
+        }
+        assert!(moved > 19, "{name}: the wind moved at only {moved} points");
+    }
+    // the OMSimulator grid's last step of 1.09e-13 s crosses no grid point
+    let oms = omsimulator_grid(1e-3, 2.0);
+    let (t, h) = *oms.last().unwrap();
+    assert!(h < 2e-13 && t + h == 2.0, "{t} + {h}");
+}
+
+#[test]
+fn a_step_shorter_than_the_internal_step_holds_the_outputs_and_carries_the_remainder() {
+    let mut m = init(all_on());
+    let mut log = MemoryLog::default();
+    let at_start = m.out;
+    // 0.4 ms + 0.4 ms: no grid point crossed, the outputs hold, also for
+    // another altitude (sampled only at grid points)
+    m.do_step(0.0, 4e-4, &mut log).unwrap();
+    m.altitude = 35.0;
+    m.do_step(4e-4, 4e-4, &mut log).unwrap();
+    assert_eq!((m.steps, m.out), (0, at_start));
+    // the third 0.4 ms crosses 1 ms: one internal step, with the altitude
+    // held over the step
+    m.do_step(8e-4, 4e-4, &mut log).unwrap();
+    assert_eq!(m.steps, 1);
+    let mut reference = init(all_on());
+    reference.altitude = 35.0;
+    reference.do_step(0.0, 1e-3, &mut log).unwrap();
+    assert_eq!(m.out, reference.out, "the same as one 1 ms step at that altitude");
+}
+
+#[test]
+fn only_a_step_that_would_hang_the_host_is_refused_and_it_changes_nothing() {
     let mut m = init(all_on());
     let before = m.clone();
     let mut log = MemoryLog::default();
-    for h in [1.5e-3, 5e-4, 0.0105] {
-        let e = m.do_step(0.0, h, &mut log).unwrap_err();
-        assert!(
-            e.contains("communicationStepSize") && e.contains("internal_step") && e.contains("multiple"),
-            "{e}"
-        );
-        assert_eq!(m, before, "a refused step leaves the model as it was");
-    }
     let e = m.do_step(0.0, 1e6, &mut log).unwrap_err();
-    assert!(e.contains("more than"), "{e}");
-    // a multiple within rounding (0.003 = 3 × 0.001 in binary) is taken
-    m.do_step(0.0, 0.003, &mut log).unwrap();
-    assert_eq!(m.steps, 3);
+    assert!(
+        e.contains("communicationStepSize") && e.contains("internal_step") && e.contains("more than"),
+        "{e}"
+    );
+    assert_eq!(m, before, "a refused step leaves the model as it was");
+    // the largest step taken: 1e7 internal steps (10⁴ s at 1 ms)
+    let coarse = Wind {
+        internal_step: 1.0,
+        ..all_on()
+    };
+    let mut m = init(coarse);
+    m.do_step(0.0, 1e7, &mut log).unwrap();
+    assert_eq!(m.steps, 10_000_000);
+    // a host time a hair behind the FMU's never steps the grid back
+    let mut m = init(all_on());
+    m.do_step(0.0, 3e-3, &mut log).unwrap();
+    let held = m.clone();
+    m.do_step(3e-3 - 1e-12, 1e-13, &mut log).unwrap();
+    assert_eq!(m, held);
+}
+
+/// A saved state in the middle of a remainder continues on the same grid:
+/// 10.5 ms in, saved and restored, then stepped to 20 ms, is bit-identical
+/// to the run that never stopped.
+#[test]
+fn an_fmu_state_saved_between_grid_points_continues_on_the_grid() {
+    let mut log = MemoryLog::default();
+    let mut m = init(all_on());
+    m.do_step(0.0, 0.0105, &mut log).unwrap();
+    assert_eq!(m.steps, 10);
+    let mut restored = Wind::instantiate(None, &mut log).unwrap();
+    restored.restore_state(m.save_state()).unwrap();
+    let a = fly_grid(m, &vec![(0.0105, 0.0045), (0.015, 0.005)]);
+    let b = fly_grid(restored, &vec![(0.0105, 0.0045), (0.015, 0.005)]);
+    assert_eq!(a, b);
+    let clean = fly(init(all_on()), 1e-3, 20);
+    assert_eq!(a[0].1, clean[14], "at 15 ms: 15 internal steps");
+    assert_eq!(a[1].1, clean[19]);
 }
 
 #[test]

@@ -456,10 +456,17 @@ impl<M: FmuModel> Instance<M> {
 
     // ----- stepping -------------------------------------------------------
 
-    /// fmi2DoStep.
+    /// fmi2DoStep. Any finite step `h` ≥ 0 from the FMU's time is taken:
+    /// the models step whatever `h` > 0 a host's time grid gives (a rounding
+    /// remainder of 1e-13 s, steps summed from 0.01), and `h` = 0 (which
+    /// some masters send to exchange values at one instant) changes nothing
+    /// and returns fmi2OK: no model declares direct feedthrough, so the
+    /// outputs at the FMU's time follow from its state, which a step of no
+    /// time leaves as it is. The model is not called then
+    /// ([`FmuModel::do_step`] is always given `h` > 0).
     pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(format!("communicationStepSize = {h} must be a finite positive number"));
+        if !(h >= 0.0 && h.is_finite()) {
+            return Err(format!("communicationStepSize = {h} must be a finite number >= 0"));
         }
         let tol = 1e-9 * self.time.abs().max(h).max(1.0);
         if !current.is_finite() || (current - self.time).abs() > tol {
@@ -475,6 +482,9 @@ impl<M: FmuModel> Instance<M> {
                     current + h
                 ));
             }
+        }
+        if h == 0.0 {
+            return Ok(fmi2Status::fmi2OK);
         }
         self.model.do_step(current, h, &mut self.logger)?;
         self.time = current + h;

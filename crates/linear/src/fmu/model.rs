@@ -58,6 +58,15 @@ pub const FAR_ROTOR: f64 = 0.1;
 /// sizes of [`crate::linearize()`]; anything larger is a real dependence.
 pub const IDENTITY_ROW: f64 = 1e-6;
 
+/// How many step lengths' Φ, Γ an instance keeps. A host's communication
+/// steps are its own arithmetic: fmpy's t_(n+1) − t_n takes 15 distinct
+/// values a few ulps apart over 40 s at 1 ms (6 of them 95 % of the steps),
+/// and a cache of one recomputed the exponential at nearly every step
+/// (2000 steps through fmpy took 7 to 13 times as long as on the clean
+/// grid; with 8, as long). Each entry is exact for its h: the cache changes
+/// no bit.
+pub const ZOH_CACHE: usize = 8;
+
 /// The linear model of one trim, with what a step reads.
 ///
 /// The outputs fall in three kinds: those that are states (position,
@@ -159,9 +168,9 @@ pub struct QuadrotorLinear {
     /// The trim and matrices, rebuilt from the parameters on restore.
     #[serde(skip)]
     linear: Option<Arc<Linearization>>,
-    /// Φ, Γ of the last step length.
+    /// Φ, Γ of the last [`ZOH_CACHE`] step lengths, the latest first.
     #[serde(skip)]
-    zoh: Option<Arc<Discrete>>,
+    zoh: Vec<Arc<Discrete>>,
     /// Scratch for the next state (no allocation per step).
     #[serde(skip)]
     next: Vec<f64>,
@@ -181,7 +190,7 @@ impl Default for QuadrotorLinear {
             dx: Vec::new(),
             far_warned: false,
             linear: None,
-            zoh: None,
+            zoh: Vec::new(),
             next: Vec::new(),
             y: Vec::new(),
         }
@@ -233,7 +242,7 @@ impl QuadrotorLinear {
         let t = trim(&self.plant, &cond).map_err(|e| format!("the linear model's trim: {e}"))?;
         let model = linearize(&self.plant, &t)?;
         self.linear = Some(Arc::new(Linearization::new(model)?));
-        self.zoh = None;
+        self.zoh.clear();
         Ok(())
     }
 
@@ -355,13 +364,18 @@ impl FmuModel for QuadrotorLinear {
         let Some(lin) = self.linear.clone() else {
             return Err("the linear model was not built (fmi2ExitInitializationMode did not succeed)".into());
         };
-        let zoh = match &self.zoh {
-            Some(z) if z.h == h => Arc::clone(z),
-            _ => {
+        let zoh = match self.zoh.iter().position(|z| z.h == h) {
+            Some(i) => {
+                // the latest first: a host's few step lengths stay in front
+                self.zoh[..=i].rotate_right(1);
+                Arc::clone(&self.zoh[0])
+            }
+            None => {
                 let z = Arc::new(
                     Discrete::new(&lin.model.a, &lin.b_drift, h).map_err(|e| format!("at t = {time} s: {e}"))?,
                 );
-                self.zoh = Some(Arc::clone(&z));
+                self.zoh.truncate(ZOH_CACHE - 1);
+                self.zoh.insert(0, Arc::clone(&z));
                 z
             }
         };
@@ -395,7 +409,7 @@ impl FmuModel for QuadrotorLinear {
     fn save_state(&self) -> QuadrotorLinear {
         QuadrotorLinear {
             linear: None,
-            zoh: None,
+            zoh: Vec::new(),
             next: Vec::new(),
             y: Vec::new(),
             ..self.clone()
@@ -410,7 +424,7 @@ impl FmuModel for QuadrotorLinear {
         self.trim_wind = saved.trim_wind;
         self.far_warned = saved.far_warned;
         self.linear = None;
-        self.zoh = None;
+        self.zoh.clear();
         self.dx = Vec::new();
         if !saved.dx.is_empty() {
             if saved.trim_wind.iter().any(|w| !w.is_finite()) {
