@@ -11,6 +11,7 @@ loggingOn = fmi2False, as most importers do: errors must be logged anyway.
 import math
 from ctypes import byref
 
+import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import fmi2FMUstate, fmi2ModelExchange, fmi2String, fmi2ValueReference
@@ -294,11 +295,24 @@ def test_instantiate_with_null_guid_returns_null(unzipdir, md, fmu_log):
     assert_logged(fmu_log, "fmi2Instantiate")
 
 
-def test_free_instance_null_is_ignored(unzipdir, md):
-    """FMI 2.0: fmi2FreeInstance(NULL) is ignored."""
-    q = Quad(unzipdir, md, "free_null", instantiate=False)
-    q.fmu.fmi2FreeInstance(None)
-    q.fmu.freeLibrary()
+def test_free_instance_null_is_ignored(unzipdir, md, fmu_log):
+    """FMI 2.0: fmi2FreeInstance(NULL) is ignored: it returns (the test runs
+    in a forked child, so a crash would fail it), reports no error, and a
+    live instance of the same loaded library flies on as if it had not been
+    made: bit-identical to the same flight without it."""
+    names = quadfmu.STATE_OUTPUTS
+    schedule = quadfmu.manoeuvre(0, quadfmu.hover_speed(md))
+    with Quad(unzipdir, md, "plain") as plain:
+        plain.initialize({"z0": -50.0})
+        expected = plain.run(0, 20, H, schedule, names)
+    with Quad(unzipdir, md, "free_null") as q:
+        q.initialize({"z0": -50.0})
+        first = q.run(0, 10, H, schedule, names)
+        q.fmu.fmi2FreeInstance(None)
+        rest = q.run(10, 10, H, schedule, names)
+    assert quadfmu.same_bits(np.vstack([first, rest]), expected), \
+        quadfmu.first_difference(np.vstack([first, rest]), expected, names)
+    assert [m for m in fmu_log if m.status >= quadfmu.fmi2Warning] == [], "\n".join(map(str, fmu_log))
 
 
 def test_free_null_fmu_state_is_ignored(running):
