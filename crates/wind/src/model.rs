@@ -195,7 +195,7 @@ impl Wind {
     }
 
     /// k(T): the internal steps from t_0 to the communication point `t`
-    /// [s], ⌊(t − t_0)/`internal_step` + [`GRID_SLACK`]⌋ (0 before t_0).
+    /// \[s\], ⌊(t − t_0)/`internal_step` + [`GRID_SLACK`]⌋ (0 before t_0).
     /// A function of `t` alone: this is what makes the outputs at `t`
     /// independent of the host's steps before it.
     pub fn grid_steps(&self, t: f64) -> f64 {
