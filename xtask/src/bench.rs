@@ -27,7 +27,7 @@
 //!
 //! In-process figures (in the xtask's own build, not the FMU's release
 //! build: comparisons within the rows, not absolute costs): reading the plant's load map in either form
-//! ([`quadrotor_plant::quadrotor::RotorAero::read`], the bulk of
+//! ([`quadrotor_plant::RotorAero::read`], the bulk of
 //! fmi2Instantiate), the map's generation (on all cores and on one), and
 //! the 40 s evaluation flight through our master ([`cosim::Simulation`]).
 //!
@@ -555,7 +555,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         let resources = resources.clone();
         let file = file.to_owned();
         move || {
-            quadrotor_plant::quadrotor::RotorAero::read(&resources, &file)
+            quadrotor_plant::RotorAero::read(&resources, &file)
                 .map(|_| ())
                 .map_err(|e| e.to_string())
         }

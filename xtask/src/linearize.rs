@@ -14,8 +14,8 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use quadrotor_linear::{linearize, modes, trim, FlightCondition};
-use quadrotor_plant::quadrotor::{Quadrotor, RotorAero, RotorModelKind};
+use quadrotor_linear::{linearize, mode_table, modes, trim, FlightCondition};
+use quadrotor_plant::{Quadrotor, RotorAero, RotorModelKind};
 
 use crate::repo_root;
 
@@ -102,11 +102,11 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
         rotor_aero::DEFAULT_LOADMAP_FILE,
     )?;
     let mut plant = Quadrotor::with_aero(Arc::new(aero));
-    plant.rotor_model = kind;
+    plant.parameters_mut().rotors.rotor_model = kind;
     let t = trim(&plant, &condition)?;
     let l = linearize(&plant, &t)?;
     let state_names: Vec<String> = l.states.iter().map(|s| s.name.clone()).collect();
-    let m = modes::modes(&l.a, &state_names);
+    let m = modes(&l.a, &state_names);
 
     println!("Trim: {condition}, rotor model {kind:?}");
     let e = t.euler();
@@ -119,7 +119,11 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
     let o = t.omega();
     println!(
         "  omega_1..4 = {:.4}, {:.4}, {:.4}, {:.4} rad/s (omega_max {} rad/s)",
-        o[0], o[1], o[2], o[3], plant.params.omega_max
+        o[0],
+        o[1],
+        o[2],
+        o[3],
+        plant.parameters().vehicle.omega_max
     );
     println!(
         "  residuals: force {:.2e} of the weight, moment {:.2e} of the mean rotor torque ({:.4} N.m); {} Newton iterations",
@@ -135,7 +139,7 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
         l.step_check.tolerance
     );
     println!("Modes:");
-    print!("{}", modes::table(&m));
+    print!("{}", mode_table(&m));
 
     let dir = args.out.unwrap_or_else(|| repo_root().join("target/linear"));
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;

@@ -64,7 +64,7 @@ fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             crate_name: "quadrotor-fmu-linear",
             model_description: QuadrotorLinear::interface().model_description.clone(),
             documentation: documentation::html::<QuadrotorLinear>(
-                quadrotor_linear::fmu::interface::DOCUMENTATION_HTML,
+                quadrotor_linear::DOCUMENTATION_HTML,
                 &l,
             ),
             resources: linear_resources,

@@ -154,7 +154,7 @@ fn json_string(s: &str) -> String {
 /// The page's data (JSON, see the module docs): every flight's [`COLUMNS`]
 /// at the rows [`decimate`] keeps.
 pub fn data_json(flights: &[Flight], spacing: f64) -> Result<String, String> {
-    let params = quadrotor_plant::params::VehicleParams::default();
+    let params = quadrotor_plant::RotorLoadInputs::default();
     let mut out = String::new();
     out.push_str("{\"spacing\":");
     number(&mut out, spacing, 6);

@@ -1,6 +1,8 @@
 //! Committed generated files match what the code generates, and the
 //! interface carries every variable of docs/ARCHITECTURE.md §5 with its unit.
 
+use std::collections::BTreeSet;
+
 use fmi_export::logging::MemoryLog;
 use fmi_export::variables::{Access, BaseType, Causality};
 use fmi_export::FmuModel;
@@ -62,120 +64,87 @@ fn the_header_declares_all_44_functions() {
     assert_eq!(n, 44, "{h}");
 }
 
-/// docs/ARCHITECTURE.md §5, Quadrotor: (name, causality, unit).
-const SPEC: &[(&str, Causality, Option<&str>)] = {
-    use Causality::*;
-    &[
-        ("omega_cmd_1", Input, Some("rad/s")),
-        ("omega_cmd_2", Input, Some("rad/s")),
-        ("omega_cmd_3", Input, Some("rad/s")),
-        ("omega_cmd_4", Input, Some("rad/s")),
-        ("wind_n", Input, Some("m/s")),
-        ("wind_e", Input, Some("m/s")),
-        ("wind_d", Input, Some("m/s")),
-        ("x", Output, Some("m")),
-        ("y", Output, Some("m")),
-        ("z", Output, Some("m")),
-        ("altitude", Output, Some("m")),
-        ("u", Output, Some("m/s")),
-        ("v", Output, Some("m/s")),
-        ("w", Output, Some("m/s")),
-        ("p", Output, Some("rad/s")),
-        ("q", Output, Some("rad/s")),
-        ("r", Output, Some("rad/s")),
-        ("phi", Output, Some("rad")),
-        ("theta", Output, Some("rad")),
-        ("psi", Output, Some("rad")),
-        ("v_n", Output, Some("m/s")),
-        ("v_e", Output, Some("m/s")),
-        ("v_d", Output, Some("m/s")),
-        ("omega_1", Output, Some("rad/s")),
-        ("omega_2", Output, Some("rad/s")),
-        ("omega_3", Output, Some("rad/s")),
-        ("omega_4", Output, Some("rad/s")),
-        ("thrust_1", Output, Some("N")),
-        ("thrust_2", Output, Some("N")),
-        ("thrust_3", Output, Some("N")),
-        ("thrust_4", Output, Some("N")),
-        ("torque_1", Output, Some("N.m")),
-        ("torque_2", Output, Some("N.m")),
-        ("torque_3", Output, Some("N.m")),
-        ("torque_4", Output, Some("N.m")),
-        ("acc_x", Output, Some("m/s2")),
-        ("acc_y", Output, Some("m/s2")),
-        ("acc_z", Output, Some("m/s2")),
-        ("inclination", Output, Some("rad")),
-        ("mass", Parameter, Some("kg")),
-        ("Ixx", Parameter, Some("kg.m2")),
-        ("Iyy", Parameter, Some("kg.m2")),
-        ("Izz", Parameter, Some("kg.m2")),
-        ("arm_length", Parameter, Some("m")),
-        ("rotor_inertia", Parameter, Some("kg.m2")),
-        ("motor_time_constant", Parameter, Some("s")),
-        ("omega_max", Parameter, Some("rad/s")),
-        ("rho", Parameter, Some("kg/m3")),
-        ("g", Parameter, Some("m/s2")),
-        ("drag_area_x", Parameter, Some("m2")),
-        ("drag_area_y", Parameter, Some("m2")),
-        ("drag_area_z", Parameter, Some("m2")),
-        ("rotor_model", Parameter, None),
-        ("six_component_loads", Parameter, None),
-        ("k_thrust", Parameter, Some("N.s2/rad2")),
-        ("k_torque", Parameter, Some("N.m.s2/rad2")),
-        ("loadmap_file", Parameter, None),
-        ("max_step", Parameter, Some("s")),
-        ("x0", Parameter, Some("m")),
-        ("y0", Parameter, Some("m")),
-        ("z0", Parameter, Some("m")),
-        ("u0", Parameter, Some("m/s")),
-        ("v0", Parameter, Some("m/s")),
-        ("w0", Parameter, Some("m/s")),
-        ("phi0", Parameter, Some("rad")),
-        ("theta0", Parameter, Some("rad")),
-        ("psi0", Parameter, Some("rad")),
-        ("p0", Parameter, Some("rad/s")),
-        ("q0", Parameter, Some("rad/s")),
-        ("r0", Parameter, Some("rad/s")),
-        // surfaces near the rotors and the landing gear (issue #12, §2.6–2.7)
-        ("contact_force", Output, Some("N")),
-        ("surface_effects", Parameter, None),
-        ("rotor_radius", Parameter, Some("m")),
-        ("ground_altitude", Parameter, Some("m")),
-        ("table_altitude", Parameter, Some("m")),
-        ("table_x_min", Parameter, Some("m")),
-        ("table_x_max", Parameter, Some("m")),
-        ("table_y_min", Parameter, Some("m")),
-        ("table_y_max", Parameter, Some("m")),
-        ("ceiling_present", Parameter, None),
-        ("ceiling_altitude", Parameter, Some("m")),
-        ("ground_effect_kb", Parameter, Some("1")),
-        ("ceiling_k1", Parameter, Some("1")),
-        ("ceiling_k2", Parameter, Some("m")),
-        ("ground_contact", Parameter, None),
-        ("gear_radius", Parameter, Some("m")),
-        ("gear_depth", Parameter, Some("m")),
-        ("contact_stiffness", Parameter, Some("N/m")),
-        ("contact_damping", Parameter, Some("N.s/m")),
-        ("friction_coefficient", Parameter, Some("1")),
-        ("friction_slip_speed", Parameter, Some("m/s")),
-    ]
-};
+/// The plant's rows (`quadrotor_plant::interface`, one per parameter,
+/// input and output): (name, causality, unit). The table is built from
+/// them; this is what it must carry.
+fn plant_rows() -> Vec<(&'static str, Causality, Option<&'static str>)> {
+    use quadrotor_plant::interface::{Flow, Kind, PARAMETERS, SIGNALS};
+    let signals = SIGNALS.iter().map(|s| {
+        let causality = match s.flow {
+            Flow::Input(..) => Causality::Input,
+            Flow::Output(_) => Causality::Output,
+        };
+        (s.name, causality, Some(s.unit))
+    });
+    let parameters = PARAMETERS.iter().map(|p| {
+        let unit = match p.kind {
+            Kind::Real { unit, .. } => Some(unit),
+            _ => None,
+        };
+        (p.name, Causality::Parameter, unit)
+    });
+    signals.chain(parameters).collect()
+}
 
+/// The names docs/ARCHITECTURE.md §5.2 lists for Quadrotor: every
+/// `identifier` in backticks on the bullets of its Quadrotor part, with
+/// `a_1` … `a_4` standing for a_1, a_2, a_3, a_4.
+fn spec_names() -> BTreeSet<String> {
+    let doc = repo("docs/ARCHITECTURE.md");
+    let section = &doc[doc.find("### 5.2 Variables").expect("§5.2")..];
+    let quadrotor = &section[section.find("**Quadrotor**").expect("its Quadrotor part")..];
+    let quadrotor = &quadrotor[..quadrotor.find("**Autopilot**").expect("followed by the Autopilot")];
+    let bullets: String = quadrotor.split("\n* ").skip(1).collect::<Vec<_>>().join(" ");
+    let is_name = |t: &str| !t.is_empty() && t.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    // odd segments are in backticks, even ones between them
+    let segments: Vec<&str> = bullets.split('`').collect();
+    let mut names = BTreeSet::new();
+    for k in (1..segments.len()).step_by(2) {
+        let t = segments[k];
+        if !is_name(t) {
+            continue;
+        }
+        names.insert(t.to_string());
+        // `a_1` … `a_4`
+        let (Some(stem), Some(between), Some(last)) = (t.strip_suffix("_1"), segments.get(k + 1), segments.get(k + 2))
+        else {
+            continue;
+        };
+        if between.trim() == "…" {
+            let end: u32 = last
+                .strip_prefix(&format!("{stem}_"))
+                .and_then(|n| n.parse().ok())
+                .expect(last);
+            names.extend((2..end).map(|i| format!("{stem}_{i}")));
+        }
+    }
+    names
+}
+
+/// Every row of the plant is a variable of the table with its causality and
+/// unit, a description, and a line in the XML; the table has nothing else
+/// (the count is exact); and docs/ARCHITECTURE.md §5.2 lists exactly these
+/// names.
 #[test]
-fn every_spec_variable_is_there_with_its_causality_and_unit() {
+fn every_row_is_a_variable_with_its_causality_and_unit_and_listed_in_section_5() {
     let iface = Quadrotor::interface();
     let xml = &iface.model_description;
-    for (name, causality, unit) in SPEC {
+    let rows = plant_rows();
+    for (name, causality, unit) in &rows {
         let v = iface.table.by_name(name).unwrap_or_else(|| panic!("{name} missing"));
         assert_eq!(v.causality, *causality, "{name}");
         assert_eq!(v.unit, *unit, "{name}");
         assert!(!v.description.is_empty());
         assert!(xml.contains(&format!("name=\"{name}\"")), "{name} not in the XML");
     }
-    assert_eq!(
-        iface.table.all().len(),
-        SPEC.len(),
-        "no variable beyond docs/ARCHITECTURE.md §5"
+    assert_eq!(iface.table.all().len(), rows.len(), "no variable beyond the rows");
+    let table: BTreeSet<String> = rows.iter().map(|r| r.0.to_string()).collect();
+    let spec = spec_names();
+    let missing: Vec<_> = table.difference(&spec).collect();
+    let extra: Vec<_> = spec.difference(&table).collect();
+    assert!(
+        missing.is_empty() && extra.is_empty(),
+        "docs/ARCHITECTURE.md §5.2 does not list {missing:?}; it lists {extra:?}, which Quadrotor.fmu does not have"
     );
     assert!(
         !xml.contains("name=\"time\""),
@@ -193,7 +162,7 @@ fn guid_follows_the_content() {
     assert!(iface.model_description.contains(&format!("guid=\"{}\"", iface.guid)));
     // A different start value is a different interface: a different GUID.
     let mut other = Quadrotor::default();
-    other.params.mass = 6.0;
+    other.parameters_mut().vehicle.mass = 6.0;
     let (g2, _) = fmi_export::fmi2::model_description::generate::<Quadrotor>(
         &iface.table,
         &iface.units,
@@ -236,10 +205,11 @@ fn declared_initial_dependencies_cover_what_really_changes() {
     };
     let mut base_model = Quadrotor::with_aero(common::default_aero());
     // Off the trivial point, so that every dependency can show.
-    base_model.initial.rates = [0.3, -0.2, 0.1];
-    base_model.initial.euler = [0.1, 0.2, 0.3];
-    base_model.initial.velocity = [1.0, 2.0, 3.0];
-    base_model.wind_ned = [1.0, -2.0, 0.5];
+    let initial = &mut base_model.parameters_mut().initial;
+    initial.rates = [0.3, -0.2, 0.1];
+    initial.euler = [0.1, 0.2, 0.3];
+    initial.velocity = [1.0, 2.0, 3.0];
+    base_model.inputs_mut().wind_ned = [1.0, -2.0, 0.5];
     let base = initial_outputs(&base_model);
     for knob in iface
         .table
@@ -586,67 +556,68 @@ fn no_model_exchange_attributes() {
     }
 }
 
-/// The ranges written to the XML (min/max) on the parameters where the models
-/// enforce one.
-const RANGES: &[(&str, &str, Option<f64>, Option<f64>)] = &[
-    // the plant: positive or non-negative (VehicleParams::validate, max_step)
-    ("Quadrotor", "mass", Some(1e-3), Some(1e4)),
-    ("Quadrotor", "Ixx", Some(1e-9), Some(1e4)),
-    ("Quadrotor", "Iyy", Some(1e-9), Some(1e4)),
-    ("Quadrotor", "Izz", Some(1e-9), Some(1e4)),
-    ("Quadrotor", "arm_length", Some(1e-3), Some(10.0)),
-    ("Quadrotor", "rotor_inertia", Some(0.0), Some(1.0)),
-    ("Quadrotor", "motor_time_constant", Some(0.0), Some(10.0)),
-    ("Quadrotor", "omega_max", Some(1.0), Some(1e4)),
-    ("Quadrotor", "rho", Some(1e-3), Some(10.0)),
-    ("Quadrotor", "g", Some(0.0), Some(100.0)),
-    ("Quadrotor", "drag_area_x", Some(0.0), Some(100.0)),
-    ("Quadrotor", "drag_area_y", Some(0.0), Some(100.0)),
-    ("Quadrotor", "drag_area_z", Some(0.0), Some(100.0)),
-    ("Quadrotor", "k_thrust", Some(1e-12), Some(1.0)),
-    ("Quadrotor", "k_torque", Some(0.0), Some(1.0)),
-    ("Quadrotor", "max_step", Some(1e-6), Some(1.0)),
-    // surfaces and landing gear (Surfaces::validate, Gear::validate)
-    ("Quadrotor", "rotor_radius", Some(1e-3), Some(10.0)),
-    ("Quadrotor", "ground_altitude", Some(-1e4), Some(1e4)),
-    ("Quadrotor", "table_altitude", Some(-1e4), Some(1e4)),
-    ("Quadrotor", "table_x_min", Some(-1e6), Some(1e6)),
-    ("Quadrotor", "table_x_max", Some(-1e6), Some(1e6)),
-    ("Quadrotor", "table_y_min", Some(-1e6), Some(1e6)),
-    ("Quadrotor", "table_y_max", Some(-1e6), Some(1e6)),
-    ("Quadrotor", "ceiling_altitude", Some(-1e4), Some(1e4)),
-    ("Quadrotor", "ground_effect_kb", Some(0.0), Some(100.0)),
-    ("Quadrotor", "ceiling_k1", Some(1e-3), Some(1e3)),
-    ("Quadrotor", "ceiling_k2", Some(0.0), Some(10.0)),
-    ("Quadrotor", "gear_radius", Some(0.0), Some(10.0)),
-    ("Quadrotor", "gear_depth", Some(0.0), Some(10.0)),
-    ("Quadrotor", "contact_stiffness", Some(0.0), Some(1e8)),
-    ("Quadrotor", "contact_damping", Some(0.0), Some(1e6)),
-    ("Quadrotor", "friction_coefficient", Some(0.0), Some(10.0)),
-    ("Quadrotor", "friction_slip_speed", Some(1e-6), Some(10.0)),
-    // the autopilot (AutopilotParams::validate and the setters)
-    ("Autopilot", "omega_hover", Some(0.0), None),
-    ("Autopilot", "w_omega", Some(0.0), Some(1.0)),
-    ("Autopilot", "omega_min", Some(0.0), None),
-    ("Autopilot", "omega_max", Some(0.0), None),
-    ("Autopilot", "max_tilt", Some(0.0), Some(std::f64::consts::FRAC_PI_2)),
-    ("Autopilot", "ki_velocity_error_scale", Some(0.0), None),
-    ("Autopilot", "derivative_time_constant", Some(0.0), None),
-    ("Autopilot", "max_climb_rate", Some(0.0), None),
-    ("Autopilot", "ki_psi_error_scale", Some(0.0), None),
-    ("Autopilot", "max_yaw_command", Some(0.0), None),
-    ("Autopilot", "k_gamma", Some(0.0), None),
-    ("Autopilot", "washout_time_constant", Some(0.0), None),
-    ("Autopilot", "thrust_model_radius", Some(0.0), None),
-    // the envelope of the initial state, per component (|v| ≤ 250 m/s,
-    // |ω| ≤ 200 rad/s)
-    ("Quadrotor", "u0", Some(-250.0), Some(250.0)),
-    ("Quadrotor", "v0", Some(-250.0), Some(250.0)),
-    ("Quadrotor", "w0", Some(-250.0), Some(250.0)),
-    ("Quadrotor", "p0", Some(-200.0), Some(200.0)),
-    ("Quadrotor", "q0", Some(-200.0), Some(200.0)),
-    ("Quadrotor", "r0", Some(-200.0), Some(200.0)),
+/// The autopilot's parameters with a range the model enforces.
+const AUTOPILOT_RANGES: &[(&str, Option<f64>, Option<f64>)] = &[
+    // AutopilotParams::validate and the setters
+    ("omega_hover", Some(0.0), None),
+    ("w_omega", Some(0.0), Some(1.0)),
+    ("omega_min", Some(0.0), None),
+    ("omega_max", Some(0.0), None),
+    ("max_tilt", Some(0.0), Some(std::f64::consts::FRAC_PI_2)),
+    ("ki_velocity_error_scale", Some(0.0), None),
+    ("derivative_time_constant", Some(0.0), None),
+    ("max_climb_rate", Some(0.0), None),
+    ("ki_psi_error_scale", Some(0.0), None),
+    ("max_yaw_command", Some(0.0), None),
+    ("k_gamma", Some(0.0), None),
+    ("washout_time_constant", Some(0.0), None),
+    ("thrust_model_radius", Some(0.0), None),
 ];
+
+/// The ranges written to the XML (min/max) on the parameters where the
+/// models enforce one: the plant's from its rows
+/// (`quadrotor_plant::interface::PARAMETERS`), the autopilot's above.
+fn ranges() -> Vec<(&'static str, &'static str, Option<f64>, Option<f64>)> {
+    use quadrotor_plant::interface::{Kind, PARAMETERS};
+    let plant = PARAMETERS.iter().filter_map(|p| match p.kind {
+        Kind::Real {
+            range: Some((min, max)),
+            ..
+        } => Some(("Quadrotor", p.name, Some(min), Some(max))),
+        _ => None,
+    });
+    let autopilot = AUTOPILOT_RANGES.iter().map(|&(n, min, max)| ("Autopilot", n, min, max));
+    plant.chain(autopilot).collect()
+}
+
+/// The plant's ranges docs/ARCHITECTURE.md §5.3 states (mass 1 g…10 t,
+/// inertias 10⁻⁹…10⁴ kg·m², arm 1 mm…10 m, ρ 10⁻³…10 kg/m³, k_thrust
+/// 10⁻¹²…1, omega_max 1…10⁴ rad/s, max_step 1 µs…1 s, the initial
+/// velocities ±250 m/s and rates ±200 rad/s), against the rows.
+#[test]
+fn the_plants_rows_carry_the_ranges_section_5_3_states() {
+    let stated: &[(&str, f64, f64)] = &[
+        ("mass", 1e-3, 1e4),
+        ("Ixx", 1e-9, 1e4),
+        ("Izz", 1e-9, 1e4),
+        ("arm_length", 1e-3, 10.0),
+        ("rho", 1e-3, 10.0),
+        ("k_thrust", 1e-12, 1.0),
+        ("omega_max", 1.0, 1e4),
+        ("max_step", 1e-6, 1.0),
+        ("u0", -250.0, 250.0),
+        ("w0", -250.0, 250.0),
+        ("p0", -200.0, 200.0),
+        ("r0", -200.0, 200.0),
+    ];
+    let iface = Quadrotor::interface();
+    for &(name, min, max) in stated {
+        let v = iface.table.by_name(name).unwrap();
+        assert_eq!((v.min, v.max), (Some(min), Some(max)), "{name}");
+    }
+    let wind = iface.table.by_name("wind_n").unwrap();
+    assert_eq!((wind.min, wind.max), (Some(-250.0), Some(250.0)));
+}
 
 #[test]
 fn ranged_parameters_carry_min_and_max_in_the_xml() {
@@ -658,8 +629,8 @@ fn ranged_parameters_carry_min_and_max_in_the_xml() {
         }
     }
     assert_eq!(gains, 17);
-    for (model, name, min, max) in RANGES {
-        let (xml, table_min, table_max) = match *model {
+    for (model, name, min, max) in ranges() {
+        let (xml, table_min, table_max) = match model {
             "Quadrotor" => {
                 let v = Quadrotor::interface().table.by_name(name).unwrap();
                 (&Quadrotor::interface().model_description, v.min, v.max)
@@ -669,15 +640,15 @@ fn ranged_parameters_carry_min_and_max_in_the_xml() {
                 (&Autopilot::interface().model_description, v.min, v.max)
             }
         };
-        assert_eq!((table_min, table_max), (*min, *max), "{model}.{name}");
+        assert_eq!((table_min, table_max), (min, max), "{model}.{name}");
         let var = &xml[xml.find(&format!(r#"<ScalarVariable name="{name}""#)).unwrap()..];
         let real = element(var, "<Real");
         let attr = |a: &str, x: Option<f64>| match x {
             Some(x) => assert!(real.contains(&format!(r#"{a}="{x:?}""#)), "{model}.{name}: {real}"),
             None => assert!(!real.contains(&format!(" {a}=")), "{model}.{name}: {real}"),
         };
-        attr("min", *min);
-        attr("max", *max);
+        attr("min", min);
+        attr("max", max);
     }
 }
 
@@ -733,7 +704,7 @@ fn table_ranges_are_what_the_models_enforce() {
     let mut ranged = Vec::new();
     check(&Quadrotor::with_aero(common::default_aero()), &mut ranged);
     check(&Autopilot::default(), &mut ranged);
-    let mut expected: Vec<&str> = RANGES.iter().map(|r| r.1).collect();
+    let mut expected: Vec<&str> = ranges().iter().map(|r| r.1).collect();
     expected.extend(
         Autopilot::interface()
             .table

@@ -16,7 +16,7 @@ use crate::{Error, Recording, Result, Scenario};
 
 /// Rotor radius R of the default vehicle \[m\] (the paper's 15″ propeller):
 /// the hover heights below are fractions of its diameter.
-pub const ROTOR_RADIUS: f64 = quadrotor_plant::surfaces::DEFAULT_ROTOR_RADIUS;
+pub const ROTOR_RADIUS: f64 = quadrotor_plant::DEFAULT_ROTOR_RADIUS;
 
 /// One flight of the set.
 #[derive(Debug, Clone)]

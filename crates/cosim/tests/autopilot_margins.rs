@@ -3,7 +3,7 @@
 //! the bandwidth separation or the margins fails here.
 use nalgebra::Complex;
 use quadrotor_autopilot::params::*;
-use quadrotor_plant::params::VehicleParams;
+use quadrotor_plant::Parameters;
 
 type C = Complex<f64>;
 
@@ -72,13 +72,14 @@ struct Linear {
 }
 
 fn linear(p: &AutopilotParams) -> Linear {
-    let v = VehicleParams::default();
+    let plant = Parameters::default();
+    let (v, r) = (&plant.vehicle, &plant.rotors);
     let oh = p.omega_hover;
-    let dt = 2.0 * v.k_thrust * oh;
-    let dq = 2.0 * v.k_torque * oh;
+    let dt = 2.0 * r.k_thrust * oh;
+    let dq = 2.0 * r.k_torque * oh;
     let cyc = 1.0 - p.w_omega;
     Linear {
-        b_phi: 4.0 * 0.33 * cyc * dt * v.arm_length / 2f64.sqrt() / v.inertia[0],
+        b_phi: 4.0 * 0.33 * cyc * dt * r.arm_length / 2f64.sqrt() / v.inertia[0],
         b_psi: 4.0 * 0.34 * cyc * dq / v.inertia[2],
         b_psi_reaction: 4.0 * 0.34 * cyc * v.rotor_inertia / v.inertia[2],
         b_w: 4.0 * p.w_omega * dt / v.mass,

@@ -15,8 +15,8 @@ use cosim::metrics::{ise_trapezoid, peak_norm, wrap_angle};
 use cosim::{Algorithm, FmuArchive, Recording, Scenario, Simulation};
 use cosim_support::{autopilot_fmu, fmu_dir, quadrotor_fmu, repo};
 use quadrotor_autopilot::Autopilot;
-use quadrotor_plant::quadrotor::RotorAero;
 use quadrotor_plant::Quadrotor;
+use quadrotor_plant::RotorAero;
 
 /// The in-process figures, computed as closed_loop.rs does: every
 /// communication point from t0, trapezoid rule, h_hold the start altitude.

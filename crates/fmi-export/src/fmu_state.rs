@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 const MAGIC: &[u8; 8] = b"QFMUSTAT";
 /// Bump when the layout or a model's state changes incompatibly; other
 /// versions are refused with a message naming both.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 const HEADER: usize = 8 + 4 + 4 + 4;
 

@@ -14,7 +14,7 @@
 //! show here.
 
 use nalgebra::DMatrix;
-use quadrotor_plant::quadrotor::Quadrotor;
+use quadrotor_plant::Quadrotor;
 use serde::Serialize;
 
 use crate::state::{Coordinates, INPUTS};

@@ -15,7 +15,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
 
 /// Eigenvalues closer to 0 than this (times 1 + ‖A‖) are integrators.
-pub const ZERO: f64 = 1e-9;
+pub(crate) const ZERO: f64 = 1e-9;
 
 /// One mode.
 #[derive(Debug, Clone, Serialize)]

@@ -18,10 +18,11 @@
 
 use fmi_export::variables::{Access, Causality};
 use nalgebra::Vector3;
-use quadrotor_plant::dynamics::{self, Inputs, PlantState};
-use quadrotor_plant::frames::quaternion_from_euler;
-use quadrotor_plant::quadrotor::Quadrotor;
-use quadrotor_plant::rigid_body::RigidBodyState;
+use quadrotor_plant::interface::in_linear_model;
+use quadrotor_plant::{
+    derivative, quaternion_from_euler, rotor_targets, Events, Inputs, PlantDerivative, PlantState, Quadrotor,
+    RigidBodyState,
+};
 
 /// Names and units of the full state (with the four rotor speeds).
 pub const STATES: [(&str, &str); 16] = [
@@ -78,7 +79,7 @@ impl<'a> Coordinates<'a> {
     pub fn new(plant: &'a Quadrotor) -> Self {
         Coordinates {
             plant,
-            motors: plant.params.motor_time_constant > 0.0,
+            motors: plant.parameters().vehicle.motor_time_constant > 0.0,
         }
     }
 
@@ -114,22 +115,22 @@ impl<'a> Coordinates<'a> {
         let omega = if self.motors {
             [x[12], x[13], x[14], x[15]]
         } else {
-            dynamics::rotor_targets(&self.plant.params, &inputs(u))
+            rotor_targets(&self.plant.parameters().vehicle, &inputs(u))
         };
         PlantState { body, omega }
     }
 
     /// The plant's derivative and events at `x`, `u`.
-    fn evaluate(&self, x: &[f64], u: &[f64; 7]) -> Result<(dynamics::PlantDerivative, dynamics::Events), String> {
+    fn evaluate(&self, x: &[f64], u: &[f64; 7]) -> Result<(PlantDerivative, Events), String> {
         let s = self.plant_state(x, u);
         let uu = inputs(u);
         self.plant
-            .with_plant(|p| dynamics::derivative(p, &s, &uu))
+            .with_plant(|p| derivative(p, &s, &uu))
             .map_err(|e| e.to_string())
     }
 
     /// ẋ = f(x, u) in these coordinates: the plant's derivative
-    /// (`quadrotor_plant::dynamics::derivative`), its quaternion rate
+    /// (`quadrotor_plant::derivative`), its quaternion rate
     /// replaced by the Euler-angle rates of the ZYX kinematics
     /// φ̇ = p + tan θ (q sin φ + r cos φ), θ̇ = q cos φ − r sin φ,
     /// ψ̇ = (q sin φ + r cos φ) / cos θ.
@@ -174,15 +175,15 @@ impl<'a> Coordinates<'a> {
     }
 
     /// Names and units of the outputs: Quadrotor.fmu's Real outputs but
-    /// those the linear model does not have (`contact_force`,
-    /// [`crate::fmu::interface::NOT_IN_LINEAR`]).
+    /// those the linear model does not have (`contact_force`: the plant's
+    /// rows say which, `quadrotor_plant::interface::in_linear_model`).
     pub fn outputs() -> Vec<(&'static str, &'static str)> {
         quadrotor_plant::interface::interface()
             .table
             .all()
             .iter()
             .filter(|v| v.causality == Causality::Output && matches!(v.access, Access::Real { .. }))
-            .filter(|v| !crate::fmu::interface::NOT_IN_LINEAR.contains(&v.name))
+            .filter(|v| in_linear_model(v.name))
             .map(|v| (v.name, v.unit.unwrap_or("")))
             .collect()
     }
@@ -192,17 +193,15 @@ impl<'a> Coordinates<'a> {
     pub fn output(&self, x: &[f64], u: &[f64; 7]) -> Result<Vec<f64>, String> {
         let s = self.plant_state(x, u);
         let mut m = self.plant.clone();
-        m.omega_cmd = [u[0], u[1], u[2], u[3]];
-        m.wind_ned = [u[4], u[5], u[6]];
-        m.body = s.body;
-        m.omega = s.omega;
-        m.out = m.outputs(&s).map_err(|e| e.to_string())?.0;
+        *m.inputs_mut() = inputs(u);
+        let out = m.outputs(&s).map_err(|e| e.to_string())?.0;
+        m.commit(s, out);
         Ok(quadrotor_plant::interface::interface()
             .table
             .all()
             .iter()
             .filter(|v| v.causality == Causality::Output)
-            .filter(|v| !crate::fmu::interface::NOT_IN_LINEAR.contains(&v.name))
+            .filter(|v| in_linear_model(v.name))
             .filter_map(|v| match v.access {
                 Access::Real { get, .. } => Some(get(&m)),
                 _ => None,

@@ -13,20 +13,19 @@
 //! m·g and to the trim's mean rotor shaft torque.
 
 use nalgebra::{DMatrix, DVector};
-use quadrotor_plant::frames::quaternion_from_euler;
-use quadrotor_plant::quadrotor::Quadrotor;
+use quadrotor_plant::{quaternion_from_euler, Quadrotor};
 use serde::Serialize;
 
 use crate::condition::FlightCondition;
 use crate::state::Coordinates;
 
 /// Newton stops when every relative residual is below this.
-pub const TOLERANCE: f64 = 1e-12;
+pub(crate) const TOLERANCE: f64 = 1e-12;
 /// Most Newton iterations per continuation step.
-pub const MAX_ITERATIONS: usize = 60;
+pub(crate) const MAX_ITERATIONS: usize = 60;
 /// Largest change of speed (ground or climb) between continuation steps
 /// \[m/s\].
-pub const CONTINUATION_STEP: f64 = 2.5;
+pub(crate) const CONTINUATION_STEP: f64 = 2.5;
 
 /// A trimmed flight condition.
 #[derive(Debug, Clone, Serialize)]
@@ -63,7 +62,7 @@ impl Trim {
 fn point(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64]) -> (Vec<f64>, [f64; 7]) {
     let q = quaternion_from_euler(z[0], z[1], cond.track);
     let v_b = q.inverse_transform_vector(&nalgebra::Vector3::from(cond.velocity_ned()));
-    let p0 = c.plant().initial.position;
+    let p0 = c.plant().parameters().initial.position;
     let mut x = vec![
         p0[0], p0[1], p0[2], v_b.x, v_b.y, v_b.z, z[0], z[1], cond.track, 0.0, 0.0, 0.0,
     ];
@@ -78,7 +77,7 @@ fn point(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64]) -> (Vec<f64>, [
 fn residual(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64], torque_scale: f64) -> Result<DVector<f64>, String> {
     let (x, u) = point(c, cond, z);
     let d = c.derivative(&x, &u)?;
-    let p = &c.plant().params;
+    let p = &c.plant().parameters().vehicle;
     let weight = p.mass * p.g;
     Ok(DVector::from_vec(vec![
         p.mass * d[3] / weight,
@@ -188,9 +187,9 @@ fn speed_fault(condition: &FlightCondition, z: &[f64], omega_max: f64) -> Option
 /// convergence — the message says which and where.
 pub fn trim(plant: &Quadrotor, condition: &FlightCondition) -> Result<Trim, String> {
     let c = Coordinates::new(plant);
-    let p = &plant.params;
+    let p = &plant.parameters().vehicle;
     let mut z = vec![0.0, 0.0];
-    z.extend([(p.mass * p.g / (4.0 * p.k_thrust)).sqrt(); 4]);
+    z.extend([plant.parameters().quadratic_hover_omega(); 4]);
     let n = ((condition.ground_speed.abs().max(condition.climb_rate.abs())
         + (0..3).map(|i| condition.wind_ned[i].abs()).fold(0.0, f64::max))
         / CONTINUATION_STEP)

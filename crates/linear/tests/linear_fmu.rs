@@ -7,15 +7,15 @@ mod common;
 use fmi_export::logging::MemoryLog;
 use fmi_export::FmuModel;
 use nalgebra::DVector;
-use quadrotor_linear::fmu::model::table_outputs;
-use quadrotor_linear::{FlightCondition, QuadrotorLinear};
-use quadrotor_plant::quadrotor::Quadrotor;
+use quadrotor_linear::{table_outputs, FlightCondition, QuadrotorLinear};
+use quadrotor_plant::interface::in_linear_model;
+use quadrotor_plant::Quadrotor;
 
 use common::map_plant;
 
 fn linear(configure: impl FnOnce(&mut QuadrotorLinear)) -> QuadrotorLinear {
     let mut m = QuadrotorLinear::with_plant(map_plant());
-    m.plant.initial.position = [0.0, 0.0, -50.0];
+    m.plant_mut().parameters_mut().initial.position = [0.0, 0.0, -50.0];
     configure(&mut m);
     m.exit_initialization(0.0, &mut MemoryLog::default())
         .expect("initializes");
@@ -27,11 +27,11 @@ fn linear(configure: impl FnOnce(&mut QuadrotorLinear)) -> QuadrotorLinear {
 fn nonlinear_in_trim(l: &QuadrotorLinear) -> Quadrotor {
     let t = &l.linearization().unwrap().model.trim;
     let mut p = map_plant();
-    p.initial.position = [t.x[0], t.x[1], t.x[2]];
-    p.initial.velocity = [t.x[3], t.x[4], t.x[5]];
-    p.initial.euler = t.euler();
-    p.omega_cmd = t.omega();
-    p.wind_ned = t.condition.wind_ned;
+    p.parameters_mut().initial.position = [t.x[0], t.x[1], t.x[2]];
+    p.parameters_mut().initial.velocity = [t.x[3], t.x[4], t.x[5]];
+    p.parameters_mut().initial.euler = t.euler();
+    p.inputs_mut().omega_cmd = t.omega();
+    p.inputs_mut().wind_ned = t.condition.wind_ned;
     p.exit_initialization(0.0, &mut MemoryLog::default())
         .expect("initializes");
     p
@@ -49,18 +49,11 @@ fn outputs<M: FmuModel>(m: &M) -> Vec<(&'static str, f64)> {
 #[test]
 fn at_the_trim_every_output_is_the_nonlinear_plants() {
     for cond in [FlightCondition::hover(), FlightCondition::level(10.0).with_track(0.5)] {
-        let l = linear(|m| {
-            m.trim_speed = cond.ground_speed;
-            m.trim_track = cond.track;
-        });
+        let l = linear(|m| m.set_trim(cond.ground_speed, 0.0, cond.track));
         let p = nonlinear_in_trim(&l);
         // The plant's contact force (docs/ARCHITECTURE.md §2.7) is not an
         // output of the linear model, which linearizes in free air.
-        let not_linear = quadrotor_linear::fmu::interface::NOT_IN_LINEAR;
-        let b: Vec<_> = outputs(&p)
-            .into_iter()
-            .filter(|(n, _)| !not_linear.contains(n))
-            .collect();
+        let b: Vec<_> = outputs(&p).into_iter().filter(|(n, _)| in_linear_model(n)).collect();
         let a = outputs(&l);
         assert_eq!(a.len(), b.len());
         assert_eq!(a.len(), 32, "every Real output of Quadrotor.fmu but contact_force");
@@ -89,8 +82,8 @@ fn every_output_is_y_trim_plus_c_dx_plus_d_du() {
     let mut l = linear(|_| {});
     let t = l.linearization().unwrap().model.trim.clone();
     let mut log = MemoryLog::default();
-    l.plant.omega_cmd = [t.u[0] + 3.0, t.u[1] - 2.0, t.u[2] + 1.0, t.u[3]];
-    l.plant.wind_ned = [0.4, -0.3, 0.2];
+    l.plant_mut().inputs_mut().omega_cmd = [t.u[0] + 3.0, t.u[1] - 2.0, t.u[2] + 1.0, t.u[3]];
+    l.plant_mut().inputs_mut().wind_ned = [0.4, -0.3, 0.2];
     for k in 0..200 {
         l.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
     }
@@ -101,8 +94,8 @@ fn every_output_is_y_trim_plus_c_dx_plus_d_du() {
         14,
         "v_n/e/d, thrust and torque of four rotors, acc_x/y/z"
     );
-    let cmd = l.plant.omega_cmd;
-    let w = l.plant.wind_ned;
+    let cmd = l.plant().inputs().omega_cmd;
+    let w = l.plant().inputs().wind_ned;
     let du = DVector::from_vec(
         (0..7)
             .map(|k| [cmd[0], cmd[1], cmd[2], cmd[3], w[0], w[1], w[2]][k] - t.u[k])
@@ -142,9 +135,9 @@ fn collective_step(d_cmd: f64, seconds: f64) -> Vec<(&'static str, f64, f64)> {
     let mut l = linear(|_| {});
     let mut p = nonlinear_in_trim(&l);
     let mut log = MemoryLog::default();
-    p.omega_cmd = p.omega_cmd.map(|c| c + d_cmd);
+    p.inputs_mut().omega_cmd = p.inputs().omega_cmd.map(|c| c + d_cmd);
     // the linear model's commands are absolute: the same as the plant's
-    l.plant.omega_cmd = p.omega_cmd;
+    l.plant_mut().inputs_mut().omega_cmd = p.inputs().omega_cmd;
     let get = |o: &[(&'static str, f64)], n: &str| o.iter().find(|x| x.0 == n).unwrap().1;
     let start = outputs(&p);
     let mut peak = [0.0f64; COMPARED.len()];
@@ -194,12 +187,9 @@ fn a_collective_step_through_the_fmu_model_matches_the_nonlinear_plant() {
 /// ground velocity: x(t) = v_n t exactly, to the rounding of 1000 sums.
 #[test]
 fn level_flight_in_trim_is_steady() {
-    let mut l = linear(|m| {
-        m.trim_speed = 10.0;
-        m.trim_track = 0.5;
-    });
+    let mut l = linear(|m| m.set_trim(10.0, 0.0, 0.5));
     let t = l.linearization().unwrap().model.trim.clone();
-    l.plant.omega_cmd = t.omega();
+    l.plant_mut().inputs_mut().omega_cmd = t.omega();
     let mut log = MemoryLog::default();
     let before = outputs(&l);
     for k in 0..1000 {
@@ -247,7 +237,7 @@ fn an_absurdly_long_step_is_refused_at_once_and_commits_nothing() {
 #[test]
 fn a_condition_that_cannot_be_trimmed_fails_initialization_with_the_reason() {
     let mut m = QuadrotorLinear::with_plant(map_plant());
-    m.trim_speed = 100.0;
+    m.set_trim(100.0, 0.0, 0.0);
     let e = m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap_err();
     assert!(e.contains("trim") && e.contains("cannot be trimmed"), "{e}");
 }
@@ -260,7 +250,7 @@ fn far_from_trim_it_warns_once_and_a_restored_state_continues_bit_for_bit() {
     let t = l.linearization().unwrap().model.trim.clone();
     let mut log = MemoryLog::default();
     // rotors 3 and 4 faster: a roll to the right that grows past 0.35 rad
-    l.plant.omega_cmd = [t.u[0], t.u[1], t.u[2] + 20.0, t.u[3] + 20.0];
+    l.plant_mut().inputs_mut().omega_cmd = [t.u[0], t.u[1], t.u[2] + 20.0, t.u[3] + 20.0];
     for k in 0..300 {
         l.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
     }

@@ -5,18 +5,17 @@
 
 mod common;
 
-use quadrotor_linear::state::{typical_size as typical, Coordinates};
-use quadrotor_linear::{linearize, modes, trim, FlightCondition, LinearModel};
-use quadrotor_plant::frames::euler_from_quaternion;
-use quadrotor_plant::inflow::RotorInflow;
-use quadrotor_plant::quadrotor::{Quadrotor, RotorModelKind};
+use quadrotor_linear::{
+    linearize, mode_table, modes, trim, typical_size as typical, Coordinates, FlightCondition, LinearModel,
+};
+use quadrotor_plant::{euler_from_quaternion, Quadrotor, RotorInflow, RotorModelKind};
 
 use common::map_plant;
 
 fn quadratic_plant_without_drag() -> Quadrotor {
     let mut m = Quadrotor::default();
-    m.rotor_model = RotorModelKind::Quadratic;
-    m.params.drag_area = [0.0; 3];
+    m.parameters_mut().rotors.rotor_model = RotorModelKind::Quadratic;
+    m.parameters_mut().vehicle.drag_area = [0.0; 3];
     m
 }
 
@@ -43,7 +42,7 @@ fn trims_balance_forces_and_moments_to_1e_9() {
             t.moment_residual
         );
         for o in t.omega() {
-            assert!(o > 0.0 && o < m.params.omega_max, "{cond}: {o} rad/s");
+            assert!(o > 0.0 && o < m.parameters().vehicle.omega_max, "{cond}: {o} rad/s");
         }
     }
     // forward flight north: the thrust tilts forward, nose down (θ < 0 in FRD/NED)
@@ -88,7 +87,7 @@ fn a_condition_beyond_the_vehicle_is_refused_with_the_reason() {
     assert!(e.contains("cannot be trimmed") || e.contains("did not converge"), "{e}");
     assert!(e.contains("80"), "the message names the condition: {e}");
     let mut q = quadratic_plant_without_drag();
-    q.params.omega_max = 500.0; // below the 600 rad/s hover speed
+    q.parameters_mut().vehicle.omega_max = 500.0; // below the 600 rad/s hover speed
     let e = trim(&q, &FlightCondition::hover()).unwrap_err();
     assert!(e.contains("omega_max"), "{e}");
 }
@@ -110,7 +109,7 @@ fn quadratic_hover_is_integrators_and_motor_lags() {
     let t = trim(&m, &FlightCondition::hover()).unwrap();
     let l = linearize(&m, &t).unwrap();
     let ev = l.a.clone().complex_eigenvalues();
-    let tau = m.params.motor_time_constant;
+    let tau = m.parameters().vehicle.motor_time_constant;
     let mut zeros = 0;
     let mut lags = 0;
     for e in ev.iter() {
@@ -124,7 +123,7 @@ fn quadratic_hover_is_integrators_and_motor_lags() {
     // the chain's entries themselves are exact: u̇ = −g θ, v̇ = g φ
     let (u, v, phi, theta) = (3, 4, 6, 7);
     // and each of the twelve rigid-body states is one named integrator
-    let named_first = modes::modes(&l.a, &names(&l));
+    let named_first = modes(&l.a, &names(&l));
     for state in [
         "north position",
         "altitude",
@@ -138,17 +137,17 @@ fn quadratic_hover_is_integrators_and_motor_lags() {
         assert!(
             named_first.iter().any(|m| m.name == name),
             "{name}\n{}",
-            modes::table(&named_first)
+            mode_table(&named_first)
         );
     }
-    assert!((l.a[(u, theta)] + m.params.g).abs() < 1e-9);
-    assert!((l.a[(v, phi)] - m.params.g).abs() < 1e-9);
-    let named = modes::modes(&l.a, &names(&l));
+    assert!((l.a[(u, theta)] + m.parameters().vehicle.g).abs() < 1e-9);
+    assert!((l.a[(v, phi)] - m.parameters().vehicle.g).abs() < 1e-9);
+    let named = modes(&l.a, &names(&l));
     assert_eq!(
         named.iter().filter(|m| m.name.starts_with("motor lag")).count(),
         4,
         "{}",
-        modes::table(&named)
+        mode_table(&named)
     );
 }
 
@@ -173,15 +172,20 @@ fn map_heave_pole_is_the_maps_axial_thrust_slope() {
                     in_plane: 0.0,
                     direction: [1.0, 0.0],
                 };
-                Ok(p.rotor.loads(o, &inflow, p.params.rho, false).unwrap().loads.thrust)
+                Ok(p.rotors
+                    .model
+                    .loads(o, &inflow, p.rotors.inputs.rho, false)
+                    .unwrap()
+                    .loads
+                    .thrust)
             })
             .unwrap()
         };
         slope += (thrust(h) - thrust(-h)) / (2.0 * h);
     }
-    let expected = slope / m.params.mass; // Σ_i ∂T_i/∂V_ax / m
+    let expected = slope / m.parameters().vehicle.mass; // Σ_i ∂T_i/∂V_ax / m
     assert!(expected < 0.0, "more axial inflow, less thrust: {expected}");
-    let named = modes::modes(&l.a, &names(&l));
+    let named = modes(&l.a, &names(&l));
     let heave = named
         .iter()
         .filter(|m| m.im == 0.0)
@@ -191,7 +195,7 @@ fn map_heave_pole_is_the_maps_axial_thrust_slope() {
         (heave.re - expected).abs() < 0.01 * expected.abs(),
         "heave pole {} 1/s, from the map {expected} 1/s\n{}",
         heave.re,
-        modes::table(&named)
+        mode_table(&named)
     );
     assert!(heave.name.starts_with("heave subsidence"), "{}", heave.name);
     assert!(l.step_check.worst < l.step_check.tolerance);
@@ -207,10 +211,9 @@ fn responses(m: &Quadrotor, l: &LinearModel, du: [f64; 7], seconds: f64) -> (Vec
     let u: [f64; 7] = std::array::from_fn(|k| l.trim.u[k] + du[k]);
     let mut q = m.clone();
     let s = c.plant_state(x0, &l.trim.u);
-    q.body = s.body;
-    q.omega = s.omega;
-    q.omega_cmd = [u[0], u[1], u[2], u[3]];
-    q.wind_ned = [u[4], u[5], u[6]];
+    let out = *q.last_outputs();
+    q.commit(s, out);
+    *q.inputs_mut() = quadrotor_linear::inputs(&u);
     let nx = x0.len();
     let mut dx = vec![0.0; nx];
     let du = nalgebra::DVector::from_column_slice(&du);
@@ -221,8 +224,8 @@ fn responses(m: &Quadrotor, l: &LinearModel, du: [f64; 7], seconds: f64) -> (Vec
     let (mut nl, mut lin) = (Vec::new(), Vec::new());
     for _ in 0..n {
         let (x, _) = q.integrate(dt).unwrap();
-        q.body = x.body;
-        q.omega = x.omega;
+        let out = *q.last_outputs();
+        q.commit(x, out);
         let (phi, theta, psi) = euler_from_quaternion(&x.body.unit_attitude());
         let b = &x.body;
         let mut v = vec![
@@ -315,7 +318,7 @@ fn a_collective_step_from_hover_matches_the_nonlinear_plant_within_1_percent() {
 #[test]
 fn rotor_steps_match_the_nonlinear_plant_within_1_percent_with_smooth_rotors() {
     let mut m = Quadrotor::default();
-    m.rotor_model = RotorModelKind::Quadratic;
+    m.parameters_mut().rotors.rotor_model = RotorModelKind::Quadratic;
     let (worst, report) = hover_steps(
         &m,
         &[("0.1 rad/s on rotor 1", ONE_ROTOR), ("1 rad/s on all four", ALL_FOUR)],

@@ -35,8 +35,9 @@ use nalgebra::{UnitQuaternion, Vector3};
 use super::rigid_body::RigidBodyState;
 use super::surfaces::Surroundings;
 
-/// The landing gear's parameters.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+/// The landing gear's parameters (their ranges are the variable table's
+/// rows: each is non-negative, the slip speed positive).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct LandingGear {
     /// Is ground contact modelled? (false: the vehicle passes through the
     /// ground as before.)
@@ -88,28 +89,6 @@ impl LandingGear {
     pub fn feet(&self) -> [Vector3<f64>; 4] {
         let a = self.radius * std::f64::consts::FRAC_1_SQRT_2;
         FOOT_DIRECTION.map(|[x, y]| Vector3::new(a * x, a * y, self.depth))
-    }
-
-    /// Check the parameters; the message names the parameter.
-    pub fn validate(&self) -> Result<(), String> {
-        for (name, v) in [
-            ("gear_radius", self.radius),
-            ("gear_depth", self.depth),
-            ("contact_stiffness", self.stiffness),
-            ("contact_damping", self.damping),
-            ("friction_coefficient", self.friction),
-        ] {
-            if !(v >= 0.0 && v.is_finite()) {
-                return Err(format!("parameter {name} = {v} must be non-negative and finite"));
-            }
-        }
-        if !(self.slip_speed > 0.0 && self.slip_speed.is_finite()) {
-            return Err(format!(
-                "parameter friction_slip_speed = {} must be positive and finite",
-                self.slip_speed
-            ));
-        }
-        Ok(())
     }
 
     /// The largest rate \[1/s\] of the contact's modes for mass `mass` \[kg\]

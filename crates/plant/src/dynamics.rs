@@ -28,17 +28,15 @@ use nalgebra::{Quaternion, Vector3};
 
 use super::airframe::{fuselage_drag, gravity_body};
 use super::contact::{ContactLoads, LandingGear};
-use super::geometry::{rotor_positions, SPIN};
-use super::inflow::rotor_inflow;
+use super::geometry::SPIN;
 use super::motor::{clamp_command, lag_rates};
 use super::params::VehicleParams;
 use super::rigid_body::{self, RigidBodyDerivative, RigidBodyState};
-use super::rotor::ToBody;
-use super::rotor_models::RotorModel;
-use super::surfaces::{SurfaceClamp, Surroundings};
+use super::rotor_loads::{rotor_loads_body, RotorMemo, Rotors};
+use super::surfaces::SurfaceClamp;
 
 /// The integrated state: rigid body and rotor speeds.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlantState {
     /// Rigid-body state (position, velocity, attitude, rates).
     pub body: RigidBodyState,
@@ -56,7 +54,7 @@ pub struct PlantDerivative {
 }
 
 /// The inputs, held over a communication step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     /// Commanded rotor speeds [rad/s] (clamped to [0, `omega_max`] here).
     pub omega_cmd: [f64; 4],
@@ -64,105 +62,22 @@ pub struct Inputs {
     pub wind_ned: [f64; 3],
 }
 
-/// The parameters of the derivative: the vehicle and its rotor model.
+/// The parameters of the derivative: the vehicle, its rotors (the
+/// rotor-load inputs with the rotor model made from them) and its landing
+/// gear.
 #[derive(Clone, Copy)]
 pub struct Plant<'a> {
-    /// Physical parameters.
-    pub params: &'a VehicleParams,
-    /// The model of every rotor's loads (docs/ARCHITECTURE.md §2.3).
-    pub rotor: &'a dyn RotorModel,
-    /// All six rotor loads (true) or the paper's four (false, §2.2).
-    pub six_components: bool,
-    /// Ground, table and ceiling near the rotors (§2.6; off by default).
-    pub surroundings: &'a Surroundings,
+    /// Mass, inertia, motors, gravity, fuselage drag.
+    pub vehicle: &'a VehicleParams,
+    /// What the rotor loads read (docs/ARCHITECTURE.md §2.2–2.3, §2.6): the
+    /// air density and the surfaces are read from here by the fuselage drag
+    /// and the gear as well.
+    pub rotors: Rotors<'a>,
     /// The landing gear's ground contact (§2.7; off by default).
     pub gear: &'a LandingGear,
     /// The last rotor-load evaluation, reused when called again with the
-    /// same arguments ([`RotorMemo`]); `None` computes every time.
-    pub memo: Option<&'a RotorMemo>,
-}
-
-/// The arguments and result of the last [`rotor_loads_body`] evaluation,
-/// for the first RK4 stage of a step: it is evaluated at the state the
-/// previous step's outputs were (the committed state, the same rotor
-/// speeds), so with the wind input unchanged it is the same evaluation,
-/// and its result is returned without recomputing it. The arguments are
-/// compared bit for bit, so a hit returns exactly the bits a recomputation
-/// would: results stay bit-identical (docs/ARCHITECTURE.md §8, step 8). The memo
-/// does not hold the plant's parameters or rotor model: its owner clears
-/// it whenever they may have changed ([`Quadrotor`](crate::Quadrotor)
-/// uses it only within `fmi2DoStep` and keeps a fingerprint of them).
-#[derive(Debug, Clone, Default)]
-pub struct RotorMemo {
-    entry: std::cell::Cell<Option<RotorMemoEntry>>,
-    hits: std::cell::Cell<u64>,
-}
-
-/// One memoized evaluation: arguments and result.
-#[derive(Debug, Clone, Copy)]
-struct RotorMemoEntry {
-    state: RigidBodyState,
-    omega: [f64; 4],
-    wind_b: Vector3<f64>,
-    totals: RotorTotals,
-    events: Events,
-}
-
-/// Do `a` and `b` have the same bits (so that a function of them gives
-/// the same bits, -0.0 and NaN payloads included)?
-fn same_bits<const N: usize>(a: &[f64; N], b: &[f64; N]) -> bool {
-    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
-}
-
-impl RotorMemoEntry {
-    fn matches(&self, s: &RigidBodyState, omega: &[f64; 4], wind_b: &Vector3<f64>) -> bool {
-        let m = &self.state;
-        same_bits(omega, &self.omega)
-            && same_bits(&s.position.into(), &m.position.into())
-            && same_bits(&s.velocity.into(), &m.velocity.into())
-            && same_bits(&s.rates.into(), &m.rates.into())
-            && same_bits(&s.attitude.coords.into(), &m.attitude.coords.into())
-            && same_bits(&(*wind_b).into(), &self.wind_b.into())
-    }
-}
-
-impl RotorMemo {
-    /// Forget the memoized evaluation (the parameters or the rotor model
-    /// may have changed).
-    pub fn clear(&self) {
-        self.entry.set(None);
-    }
-
-    /// [`rotor_loads_body`], from the memo when its arguments are the
-    /// memoized ones; a new evaluation replaces the memoized one.
-    fn rotor_loads_body(
-        &self,
-        p: &Plant<'_>,
-        s: &RigidBodyState,
-        omega: &[f64; 4],
-        wind_b: &Vector3<f64>,
-    ) -> Result<(RotorTotals, Events), Fault> {
-        if let Some(e) = self.entry.get() {
-            if e.matches(s, omega, wind_b) {
-                self.hits.set(self.hits.get() + 1);
-                return Ok((e.totals, e.events));
-            }
-        }
-        let (totals, events) = rotor_loads_body(p, s, omega, wind_b)?;
-        self.entry.set(Some(RotorMemoEntry {
-            state: *s,
-            omega: *omega,
-            wind_b: *wind_b,
-            totals,
-            events,
-        }));
-        Ok((totals, events))
-    }
-
-    /// How many evaluations were taken from the memo (for tests).
-    pub fn hits(&self) -> u64 {
-        self.hits.get()
-    }
+    /// same arguments; `None` computes every time.
+    pub(crate) memo: Option<&'a RotorMemo>,
 }
 
 /// A rotor outside the load map's envelope: its loads were clamped to the
@@ -250,19 +165,6 @@ pub struct Loads {
     pub contact: ContactLoads,
 }
 
-/// The rotors' loads summed in the body frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RotorTotals {
-    /// Σ F_i, body axes \[N\].
-    pub force: Vector3<f64>,
-    /// Σ (M_i + r_i × F_i) about the centre of mass, body axes [N·m].
-    pub moment: Vector3<f64>,
-    /// Thrust per rotor \[N\].
-    pub thrust: [f64; 4],
-    /// Shaft torque per rotor [N·m].
-    pub torque: [f64; 4],
-}
-
 impl PlantState {
     /// `self + d·h` (an RK4 stage).
     pub fn advanced(&self, d: &PlantDerivative, h: f64) -> Self {
@@ -328,9 +230,9 @@ pub fn rotor_speeds(params: &VehicleParams, x: &PlantState, u: &Inputs) -> ([f64
 /// state `x` and inputs `u` (eqs. 1–4 and the motor lag), with the events
 /// of the evaluation; `Err` when the rotor model fails.
 pub fn derivative(p: &Plant<'_>, x: &PlantState, u: &Inputs) -> Result<(PlantDerivative, Events), Fault> {
-    let (omega, omega_dot) = rotor_speeds(p.params, x, u);
+    let (omega, omega_dot) = rotor_speeds(p.vehicle, x, u);
     let (l, events) = loads(p, &x.body, &omega, &omega_dot, &u.wind_ned)?;
-    let body = rigid_body::derivative(&x.body, &l.force, &l.moment, p.params.mass, &p.params.inertia);
+    let body = rigid_body::derivative(&x.body, &l.force, &l.moment, p.vehicle.mass, &p.vehicle.inertia);
     Ok((PlantDerivative { body, omega: omega_dot }, events))
 }
 
@@ -349,16 +251,17 @@ pub fn loads(
     omega_dot: &[f64; 4],
     wind_ned: &[f64; 3],
 ) -> Result<(Loads, Events), Fault> {
-    let params = p.params;
+    let vehicle = p.vehicle;
     let q = s.unit_attitude();
     let wind_b = q.inverse_transform_vector(&Vector3::from(*wind_ned));
     let (rotors, events) = match p.memo {
-        Some(memo) => memo.rotor_loads_body(p, s, omega, &wind_b)?,
-        None => rotor_loads_body(p, s, omega, &wind_b)?,
+        Some(memo) => memo.rotor_loads_body(&p.rotors, s, omega, &wind_b)?,
+        None => rotor_loads_body(&p.rotors, s, omega, &wind_b)?,
     };
-    let moment = rotors.moment + rotor_inertia_moment(&s.rates, omega, omega_dot, params.rotor_inertia);
-    let aerodynamic = rotors.force + fuselage_drag(&(s.velocity - wind_b), params.rho, &params.drag_area);
-    let weight = gravity_body(&q, params.mass, params.g);
+    let moment = rotors.moment + rotor_inertia_moment(&s.rates, omega, omega_dot, vehicle.rotor_inertia);
+    let rho = p.rotors.inputs.rho;
+    let aerodynamic = rotors.force + fuselage_drag(&(s.velocity - wind_b), rho, &vehicle.drag_area);
+    let weight = gravity_body(&q, vehicle.mass, vehicle.g);
     let mut l = Loads {
         force: aerodynamic + weight,
         moment,
@@ -369,69 +272,11 @@ pub fn loads(
         contact: ContactLoads::default(),
     };
     if p.gear.enabled {
-        l.contact = p.gear.loads(p.surroundings, s, &q);
+        l.contact = p.gear.loads(&p.rotors.inputs.surroundings, s, &q);
         l.force += l.contact.force;
         l.moment += l.contact.moment;
     }
     Ok((l, events))
-}
-
-/// Rotor loads into the body frame and summed (eq. 3, f_AW = Σ f_AWi): per
-/// rotor, the inflow of eq. 4 (v_b + ω_b × r_i − Rᵀ·w, with the wind
-/// already in body axes `wind_b` [m/s]), the rotor model's loads, their
-/// transfer to the body frame (docs/ARCHITECTURE.md §2.2), and the moment
-/// of the hub force about the centre of mass r_i × F_i. With a surface
-/// model on, each rotor's thrust is multiplied by its own ground and
-/// ceiling factor after the rotor model's sample (§2.6,
-/// [`Surroundings::thrust_factors`]); off, nothing is computed.
-pub fn rotor_loads_body(
-    p: &Plant<'_>,
-    s: &RigidBodyState,
-    omega: &[f64; 4],
-    wind_b: &Vector3<f64>,
-) -> Result<(RotorTotals, Events), Fault> {
-    let positions = rotor_positions(p.params.arm_length);
-    let mut totals = RotorTotals {
-        force: Vector3::zeros(),
-        moment: Vector3::zeros(),
-        thrust: [0.0; 4],
-        torque: [0.0; 4],
-    };
-    let mut events = Events::default();
-    let surfaces = p.surroundings.active();
-    let factors = if surfaces {
-        let (k, clamp) = p
-            .surroundings
-            .thrust_factors(&s.position, &s.unit_attitude(), &positions);
-        events.surface_clamp = clamp;
-        k
-    } else {
-        [1.0; 4]
-    };
-    for i in 0..4 {
-        let inflow = rotor_inflow(&s.velocity, &s.rates, &positions[i], wind_b);
-        let mut sample = p
-            .rotor
-            .loads(omega[i], &inflow, p.params.rho, p.six_components)
-            .map_err(|message| Fault::Rotor { rotor: i, message })?;
-        if sample.clamped && events.excursion.is_none() {
-            events.excursion = Some(Excursion {
-                rotor: i,
-                omega: omega[i],
-                v_inplane: inflow.in_plane,
-                v_axial: inflow.axial,
-            });
-        }
-        if surfaces {
-            sample.loads.thrust *= factors[i];
-        }
-        let (f, m) = sample.loads.to_body(&inflow, SPIN[i], p.six_components);
-        totals.force += f;
-        totals.moment += m + positions[i].cross(&f);
-        totals.thrust[i] = sample.loads.thrust;
-        totals.torque[i] = sample.loads.torque;
-    }
-    Ok((totals, events))
 }
 
 /// Moment of the rotors' spin inertia on the body [N·m] (part of eq. 1's
@@ -458,7 +303,8 @@ mod tests {
     use super::*;
     use crate::inflow::RotorInflow;
     use crate::integrator::rk4_step;
-    use crate::rotor_models::{QuadraticRotor, RotorSample};
+    use crate::rotor_loads::RotorLoadInputs;
+    use crate::rotor_models::{QuadraticRotor, RotorModel, RotorSample};
 
     /// A rotor model wrapping another with its thrust scaled by `factor`:
     /// the shape of a correction such as ground effect, one new type.
@@ -504,24 +350,28 @@ mod tests {
         (x, u)
     }
 
-    static OFF: std::sync::LazyLock<Surroundings> = std::sync::LazyLock::new(Surroundings::default);
+    /// The default rotor-load inputs (four loads, no surface model) and no
+    /// landing gear.
+    static ROTORS: std::sync::LazyLock<RotorLoadInputs> = std::sync::LazyLock::new(RotorLoadInputs::default);
     static NO_GEAR: std::sync::LazyLock<LandingGear> = std::sync::LazyLock::new(LandingGear::default);
 
-    fn plant<'a>(params: &'a VehicleParams, rotor: &'a dyn RotorModel) -> Plant<'a> {
+    fn plant<'a>(vehicle: &'a VehicleParams, model: &'a dyn RotorModel) -> Plant<'a> {
         Plant {
-            params,
-            rotor,
-            six_components: false,
-            surroundings: &OFF,
+            vehicle,
+            rotors: Rotors { inputs: &ROTORS, model },
             gear: &NO_GEAR,
             memo: None,
         }
     }
 
+    fn quadratic() -> QuadraticRotor {
+        QuadraticRotor::of(&ROTORS)
+    }
+
     #[test]
     fn a_custom_rotor_model_drives_the_derivative() {
         let params = VehicleParams::default();
-        let quadratic = QuadraticRotor::of(&params);
+        let quadratic = quadratic();
         let doubled = ScaledThrust {
             inner: quadratic,
             factor: 2.0,
@@ -566,7 +416,7 @@ mod tests {
     fn an_envelope_excursion_is_returned_by_value() {
         let params = VehicleParams::default();
         let limited = Limited {
-            inner: QuadraticRotor::of(&params),
+            inner: quadratic(),
             limit: 750.0,
         };
         let p = plant(&params, &limited);
@@ -604,7 +454,7 @@ mod tests {
     fn the_motor_states_follow_exp_minus_t_over_tau_to_rk4_accuracy() {
         let params = VehicleParams::default();
         let tau = params.motor_time_constant;
-        let quadratic = QuadraticRotor::of(&params);
+        let quadratic = quadratic();
         let p = plant(&params, &quadratic);
         let (mut x, mut u) = hover(600.0);
         u.omega_cmd = [700.0, 500.0, 700.0, 2000.0]; // the last beyond omega_max
@@ -647,7 +497,7 @@ mod tests {
             motor_time_constant: 0.0,
             ..Default::default()
         };
-        let quadratic = QuadraticRotor::of(&params);
+        let quadratic = quadratic();
         let p = plant(&params, &quadratic);
         let (mut x, mut u) = hover(600.0);
         x.omega = [0.0; 4]; // ignored: Ω = clamp(cmd)
@@ -663,7 +513,7 @@ mod tests {
     #[test]
     fn spin_up_reaction_uses_the_motor_rates_of_the_derivative() {
         let params = VehicleParams::default();
-        let quadratic = QuadraticRotor::of(&params);
+        let quadratic = quadratic();
         let p = plant(&params, &quadratic);
         let (x, mut u) = hover(600.0);
         let (d0, _) = derivative(&p, &x, &u).unwrap();

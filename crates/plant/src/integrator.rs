@@ -7,7 +7,7 @@ use super::dynamics::{PlantDerivative, PlantState};
 /// Number of equal sub-steps for a communication step `h` with internal step
 /// at most `max_step` \[s\]. A relative slack of 1e-9 keeps h = 10·max_step
 /// (with the rounding importers put into h) at exactly 10 sub-steps.
-pub fn substeps(h: f64, max_step: f64) -> usize {
+pub(crate) fn substeps(h: f64, max_step: f64) -> usize {
     ((h / max_step) * (1.0 - 1e-9)).ceil().max(1.0) as usize
 }
 
@@ -15,7 +15,7 @@ pub fn substeps(h: f64, max_step: f64) -> usize {
 /// time constant `tau` > 0 \[s\]. RK4 on the lag Ω̇ = (Ω_cmd − Ω)/τ is stable
 /// for h/τ < 2.785; at h/τ ≤ ½ its relative error per step, (h/τ)⁵/120,
 /// is below 3·10⁻⁴. With the defaults (1 ms, τ = 30 ms) this is `max_step`.
-pub fn internal_step(max_step: f64, tau: f64) -> f64 {
+pub(crate) fn internal_step(max_step: f64, tau: f64) -> f64 {
     if tau > 0.0 {
         max_step.min(0.5 * tau)
     } else {
@@ -25,7 +25,7 @@ pub fn internal_step(max_step: f64, tau: f64) -> f64 {
 
 /// One classical RK4 step of length `h` \[s\] of the autonomous system
 /// ẋ = f(x) (inputs held); the first `Err` of `f` ends it.
-pub fn rk4_step<E>(
+pub(crate) fn rk4_step<E>(
     x0: &PlantState,
     h: f64,
     mut f: impl FnMut(&PlantState) -> Result<PlantDerivative, E>,

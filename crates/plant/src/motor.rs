@@ -9,13 +9,13 @@
 //! algebraic, not integrated.
 
 /// Clamp a rotor-speed command to [0, omega_max] [rad/s].
-pub fn clamp_command(cmd: f64, omega_max: f64) -> f64 {
+pub(crate) fn clamp_command(cmd: f64, omega_max: f64) -> f64 {
     cmd.clamp(0.0, omega_max)
 }
 
 /// Ω̇_i = (target_i − Ω_i)/τ [rad/s²] for speeds `omega` [rad/s], clamped
 /// commands `target` [rad/s] and time constant `tau` > 0 \[s\].
-pub fn lag_rates(omega: &[f64; 4], target: &[f64; 4], tau: f64) -> [f64; 4] {
+pub(crate) fn lag_rates(omega: &[f64; 4], target: &[f64; 4], tau: f64) -> [f64; 4] {
     std::array::from_fn(|i| (target[i] - omega[i]) / tau)
 }
 

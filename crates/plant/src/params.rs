@@ -41,6 +41,11 @@
 //!   (60° inclination for 10 s) reaches 19 m/s. With 0.5 m² this plant
 //!   reaches 19.9 m/s; with a bare-fuselage 0.05 m² it would reach 53 m/s.
 
+use crate::contact::LandingGear;
+use crate::geometry::rotor_positions;
+use crate::interface::{Kind, PARAMETERS};
+use crate::rotor_loads::RotorLoadInputs;
+
 /// Standard gravity [m/s²].
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// ISA sea-level air density [kg/m³].
@@ -51,32 +56,35 @@ pub const DESIGN_HOVER_OMEGA: f64 = 600.0;
 pub const DEFAULT_MASS: f64 = 7.711171;
 /// Shaft torque of the default map at 600 rad/s in hover [N·m].
 pub const DEFAULT_HOVER_TORQUE: f64 = 0.3470439;
+/// Default quadratic thrust coefficient [N/(rad/s)²]: the map's hover
+/// point, m g / (4 · 600²).
+pub const DEFAULT_K_THRUST: f64 = DEFAULT_MASS * STANDARD_GRAVITY / (4.0 * DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA);
+/// Default quadratic torque coefficient [N·m/(rad/s)²]: Q(600 rad/s)/600².
+pub const DEFAULT_K_TORQUE: f64 = DEFAULT_HOVER_TORQUE / (DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA);
+/// Default arm length \[m\] (centre to rotor axis).
+pub const DEFAULT_ARM_LENGTH: f64 = 0.30;
 
-/// The physical parameters of the vehicle.
+/// The rigid body and its motors: what the rigid-body equations, the motor
+/// lag and the fuselage read. What the rotor loads read (the arm, the air
+/// density, the quadratic coefficients, the rotor model, the surfaces) is
+/// [`RotorLoadInputs`]; every parameter is one row of the variable table
+/// (`interface::PARAMETERS`), which holds its range.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct VehicleParams {
     /// Total mass \[kg\].
     pub mass: f64,
     /// Principal moments of inertia about body x, y, z [kg·m²].
     pub inertia: [f64; 3],
-    /// Distance from the centre of mass to each rotor axis \[m\].
-    pub arm_length: f64,
     /// Spin inertia of one rotor with its motor bell [kg·m²].
     pub rotor_inertia: f64,
     /// Motor lag time constant \[s\] (0 = ideal motor).
     pub motor_time_constant: f64,
     /// Upper limit of rotor speed [rad/s].
     pub omega_max: f64,
-    /// Air density [kg/m³].
-    pub rho: f64,
     /// Gravitational acceleration [m/s²] (along +z of NED).
     pub g: f64,
     /// Fuselage drag areas C_D·A along body x, y, z \[m²\].
     pub drag_area: [f64; 3],
-    /// Quadratic thrust coefficient: T = k_T Ω² [N/(rad/s)²].
-    pub k_thrust: f64,
-    /// Quadratic torque coefficient: Q = k_Q Ω² [N·m/(rad/s)²].
-    pub k_torque: f64,
 }
 
 impl Default for VehicleParams {
@@ -84,55 +92,23 @@ impl Default for VehicleParams {
         VehicleParams {
             mass: DEFAULT_MASS,
             inertia: [0.077, 0.077, 0.142],
-            arm_length: 0.30,
             rotor_inertia: 3.5e-4,
             motor_time_constant: 0.03,
             omega_max: 1200.0,
-            rho: SEA_LEVEL_DENSITY,
             g: STANDARD_GRAVITY,
             drag_area: [0.5, 0.5, 0.5],
-            k_thrust: DEFAULT_MASS * STANDARD_GRAVITY / (4.0 * DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
-            k_torque: DEFAULT_HOVER_TORQUE / (DESIGN_HOVER_OMEGA * DESIGN_HOVER_OMEGA),
         }
     }
 }
 
 impl VehicleParams {
-    /// Check the parameters as a whole; the message names the parameter.
+    /// Check what the ranges of the single parameters cannot: a rigid
+    /// body's principal moments obey the triangle inequality. The message
+    /// names the parameters.
     pub fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("mass", self.mass),
-            ("Ixx", self.inertia[0]),
-            ("Iyy", self.inertia[1]),
-            ("Izz", self.inertia[2]),
-            ("arm_length", self.arm_length),
-            ("omega_max", self.omega_max),
-            ("rho", self.rho),
-            ("k_thrust", self.k_thrust),
-        ];
-        for (name, v) in positive {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("parameter {name} = {v} must be positive and finite"));
-            }
-        }
-        let non_negative = [
-            ("rotor_inertia", self.rotor_inertia),
-            ("motor_time_constant", self.motor_time_constant),
-            ("g", self.g),
-            ("drag_area_x", self.drag_area[0]),
-            ("drag_area_y", self.drag_area[1]),
-            ("drag_area_z", self.drag_area[2]),
-            ("k_torque", self.k_torque),
-        ];
-        for (name, v) in non_negative {
-            if !(v >= 0.0 && v.is_finite()) {
-                return Err(format!("parameter {name} = {v} must be non-negative and finite"));
-            }
-        }
         let [a, b, c] = self.inertia;
         let names = ["Ixx", "Iyy", "Izz"];
         for (i, (x, y, z)) in [(a, b, c), (b, c, a), (c, a, b)].into_iter().enumerate() {
-            // A rigid body's principal moments obey the triangle inequality.
             if x + y < z * (1.0 - 1e-12) {
                 return Err(format!(
                     "inertia Ixx = {a}, Iyy = {b}, Izz = {c} kg·m² is not physical: {} + {} < {}",
@@ -144,10 +120,88 @@ impl VehicleParams {
         }
         Ok(())
     }
+}
+
+/// Initial conditions (parameters `x0 … r0`).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct InitialConditions {
+    /// Position NED \[m\].
+    pub position: [f64; 3],
+    /// Velocity in body axes [m/s].
+    pub velocity: [f64; 3],
+    /// Roll, pitch, yaw \[rad\].
+    pub euler: [f64; 3],
+    /// Body rates [rad/s].
+    pub rates: [f64; 3],
+}
+
+/// Every parameter of the plant, grouped by what reads it: the rigid body
+/// and motors, the rotor loads (everything they read, the memo's key), the
+/// landing gear, the load-map file, the internal step and the initial
+/// conditions. Each field is one row of the variable table
+/// (`interface::PARAMETERS`: name, value reference, unit, range,
+/// description, what it affects); the defaults here are the start values.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Parameters {
+    /// Mass, inertia, motors, gravity, fuselage drag.
+    pub vehicle: VehicleParams,
+    /// Everything a rotor-load evaluation reads besides its arguments.
+    pub rotors: RotorLoadInputs,
+    /// The landing gear's ground contact (docs/ARCHITECTURE.md §2.7).
+    pub gear: LandingGear,
+    /// Load-map file name, relative to the FMU's resources.
+    pub loadmap_file: String,
+    /// Largest internal integration step \[s\].
+    pub max_step: f64,
+    /// Initial conditions.
+    pub initial: InitialConditions,
+}
+
+impl Default for Parameters {
+    fn default() -> Self {
+        Parameters {
+            vehicle: VehicleParams::default(),
+            rotors: RotorLoadInputs::default(),
+            gear: LandingGear::default(),
+            loadmap_file: rotor_aero::DEFAULT_LOADMAP_BINARY.to_owned(),
+            max_step: 1e-3,
+            initial: InitialConditions::default(),
+        }
+    }
+}
+
+impl Parameters {
+    /// Check the parameters as a whole: each Real one finite and within the
+    /// range of its row ([`crate::interface::PARAMETERS`], the one
+    /// declaration of the ranges), then what involves several: the inertia's
+    /// triangle inequality, the ceiling above the ground, the surface
+    /// models' factors for this vehicle. The message names the parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        for p in PARAMETERS {
+            if let Kind::Real { unit, range, get, .. } = p.kind {
+                let x = get(self);
+                if !x.is_finite() {
+                    return Err(format!("parameter {} = {x} must be finite", p.name));
+                }
+                if let Some((min, max)) = range {
+                    if !(min..=max).contains(&x) {
+                        return Err(format!(
+                            "parameter {} = {x} {unit} is outside its range [{min}, {max}] {unit}",
+                            p.name
+                        ));
+                    }
+                }
+            }
+        }
+        self.vehicle.validate()?;
+        let s = &self.rotors.surroundings;
+        s.validate()?;
+        s.check_factors(&rotor_positions(self.rotors.arm_length))
+    }
 
     /// Rotor speed at which the quadratic model hovers [rad/s].
     pub fn quadratic_hover_omega(&self) -> f64 {
-        (self.mass * self.g / (4.0 * self.k_thrust)).sqrt()
+        (self.vehicle.mass * self.vehicle.g / (4.0 * self.rotors.k_thrust)).sqrt()
     }
 }
 
@@ -157,26 +211,29 @@ mod tests {
 
     #[test]
     fn defaults_hover_at_the_papers_design_point() {
-        let p = VehicleParams::default();
+        let p = Parameters::default();
         p.validate().unwrap();
         // One rounding of k_thrust: the hover speed is 600 rad/s to 1 ulp-ish.
         assert!((p.quadratic_hover_omega() - DESIGN_HOVER_OMEGA).abs() < 1e-9);
-        let thrust = p.k_thrust * DESIGN_HOVER_OMEGA.powi(2);
+        let thrust = p.rotors.k_thrust * DESIGN_HOVER_OMEGA.powi(2);
         assert!((18.0..20.0).contains(&thrust), "~18.8 N per rotor, got {thrust}");
     }
 
     #[test]
-    fn unphysical_inertia_is_refused() {
-        let p = VehicleParams {
-            inertia: [0.01, 0.01, 0.5],
-            ..Default::default()
-        };
+    fn unphysical_inertia_and_a_value_outside_its_row_are_refused() {
+        let mut p = Parameters::default();
+        p.vehicle.inertia = [0.01, 0.01, 0.5];
         let e = p.validate().unwrap_err();
         assert!(e.contains("not physical"), "{e}");
-        let p = VehicleParams {
-            mass: -1.0,
-            ..Default::default()
-        };
-        assert!(p.validate().unwrap_err().contains("mass"));
+        let mut p = Parameters::default();
+        p.vehicle.mass = -1.0;
+        let e = p.validate().unwrap_err();
+        assert!(e.contains("mass = -1 kg is outside its range [0.001, 10000] kg"), "{e}");
+        let mut p = Parameters::default();
+        p.gear.slip_speed = f64::NAN;
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .contains("friction_slip_speed = NaN must be finite"));
     }
 }

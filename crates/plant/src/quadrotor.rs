@@ -1,7 +1,16 @@
 //! The quadrotor as an FMU model: parameters, inputs, the state of the rigid
 //! body and the motors, the outputs, and the FMI calls. The physics (state
-//! vector, force summation, derivative) are in [`crate::dynamics`], the
-//! rotor models in [`crate::rotor_models`].
+//! vector, force summation, derivative) are in the `dynamics` module, the
+//! rotor loads in `rotor_loads`, the rotor models in `rotor_models`.
+//!
+//! **Fields.** The plant keeps its parameters ([`Parameters`]), inputs,
+//! state and outputs private; Rust code reads them through
+//! [`Quadrotor::parameters`], [`Quadrotor::inputs`], [`Quadrotor::state`]
+//! and [`Quadrotor::last_outputs`] and changes them through
+//! [`Quadrotor::parameters_mut`] and [`Quadrotor::inputs_mut`] (a parameter
+//! changed between steps takes effect at the next step; one that needs a
+//! new initial state or a new map, at [`Quadrotor::initialize`]). The
+//! variable table reaches them through the same accessors.
 //!
 //! **Outputs and feedthrough.** Outputs are computed at the end of every
 //! communication step (and at initialization) from the state and the inputs
@@ -16,24 +25,20 @@
 //! [0, `omega_max`]: with the default inputs the vehicle starts in trim.
 
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 use nalgebra::Vector3;
 
-use super::contact::LandingGear;
-pub use super::dynamics::Loads;
-use super::dynamics::{self, Events, Fault, Inputs, Plant, PlantDerivative, PlantState, RotorMemo};
+use super::aero_data::{check_loadmap_file, RotorAero};
+use super::dynamics::{self, Events, Fault, Inputs, Loads, Plant, PlantDerivative, PlantState};
 use super::frames::{cos_inclination, euler_from_quaternion, quaternion_from_euler};
 use super::integrator::{internal_step, rk4_step, substeps};
-use super::params::{VehicleParams, DESIGN_HOVER_OMEGA};
+use super::params::{Parameters, DESIGN_HOVER_OMEGA};
 use super::rigid_body::RigidBodyState;
-use super::rotor_models::{QuadraticRotor, RotorModel};
-use super::surfaces::Surroundings;
+use super::rotor_loads::RotorMemo;
+use super::rotor_models::RotorModelKind;
 use fmi_export::logging::ModelLog;
-use fmi_export::parameter_file::{FileParameter, Reach};
 use fmi_export::FmuModel;
-use rotor_aero::bem::BladeElementRotor;
-use rotor_aero::loadmap::{LoadMap, LoadMapFile, RotorRecord};
 
 /// Largest air-relative speed the model accepts [m/s]: the aerodynamics are
 /// incompressible, so the envelope ends well below Mach 1.
@@ -46,147 +51,6 @@ pub const MAX_SUBSTEPS: usize = 1_000_000;
 /// Largest body rate the model accepts [rad/s] (≈ 30 rev/s: far past any
 /// manoeuvre; beyond it the state is taken as diverged).
 pub const MAX_RATE: f64 = 200.0;
-
-/// Which rotor model computes the loads (`rotor_model`, docs/ARCHITECTURE.md §2.3).
-/// Each code selects one [`RotorModel`] implementation in
-/// [`Quadrotor::with_plant`]; a new model is a new type implementing the
-/// trait and a new code here.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum RotorModelKind {
-    /// 1: T = k_T Ω², Q = k_Q Ω² (paper eq. 11).
-    Quadratic = 1,
-    /// 2: trilinear interpolation in the embedded load map (default).
-    LoadMap = 2,
-    /// 3: the blade-element model solved at every evaluation (slow; the
-    /// paper's "comprehensive" model, for validating the maps in the loop).
-    BladeElement = 3,
-}
-
-impl RotorModelKind {
-    /// From the Integer parameter, or why not.
-    pub fn from_code(code: i32) -> Result<Self, String> {
-        match code {
-            1 => Ok(RotorModelKind::Quadratic),
-            2 => Ok(RotorModelKind::LoadMap),
-            3 => Ok(RotorModelKind::BladeElement),
-            _ => Err(format!(
-                "rotor_model = {code} is not a rotor model (1 quadratic, 2 load map, 3 blade element)"
-            )),
-        }
-    }
-
-    /// Does this model need the load-map file?
-    pub(crate) fn needs_map(self) -> bool {
-        self != RotorModelKind::Quadratic
-    }
-}
-
-/// The aerodynamic data of the map-based rotor models: the validated load
-/// map and the blade-element model it was computed from (rebuilt from the
-/// map file's own metadata, so `rotor_model` 2 and 3 are the same model).
-///
-/// The blade-element model is built on first use ([`RotorAero::bem`]):
-/// rebuilding it (parsing and extending the polars) costs twice as much as
-/// reading and validating the map itself, and a plant flying the map never
-/// needs it, so fmi2Instantiate does not pay for it. The model's records
-/// get their cheap checks when the file is read ([`RotorRecord::validate`]:
-/// geometry, calibration, sections, discretization bounds, polar column
-/// lengths); the polars themselves are parsed when a plant selects
-/// `rotor_model` = 3, at fmi2ExitInitializationMode
-/// ([`Quadrotor::initialize`]), where a fault in them is reported.
-#[derive(Debug)]
-pub struct RotorAero {
-    /// The map.
-    pub map: LoadMap,
-    /// The file's records of the blade-element model.
-    record: RotorRecord,
-    /// The blade-element model, once built (or why it cannot be).
-    bem: OnceLock<Result<BladeElementRotor, String>>,
-    /// The file name (relative to the resources) it was read from.
-    pub file: String,
-}
-
-impl RotorAero {
-    /// From a parsed map file; `file` names it. The file is validated and
-    /// the lookup table built once ([`LoadMap::from_file`] borrows the file,
-    /// so its load arrays are not cloned); the blade-element model's
-    /// records are kept for [`RotorAero::bem`] (docs/ARCHITECTURE.md §3.7).
-    pub fn from_file(data: &LoadMapFile, file: &str) -> Result<RotorAero, String> {
-        let map = LoadMap::from_file(data, file)?;
-        let record = data.rotor_record();
-        record.validate().map_err(|e| format!("load map {file}: {e}"))?;
-        Ok(RotorAero {
-            map,
-            record,
-            bem: OnceLock::new(),
-            file: file.to_owned(),
-        })
-    }
-
-    /// The blade-element model of the map (`rotor_model` = 3), built from
-    /// the file's records on the first call; `Err` names the file and the
-    /// fault in its records.
-    pub fn bem(&self) -> Result<&BladeElementRotor, String> {
-        self.bem
-            .get_or_init(|| {
-                self.record
-                    .rotor()
-                    .map_err(|e| format!("load map {}: {e}", self.map.source))
-            })
-            .as_ref()
-            .map_err(Clone::clone)
-    }
-
-    /// The default map (`rotor_aero::DEFAULT_LOADMAP_FILE`) generated
-    /// in-process from the blade-element model (about 9 s; deterministic:
-    /// the same bits as the map `cargo xtask package` ships). For tests and
-    /// tools that work without an FMU's resources.
-    pub fn generate_default() -> Result<RotorAero, String> {
-        RotorAero::from_file(
-            &rotor_aero::default_loadmap(&|_, _| {})?,
-            rotor_aero::DEFAULT_LOADMAP_FILE,
-        )
-    }
-
-    /// The default map from the cache directory `dir`
-    /// ([`rotor_aero::default_loadmap_cached`]): read when current, else
-    /// generated (as [`RotorAero::generate_default`]) and cached.
-    pub fn default_cached(dir: &Path) -> Result<RotorAero, String> {
-        RotorAero::from_file(
-            &rotor_aero::default_loadmap_cached(dir)?,
-            rotor_aero::DEFAULT_LOADMAP_FILE,
-        )
-    }
-
-    /// Read `file` from the resources directory `resources` by the policy
-    /// of [`LOADMAP_FILE`] (inside the resources, a regular file, bounded):
-    /// the file is read and parsed once, validated once and the map built
-    /// once (docs/ARCHITECTURE.md §3.7); messages name the parameter and
-    /// the file, never the file's contents.
-    pub fn read(resources: &Path, file: &str) -> Result<RotorAero, String> {
-        let mut reader = LOADMAP_FILE.open(file, Some(resources))?;
-        let named = LOADMAP_FILE.named(file);
-        // the file's read errors carry their own words (the bound, the size)
-        let data = LoadMapFile::from_reader(&mut reader, &named, &|e| format!("{named}: {e}"))?;
-        RotorAero::from_file(&data, &named).map(|mut a| {
-            a.file = file.to_owned();
-            a
-        })
-    }
-}
-
-/// Initial conditions (parameters `x0 … r0`).
-#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct InitialConditions {
-    /// Position NED \[m\].
-    pub position: [f64; 3],
-    /// Velocity in body axes [m/s].
-    pub velocity: [f64; 3],
-    /// Roll, pitch, yaw \[rad\].
-    pub euler: [f64; 3],
-    /// Body rates [rad/s].
-    pub rates: [f64; 3],
-}
 
 /// What the plant reports, computed at the end of each step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
@@ -205,42 +69,21 @@ pub struct Outputs {
     pub inclination: f64,
     /// Total normal force of the ground on the landing gear \[N\]
     /// (docs/ARCHITECTURE.md §2.7; 0 in the air or with the gear off).
-    #[serde(default)]
     pub contact_force: f64,
 }
 
 /// The quadrotor plant.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Quadrotor {
-    /// Physical parameters.
-    pub params: VehicleParams,
-    /// Rotor model in use.
-    pub rotor_model: RotorModelKind,
-    /// Use all six rotor loads (true) or the paper's four (false).
-    pub six_component_loads: bool,
-    /// Load-map file name, relative to the FMU's resources.
-    pub loadmap_file: String,
-    /// Largest internal integration step \[s\].
-    pub max_step: f64,
-    /// Initial conditions.
-    pub initial: InitialConditions,
-    /// Ground, table and ceiling near the rotors (docs/ARCHITECTURE.md §2.6).
-    #[serde(default)]
-    pub surroundings: Surroundings,
-    /// The landing gear's ground contact (docs/ARCHITECTURE.md §2.7).
-    #[serde(default)]
-    pub gear: LandingGear,
-    /// Commanded rotor speeds [rad/s].
-    pub omega_cmd: [f64; 4],
-    /// Wind velocity in NED (where the air moves to) [m/s].
-    pub wind_ned: [f64; 3],
-    /// Rigid-body state.
-    pub body: RigidBodyState,
-    /// Rotor speeds [rad/s] (states for τ > 0, the clamped commands for an
-    /// ideal motor; see [`crate::dynamics`]).
-    pub omega: [f64; 4],
+    /// Every parameter (the rows of the variable table).
+    params: Parameters,
+    /// The inputs held over a step: rotor commands and wind.
+    inputs: Inputs,
+    /// Rigid-body state and rotor speeds (states for τ > 0, the clamped
+    /// commands for an ideal motor; see the `dynamics` module).
+    state: PlantState,
     /// Outputs of the last step.
-    pub out: Outputs,
+    out: Outputs,
     /// The unpacked resources directory: the instance's, not its state's.
     #[serde(skip)]
     resources: Option<PathBuf>,
@@ -251,103 +94,83 @@ pub struct Quadrotor {
     /// warning: part of the FMU state.
     envelope_warned: bool,
     /// Has the surface-model clamp warning been logged (once per instance)?
-    #[serde(default)]
     surface_warned: bool,
     /// The last rotor-load evaluation of `fmi2DoStep`, for the next step's
-    /// first RK4 stage ([`RotorMemo`]): a cache, not state.
+    /// first RK4 stage, keyed to the rotor-load inputs and the map it was
+    /// computed with ([`RotorMemo`]): a cache, not state.
     #[serde(skip)]
     memo: RotorMemo,
-    /// What the memoized evaluation was computed with; the memo is cleared
-    /// when any of it differs at the next step.
-    #[serde(skip)]
-    memo_fingerprint: Option<MemoFingerprint>,
-}
-
-/// Everything besides its arguments that a rotor-load evaluation depends
-/// on: the parameters, the surroundings, the load components and the rotor
-/// model (the map's allocation: a map is immutable once read).
-#[derive(Debug, Clone, PartialEq)]
-struct MemoFingerprint {
-    params: VehicleParams,
-    surroundings: Surroundings,
-    six_component_loads: bool,
-    rotor_model: RotorModelKind,
-    aero: Option<usize>,
-}
-
-impl MemoFingerprint {
-    fn matches(&self, q: &Quadrotor) -> bool {
-        self.params == q.params
-            && self.surroundings == q.surroundings
-            && self.six_component_loads == q.six_component_loads
-            && self.rotor_model == q.rotor_model
-            && self.aero == q.aero_address()
-    }
 }
 
 impl Default for Quadrotor {
     fn default() -> Self {
         Quadrotor {
-            params: VehicleParams::default(),
-            rotor_model: RotorModelKind::LoadMap,
-            six_component_loads: false,
-            loadmap_file: rotor_aero::DEFAULT_LOADMAP_BINARY.to_owned(),
-            max_step: 1e-3,
-            initial: InitialConditions::default(),
-            surroundings: Surroundings::default(),
-            gear: LandingGear::default(),
-            omega_cmd: [DESIGN_HOVER_OMEGA; 4],
-            wind_ned: [0.0; 3],
-            body: RigidBodyState::at_rest(),
-            omega: [0.0; 4],
+            params: Parameters::default(),
+            inputs: Inputs {
+                omega_cmd: [DESIGN_HOVER_OMEGA; 4],
+                wind_ned: [0.0; 3],
+            },
+            state: PlantState {
+                body: RigidBodyState::at_rest(),
+                omega: [0.0; 4],
+            },
             out: Outputs::default(),
             resources: None,
             aero: None,
             envelope_warned: false,
             surface_warned: false,
             memo: RotorMemo::default(),
-            memo_fingerprint: None,
         }
     }
-}
-
-/// The file `loadmap_file` names (docs/ARCHITECTURE.md §5.6): a load map
-/// inside the FMU's resources, at most
-/// [`rotor_aero::loadmap::LoadMapFile::MAX_FILE_BYTES`].
-pub const LOADMAP_FILE: FileParameter = FileParameter {
-    parameter: "loadmap_file",
-    what: "load map",
-    reach: Reach::Resources,
-    max_bytes: LoadMapFile::MAX_FILE_BYTES,
-};
-
-/// Is `file` a valid `loadmap_file`: a non-empty path inside the FMU's
-/// resources (relative, without `..`)? Checked by the setter and on the
-/// restore of a serialized FMU state.
-pub(crate) fn check_loadmap_file(file: &str) -> Result<(), String> {
-    LOADMAP_FILE.check_value(file)
 }
 
 impl Quadrotor {
-    /// The state vector of the derivative (rigid body and rotor speeds).
-    pub fn state(&self) -> PlantState {
-        PlantState {
-            body: self.body,
-            omega: self.omega,
-        }
+    /// Every parameter (the rows of the variable table).
+    pub fn parameters(&self) -> &Parameters {
+        &self.params
+    }
+
+    /// Every parameter, to change. A change takes effect at the next step
+    /// (the rotor-load memo is keyed to what it was computed with); the
+    /// initial conditions, the load-map file and what the checks of
+    /// [`Quadrotor::initialize`] cover need that call.
+    pub fn parameters_mut(&mut self) -> &mut Parameters {
+        &mut self.params
     }
 
     /// The inputs held over the step.
-    pub fn inputs(&self) -> Inputs {
-        Inputs {
-            omega_cmd: self.omega_cmd,
-            wind_ned: self.wind_ned,
-        }
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
     }
 
-    /// Run `f` with the derivative's parameters: the vehicle and the rotor
-    /// model selected by `rotor_model` (docs/ARCHITECTURE.md §2.3).
-    /// [`Fault::NoLoadMap`] when that model needs a map that is not loaded.
+    /// The inputs, to change (as fmi2SetReal does): the next step uses them.
+    pub fn inputs_mut(&mut self) -> &mut Inputs {
+        &mut self.inputs
+    }
+
+    /// The state vector of the derivative (rigid body and rotor speeds).
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+
+    /// The outputs of the last step (or of the initialization).
+    pub fn last_outputs(&self) -> &Outputs {
+        &self.out
+    }
+
+    /// Make `x` the plant's state and `out` its outputs, what the
+    /// variable table's getters read: what a step commits, for a model that
+    /// stands in for the plant under its names (the linear model) and for
+    /// a step taken by hand ([`Quadrotor::integrate`], [`Quadrotor::outputs`]).
+    pub fn commit(&mut self, x: PlantState, out: Outputs) {
+        self.state = x;
+        self.out = out;
+    }
+
+    /// Run `f` with the derivative's parameters: the vehicle, the rotor
+    /// model selected by `rotor_model` (docs/ARCHITECTURE.md §2.3) and the
+    /// landing gear. [`Fault::NoLoadMap`] when that model needs a map that
+    /// is not loaded.
     pub fn with_plant<T>(&self, f: impl FnOnce(&Plant<'_>) -> Result<T, Fault>) -> Result<T, Fault> {
         self.with_plant_memo(None, f)
     }
@@ -358,45 +181,21 @@ impl Quadrotor {
         memo: Option<&RotorMemo>,
         f: impl FnOnce(&Plant<'_>) -> Result<T, Fault>,
     ) -> Result<T, Fault> {
-        let quadratic;
-        let rotor: &dyn RotorModel = match (self.rotor_model, self.aero.as_deref()) {
-            (RotorModelKind::Quadratic, _) => {
-                quadratic = QuadraticRotor::of(&self.params);
-                &quadratic
-            }
-            (RotorModelKind::LoadMap, Some(a)) => &a.map,
-            (RotorModelKind::BladeElement, Some(a)) => a.bem().map_err(Fault::BladeElement)?,
-            (_, None) => return Err(Fault::NoLoadMap),
-        };
-        f(&Plant {
-            params: &self.params,
-            rotor,
-            six_components: self.six_component_loads,
-            surroundings: &self.surroundings,
-            gear: &self.gear,
-            memo,
+        let p = &self.params;
+        p.rotors.with_model(self.aero.as_deref(), |rotors| {
+            f(&Plant {
+                vehicle: &p.vehicle,
+                rotors,
+                gear: &p.gear,
+                memo,
+            })
         })
     }
 
-    /// The address of the loaded map data, if any (for [`MemoFingerprint`]).
+    /// The address of the loaded map data, if any (part of the memo's key:
+    /// a map is immutable once read).
     fn aero_address(&self) -> Option<usize> {
         self.aero.as_ref().map(|a| Arc::as_ptr(a) as usize)
-    }
-
-    /// Keep the memo only if nothing it depends on besides its arguments
-    /// changed since it was filled: public fields can be changed between
-    /// steps by a Rust user, parameters in initialization mode.
-    fn check_memo(&mut self) {
-        if !self.memo_fingerprint.as_ref().is_some_and(|f| f.matches(self)) {
-            self.memo.clear();
-            self.memo_fingerprint = Some(MemoFingerprint {
-                params: self.params.clone(),
-                surroundings: self.surroundings.clone(),
-                six_component_loads: self.six_component_loads,
-                rotor_model: self.rotor_model,
-                aero: self.aero_address(),
-            });
-        }
     }
 
     /// How many rotor-load evaluations `fmi2DoStep` took from its memo
@@ -409,17 +208,16 @@ impl Quadrotor {
     /// rigid-body state `s` for given rotor speeds `omega` [rad/s] and their
     /// rates `omega_dot` [rad/s²], with the wind input.
     pub fn loads(&self, s: &RigidBodyState, omega: &[f64; 4], omega_dot: &[f64; 4]) -> Result<(Loads, Events), Fault> {
-        self.with_plant(|p| dynamics::loads(p, s, omega, omega_dot, &self.wind_ned))
+        self.with_plant(|p| dynamics::loads(p, s, omega, omega_dot, &self.inputs.wind_ned))
     }
 
     /// The derivative ([`dynamics::derivative`]) at `x` with the held inputs.
     pub fn derivative(&self, x: &PlantState) -> Result<(PlantDerivative, Events), Fault> {
-        let u = self.inputs();
-        self.with_plant(|p| dynamics::derivative(p, x, &u))
+        self.with_plant(|p| dynamics::derivative(p, x, &self.inputs))
     }
 
     /// Integrate the state over `h` \[s\] without committing it: RK4 over
-    /// equal sub-steps of at most [`internal_step`], the inputs held. Returns
+    /// equal sub-steps of at most [`Quadrotor::internal_step`], the inputs held. Returns
     /// the state at the end and the events of every evaluation on the way
     /// (the first excursion).
     pub fn integrate(&self, h: f64) -> Result<(PlantState, Events), Fault> {
@@ -430,29 +228,29 @@ impl Quadrotor {
     fn integrate_memo(&self, h: f64, memo: Option<&RotorMemo>) -> Result<(PlantState, Events), Fault> {
         let n = substeps(h, self.internal_step());
         let dt = h / n as f64;
-        let u = self.inputs();
+        let u = &self.inputs;
         self.with_plant_memo(memo, |p| {
             let mut events = Events::default();
-            let mut x = self.state();
+            let mut x = self.state;
             for _ in 0..n {
                 x = rk4_step(&x, dt, |s| {
-                    let (d, e) = dynamics::derivative(p, s, &u)?;
+                    let (d, e) = dynamics::derivative(p, s, u)?;
                     events.merge(e);
                     Ok(d)
                 })?;
             }
-            Ok((x.with_ideal_motors(p.params, &u), events))
+            Ok((x.with_ideal_motors(p.vehicle, u), events))
         })
     }
 
-    /// The largest internal RK4 step \[s\]: [`internal_step`] of `max_step`
+    /// The largest internal RK4 step \[s\]: `integrator::internal_step` of `max_step`
     /// and the motor lag, and with the landing gear on at most
-    /// 1/[`LandingGear::rate_bound`] (docs/ARCHITECTURE.md §2.7).
+    /// 1/[`crate::LandingGear::rate_bound`] (docs/ARCHITECTURE.md §2.7).
     pub fn internal_step(&self) -> f64 {
-        let step = internal_step(self.max_step, self.params.motor_time_constant);
-        let p = &self.params;
-        let i_min = p.inertia.iter().copied().fold(f64::INFINITY, f64::min);
-        let rate = self.gear.rate_bound(p.mass, i_min, p.g);
+        let v = &self.params.vehicle;
+        let step = internal_step(self.params.max_step, v.motor_time_constant);
+        let i_min = v.inertia.iter().copied().fold(f64::INFINITY, f64::min);
+        let rate = self.params.gear.rate_bound(v.mass, i_min, v.g);
         if rate > 0.0 {
             step.min(1.0 / rate)
         } else {
@@ -468,21 +266,20 @@ impl Quadrotor {
 
     /// [`Quadrotor::outputs`] with rotor loads memoized in `memo`.
     fn outputs_memo(&self, x: &PlantState, memo: Option<&RotorMemo>) -> Result<(Outputs, Events), Fault> {
-        let u = self.inputs();
-        let (omega, omega_dot) = dynamics::rotor_speeds(&self.params, x, &u);
+        let (omega, omega_dot) = dynamics::rotor_speeds(&self.params.vehicle, x, &self.inputs);
         let (l, events) = self.with_plant_memo(memo, |p| {
-            dynamics::loads(p, &x.body, &omega, &omega_dot, &self.wind_ned)
+            dynamics::loads(p, &x.body, &omega, &omega_dot, &self.inputs.wind_ned)
         })?;
         let q = x.body.unit_attitude();
         let (phi, theta, psi) = euler_from_quaternion(&q);
         let v_ned = q.transform_vector(&x.body.velocity);
         // An accelerometer senses every force but gravity: the contact too.
-        let sensed = if self.gear.enabled {
+        let sensed = if self.params.gear.enabled {
             l.aerodynamic + l.contact.force
         } else {
             l.aerodynamic
         };
-        let sf = sensed / self.params.mass;
+        let sf = sensed / self.params.vehicle.mass;
         let out = Outputs {
             euler: [phi, theta, psi],
             velocity_ned: [v_ned.x, v_ned.y, v_ned.z],
@@ -525,11 +322,10 @@ impl Quadrotor {
     /// A plant that uses the given map data (for tests and tools that
     /// work without an FMU's resources directory).
     pub fn with_aero(aero: Arc<RotorAero>) -> Quadrotor {
-        Quadrotor {
-            loadmap_file: aero.file.clone(),
-            aero: Some(aero),
-            ..Default::default()
-        }
+        let mut q = Quadrotor::default();
+        q.params.loadmap_file = aero.file.clone();
+        q.aero = Some(aero);
+        q
     }
 
     /// The map data in use, if loaded.
@@ -540,16 +336,17 @@ impl Quadrotor {
     /// Make sure the map named by `loadmap_file` is loaded when the rotor
     /// model needs it.
     fn ensure_aero(&mut self) -> Result<(), String> {
-        if !self.rotor_model.needs_map() || self.aero.as_ref().is_some_and(|a| a.file == self.loadmap_file) {
+        let (model, file) = (self.params.rotors.rotor_model, &self.params.loadmap_file);
+        if !model.needs_map() || self.aero.as_ref().is_some_and(|a| a.file == *file) {
             return Ok(());
         }
         let Some(dir) = self.resources.clone() else {
             return Err(format!(
-                "rotor_model = {} needs the load map '{}' from the FMU's resources, but the importer gave no resource location",
-                self.rotor_model as i32, self.loadmap_file
+                "rotor_model = {} needs the load map '{file}' from the FMU's resources, but the importer gave no resource location",
+                model as i32
             ));
         };
-        self.aero = Some(Arc::new(RotorAero::read(&dir, &self.loadmap_file)?));
+        self.aero = Some(Arc::new(RotorAero::read(&dir, file)?));
         Ok(())
     }
 
@@ -558,25 +355,20 @@ impl Quadrotor {
         self.resources.as_deref()
     }
 
-    /// Set the initial state from the parameters (fmi2ExitInitializationMode).
-    /// An envelope excursion at the initial state is not warned about here
-    /// (the first step that sees it warns).
+    /// Set the initial state from the parameters (fmi2ExitInitializationMode)
+    /// once they pass [`Parameters::validate`] (each within the range of its
+    /// row, and the constraints between them) and the map the rotor model
+    /// needs is loaded. An envelope excursion at the initial state is not
+    /// warned about here (the first step that sees it warns).
     pub fn initialize(&mut self) -> Result<(), String> {
         self.params.validate()?;
-        self.surroundings.validate()?;
-        self.surroundings
-            .check_factors(&super::geometry::rotor_positions(self.params.arm_length))?;
-        self.gear.validate()?;
         self.ensure_aero()?;
-        if self.rotor_model == RotorModelKind::BladeElement {
+        if self.params.rotors.rotor_model == RotorModelKind::BladeElement {
             if let Some(a) = &self.aero {
                 a.bem()?;
             }
         }
-        if !(self.max_step > 0.0 && self.max_step.is_finite()) {
-            return Err(format!("parameter max_step = {} must be positive", self.max_step));
-        }
-        let ic = &self.initial;
+        let ic = &self.params.initial;
         let q = quaternion_from_euler(ic.euler[0], ic.euler[1], ic.euler[2]);
         let body = RigidBodyState {
             position: Vector3::from(ic.position),
@@ -584,17 +376,14 @@ impl Quadrotor {
             attitude: *q.quaternion(),
             rates: Vector3::from(ic.rates),
         };
-        let u = self.inputs();
         let x = PlantState {
             body,
-            omega: dynamics::rotor_targets(&self.params, &u),
+            omega: dynamics::rotor_targets(&self.params.vehicle, &self.inputs),
         };
         let t0 = 0.0;
         self.check_envelope(&x, t0).map_err(|e| format!("initial state: {e}"))?;
         let (out, _) = self.outputs(&x).map_err(|e| format!("initial state: {e}"))?;
-        self.body = x.body;
-        self.omega = x.omega;
-        self.out = out;
+        self.commit(x, out);
         Ok(())
     }
 }
@@ -616,7 +405,7 @@ impl FmuModel for Quadrotor {
             ..Default::default()
         };
         if let Some(dir) = resources {
-            m.aero = Some(Arc::new(RotorAero::read(dir, &m.loadmap_file)?));
+            m.aero = Some(Arc::new(RotorAero::read(dir, &m.params.loadmap_file)?));
         }
         Ok(m)
     }
@@ -638,13 +427,15 @@ impl FmuModel for Quadrotor {
         if n > MAX_SUBSTEPS as f64 {
             return Err(format!(
                 "a communication step of {h} s needs {n:e} RK4 sub-steps of at most {step:e} s (max_step = {} s, motor_time_constant = {} s), more than the {MAX_SUBSTEPS} one fmi2DoStep may take; use a shorter communication step or a larger max_step",
-                self.max_step, self.params.motor_time_constant
+                self.params.max_step, self.params.vehicle.motor_time_constant
             ));
         }
         let refused = |t: f64, e: Fault| format!("at t = {t} s: {e}; the step was not taken");
         // The first RK4 stage is evaluated where the last step's outputs
-        // were: its rotor loads come from the memo when nothing changed.
-        self.check_memo();
+        // were: its rotor loads come from the memo when nothing changed (the
+        // memo is kept only if it was made with these inputs and this map).
+        let aero = self.aero_address();
+        self.memo.keep_if(&self.params.rotors, aero);
         let memo = Some(&self.memo);
         let (x, mut events) = self.integrate_memo(h, memo).map_err(|e| refused(time, e))?;
         self.check_envelope(&x, time + h)?;
@@ -676,9 +467,7 @@ impl FmuModel for Quadrotor {
                 ));
             }
         }
-        self.body = x.body;
-        self.omega = x.omega;
-        self.out = out;
+        self.commit(x, out);
         Ok(())
     }
 
@@ -694,7 +483,7 @@ impl FmuModel for Quadrotor {
 
     fn restore_state(&mut self, saved: Quadrotor) -> Result<(), String> {
         // a state buffer is input from outside, like fmi2SetString
-        check_loadmap_file(&saved.loadmap_file).map_err(|e| format!("loadmap_file {e}"))?;
+        check_loadmap_file(&saved.params.loadmap_file).map_err(|e| format!("loadmap_file {e}"))?;
         let resources = self.resources.take();
         let aero = self.aero.take();
         *self = Quadrotor {

@@ -89,7 +89,7 @@ impl RigidBodyDerivative {
 /// Newton–Euler equations: the derivative of `s` under body force `force`
 /// \[N\] and moment `moment` [N·m] for `mass` \[kg\] and principal inertia
 /// `inertia` [kg·m²].
-pub fn derivative(
+pub(crate) fn derivative(
     s: &RigidBodyState,
     force: &Vector3<f64>,
     moment: &Vector3<f64>,

@@ -21,8 +21,42 @@ use rotor_aero::bem::{BladeElementRotor, RotorCondition};
 use rotor_aero::loadmap::LoadMap;
 
 use super::inflow::RotorInflow;
-use super::params::VehicleParams;
 use super::rotor::RotorLoads;
+use super::rotor_loads::RotorLoadInputs;
+
+/// Which rotor model computes the loads (`rotor_model`, docs/ARCHITECTURE.md §2.3).
+/// Each code selects one [`RotorModel`] implementation in
+/// [`RotorLoadInputs::with_model`]; a new model is a new type implementing
+/// the trait and a new code here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum RotorModelKind {
+    /// 1: T = k_T Ω², Q = k_Q Ω² (paper eq. 11).
+    Quadratic = 1,
+    /// 2: trilinear interpolation in the embedded load map (default).
+    LoadMap = 2,
+    /// 3: the blade-element model solved at every evaluation (slow; the
+    /// paper's "comprehensive" model, for validating the maps in the loop).
+    BladeElement = 3,
+}
+
+impl RotorModelKind {
+    /// From the Integer parameter, or why not.
+    pub fn from_code(code: i32) -> Result<Self, String> {
+        match code {
+            1 => Ok(RotorModelKind::Quadratic),
+            2 => Ok(RotorModelKind::LoadMap),
+            3 => Ok(RotorModelKind::BladeElement),
+            _ => Err(format!(
+                "rotor_model = {code} is not a rotor model (1 quadratic, 2 load map, 3 blade element)"
+            )),
+        }
+    }
+
+    /// Does this model need the load-map file?
+    pub(crate) fn needs_map(self) -> bool {
+        self != RotorModelKind::Quadratic
+    }
+}
 
 /// What a rotor model returns for one operating point.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -57,11 +91,11 @@ pub struct QuadraticRotor {
 }
 
 impl QuadraticRotor {
-    /// The coefficients `k_thrust`, `k_torque` of the vehicle parameters.
-    pub fn of(params: &VehicleParams) -> Self {
+    /// The coefficients `k_thrust`, `k_torque` of the rotor-load inputs.
+    pub fn of(inputs: &RotorLoadInputs) -> Self {
         QuadraticRotor {
-            k_thrust: params.k_thrust,
-            k_torque: params.k_torque,
+            k_thrust: inputs.k_thrust,
+            k_torque: inputs.k_torque,
         }
     }
 }

@@ -95,7 +95,7 @@ impl SurfaceModel {
 }
 
 /// The surfaces around the vehicle and the constants of their models.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Surroundings {
     /// The model (0 off).
     pub model: SurfaceModel,
@@ -209,13 +209,10 @@ impl Surroundings {
         self.model != SurfaceModel::Off
     }
 
-    /// Check the parameters; the message names the parameter.
+    /// Check what the ranges of the single parameters cannot (the ranges
+    /// are the variable table's rows): a ceiling, when its effect is on,
+    /// above the ground. The message names the parameters.
     pub fn validate(&self) -> Result<(), String> {
-        for (name, v) in [("rotor_radius", self.rotor_radius), ("ceiling_k1", self.ceiling_k1)] {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("parameter {name} = {v} must be positive and finite"));
-            }
-        }
         if self.active() && self.ceiling_present && self.ceiling_altitude <= self.ground_altitude {
             return Err(format!(
                 "parameter ceiling_altitude = {} m must be above ground_altitude = {} m",
@@ -363,12 +360,9 @@ mod tests {
                 ..Default::default()
             };
             s.check_factors(&rotors).unwrap();
-            let e = Surroundings {
-                ceiling_k1: 1.0,
-                ..s.clone()
-            }
-            .check_factors(&rotors)
-            .unwrap_err();
+            let e = Surroundings { ceiling_k1: 1.0, ..s }
+                .check_factors(&rotors)
+                .unwrap_err();
             assert!(e.contains("ceiling_k1 = 1"), "{e}");
         }
         let s = Surroundings {

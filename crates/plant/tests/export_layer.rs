@@ -506,7 +506,7 @@ fn fmu_state_round_trip_is_bit_exact_and_serialization_checks_its_input() {
     assert!(refused(foreign, "a foreign GUID").contains("GUID"));
     for path in ["/etc/passwd", "../../loadmap.json", ""] {
         let mut outside = decoded.clone();
-        outside.model.loadmap_file = path.into();
+        outside.model.parameters_mut().loadmap_file = path.into();
         let e = refused(outside, path);
         assert!(
             e.contains("loadmap_file") && e.contains("inside the FMU's resources"),

@@ -3,8 +3,8 @@
 
 use fmi_export::logging::MemoryLog;
 use fmi_export::FmuModel;
-use quadrotor_plant::surfaces::SurfaceModel;
 use quadrotor_plant::Quadrotor;
+use quadrotor_plant::SurfaceModel;
 
 mod common;
 
@@ -12,9 +12,9 @@ mod common;
 /// at altitude 0 (the centre of mass `gear_depth` above it).
 fn on_the_ground(setup: impl FnOnce(&mut Quadrotor)) -> Quadrotor {
     let mut m = Quadrotor::with_aero(common::default_aero());
-    m.gear.enabled = true;
-    m.initial.position[2] = -m.gear.depth;
-    m.omega_cmd = [0.0; 4];
+    m.parameters_mut().gear.enabled = true;
+    m.parameters_mut().initial.position[2] = -m.parameters().gear.depth;
+    m.inputs_mut().omega_cmd = [0.0; 4];
     setup(&mut m);
     let mut log = MemoryLog::default();
     m.exit_initialization(0.0, &mut log).unwrap();
@@ -37,18 +37,18 @@ fn fly(m: &mut Quadrotor, t0: f64, seconds: f64, mut each: impl FnMut(&Quadrotor
 #[test]
 fn resting_on_the_ground_it_neither_drifts_nor_chatters() {
     for surfaces in [SurfaceModel::Off, SurfaceModel::Multirotor] {
-        let mut m = on_the_ground(|m| m.surroundings.model = surfaces);
+        let mut m = on_the_ground(|m| m.parameters_mut().rotors.surroundings.model = surfaces);
         // Settle from touching (δ = 0) to the static deflection: the heave
         // mode (72 rad/s, ζ = 0.9) decays by e⁻⁶⁵ in 1 s.
         fly(&mut m, 0.0, 1.0, |_| {});
-        let start = m.body.position;
-        let weight = m.params.mass * m.params.g;
+        let start = m.state().body.position;
+        let weight = m.parameters().vehicle.mass * m.parameters().vehicle.g;
         let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
         fly(&mut m, 1.0, 10.0, |m| {
-            lo = lo.min(m.out.contact_force);
-            hi = hi.max(m.out.contact_force);
+            lo = lo.min(m.last_outputs().contact_force);
+            hi = hi.max(m.last_outputs().contact_force);
         });
-        let drift = (m.body.position - start).norm();
+        let drift = (m.state().body.position - start).norm();
         assert!(drift < 1e-3, "{surfaces:?}: drifted {drift} m in 10 s");
         // Steady within 1 % and carrying the weight (rotors off: no thrust).
         assert!((hi - lo) < 0.01 * weight, "{surfaces:?}: contact force {lo}..{hi} N");
@@ -57,11 +57,13 @@ fn resting_on_the_ground_it_neither_drifts_nor_chatters() {
             "{surfaces:?}: {hi} N vs m g = {weight} N"
         );
         // The accelerometer senses the ground's push: −g along body z.
-        assert!((m.out.specific_force[2] + m.params.g).abs() < 1e-3 * m.params.g);
-        // Static deflection m g / (4 k) below touching.
-        let deflection = -m.gear.depth - m.body.position.z;
         assert!(
-            (deflection + weight / (4.0 * m.gear.stiffness)).abs() < 1e-6,
+            (m.last_outputs().specific_force[2] + m.parameters().vehicle.g).abs() < 1e-3 * m.parameters().vehicle.g
+        );
+        // Static deflection m g / (4 k) below touching.
+        let deflection = -m.parameters().gear.depth - m.state().body.position.z;
+        assert!(
+            (deflection + weight / (4.0 * m.parameters().gear.stiffness)).abs() < 1e-6,
             "{deflection}"
         );
         println!("{surfaces:?}: drift {drift:.3e} m, contact force {lo:.6}..{hi:.6} N");
@@ -71,36 +73,47 @@ fn resting_on_the_ground_it_neither_drifts_nor_chatters() {
 #[test]
 fn a_landing_at_1_m_s_comes_to_rest_without_bouncing() {
     // Feet touching the ground, sinking at 1 m/s, rotors off.
-    let mut m = on_the_ground(|m| m.initial.velocity[2] = 1.0);
-    let h0 = -m.body.position.z;
+    let mut m = on_the_ground(|m| m.parameters_mut().initial.velocity[2] = 1.0);
+    let h0 = -m.state().body.position.z;
     let mut highest = f64::NEG_INFINITY;
     let mut touched = false;
     fly(&mut m, 0.0, 3.0, |m| {
-        if m.out.contact_force > 0.0 {
+        if m.last_outputs().contact_force > 0.0 {
             touched = true;
         }
-        highest = highest.max(-m.body.position.z);
+        highest = highest.max(-m.state().body.position.z);
     });
     assert!(touched);
     let bounce = highest - h0;
     assert!(bounce < 0.05, "bounced {bounce} m above touchdown");
-    assert!(m.body.velocity.norm() < 1e-3 && m.body.rates.norm() < 1e-3, "at rest");
+    assert!(
+        m.state().body.velocity.norm() < 1e-3 && m.state().body.rates.norm() < 1e-3,
+        "at rest"
+    );
     println!("landing at 1 m/s: highest point {bounce:.4} m above touchdown");
 }
 
 #[test]
 fn it_takes_off_and_lands_again() {
-    let mut m = on_the_ground(|m| m.surroundings.model = SurfaceModel::Multirotor);
-    m.omega_cmd = [680.0; 4]; // about 1.28 times the weight
+    let mut m = on_the_ground(|m| m.parameters_mut().rotors.surroundings.model = SurfaceModel::Multirotor);
+    m.inputs_mut().omega_cmd = [680.0; 4]; // about 1.28 times the weight
     fly(&mut m, 0.0, 1.5, |_| {});
-    assert_eq!(m.out.contact_force, 0.0, "airborne");
-    assert!(-m.body.position.z > 1.0, "climbed to {} m", -m.body.position.z);
+    assert_eq!(m.last_outputs().contact_force, 0.0, "airborne");
+    assert!(
+        -m.state().body.position.z > 1.0,
+        "climbed to {} m",
+        -m.state().body.position.z
+    );
     // Well below hover (0.56 m g out of ground effect; at 560 rad/s the
     // ground effect would hold it a few centimetres up): it sinks back.
-    m.omega_cmd = [450.0; 4];
+    m.inputs_mut().omega_cmd = [450.0; 4];
     fly(&mut m, 1.5, 8.0, |_| {});
-    assert!(m.out.contact_force > 0.0, "down again");
-    assert!(m.body.velocity.norm() < 1e-3, "at rest: {}", m.body.velocity.norm());
+    assert!(m.last_outputs().contact_force > 0.0, "down again");
+    assert!(
+        m.state().body.velocity.norm() < 1e-3,
+        "at rest: {}",
+        m.state().body.velocity.norm()
+    );
 }
 
 #[test]
@@ -113,8 +126,8 @@ fn a_stiff_gear_gets_shorter_sub_steps_and_stays_stable() {
     // most 1/1441 s.
     let m = on_the_ground(|_| {});
     assert_eq!(m.internal_step(), 1e-3);
-    let (i_min, a2, mass, g) = (0.077, 0.04, m.params.mass, m.params.g);
-    let bound = m.gear.rate_bound(mass, i_min, g);
+    let (i_min, a2, mass, g) = (0.077, 0.04, m.parameters().vehicle.mass, m.parameters().vehicle.g);
+    let bound = m.parameters().gear.rate_bound(mass, i_min, g);
     let damping = 4.0 * 250.0 * a2 / i_min;
     let others = [
         (4e4 / mass).sqrt(),
@@ -124,16 +137,19 @@ fn a_stiff_gear_gets_shorter_sub_steps_and_stays_stable() {
     ];
     assert!(others.iter().all(|&r| r < damping));
     assert!((bound - damping).abs() < 1e-9, "{bound} vs {damping}");
-    let mut stiff = on_the_ground(|m| m.gear.stiffness = 1e6);
+    let mut stiff = on_the_ground(|m| m.parameters_mut().gear.stiffness = 1e6);
     let roll = (4.0f64 * 1e6 * 0.04 / i_min).sqrt();
     assert!((stiff.internal_step() - 1.0 / roll).abs() < 1e-15);
     // Dropped from 1 cm with a 10 ms communication step: no NaN, at rest.
-    stiff.body.position.z -= 0.01;
+    let mut x = *stiff.state();
+    x.body.position.z -= 0.01;
+    let out = *stiff.last_outputs();
+    stiff.commit(x, out);
     let mut log = MemoryLog::default();
     for k in 0..300 {
         stiff.do_step(k as f64 * 1e-2, 1e-2, &mut log).unwrap();
     }
-    assert!(stiff.state().is_finite() && stiff.body.velocity.norm() < 1e-3);
-    let weight = stiff.params.mass * stiff.params.g;
-    assert!((stiff.out.contact_force / weight - 1.0).abs() < 1e-3);
+    assert!(stiff.state().is_finite() && stiff.state().body.velocity.norm() < 1e-3);
+    let weight = stiff.parameters().vehicle.mass * stiff.parameters().vehicle.g;
+    assert!((stiff.last_outputs().contact_force / weight - 1.0).abs() < 1e-3);
 }

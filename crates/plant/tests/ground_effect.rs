@@ -5,10 +5,10 @@
 use fmi_export::logging::MemoryLog;
 use fmi_export::FmuModel;
 use nalgebra::{UnitQuaternion, Vector3};
-use quadrotor_plant::quadrotor::RotorModelKind;
-use quadrotor_plant::rigid_body::RigidBodyState;
-use quadrotor_plant::surfaces::SurfaceModel;
 use quadrotor_plant::Quadrotor;
+use quadrotor_plant::RigidBodyState;
+use quadrotor_plant::RotorModelKind;
+use quadrotor_plant::SurfaceModel;
 
 mod common;
 
@@ -21,8 +21,8 @@ fn cb(z_over_r: f64) -> f64 {
 
 fn plant(model: RotorModelKind, surfaces: SurfaceModel) -> Quadrotor {
     let mut m = Quadrotor::with_aero(common::default_aero());
-    m.rotor_model = model;
-    m.surroundings.model = surfaces;
+    m.parameters_mut().rotors.rotor_model = model;
+    m.parameters_mut().rotors.surroundings.model = surfaces;
     m
 }
 
@@ -110,7 +110,7 @@ fn the_trimmed_hover_speed_falls_as_the_thrust_ratio_predicts() {
             // Either way, at the trim the thrust in ground effect carries
             // the weight: k_G · T_OGE(Ω) = m g / 4.
             let t_oge = thrust(&off, &body_at(z * R, 0.0), omega)[0];
-            let w = on.params.mass * on.params.g / 4.0;
+            let w = on.parameters().vehicle.mass * on.parameters().vehicle.g / 4.0;
             assert!((cb(z) * t_oge / w - 1.0).abs() < 1e-8);
         }
     }
@@ -135,9 +135,9 @@ fn half_over_a_table_edge_the_rotors_over_the_table_lift_more() {
     let mut on = plant(RotorModelKind::Quadratic, SurfaceModel::CheesemanBennett);
     let off = plant(RotorModelKind::Quadratic, SurfaceModel::Off);
     // A table north of x = 0 (under rotors 1 and 4, the front), 0.2 m high.
-    on.surroundings.table_altitude = 0.2;
-    on.surroundings.table_x = [0.0, 10.0];
-    on.surroundings.table_y = [-10.0, 10.0];
+    on.parameters_mut().rotors.surroundings.table_altitude = 0.2;
+    on.parameters_mut().rotors.surroundings.table_x = [0.0, 10.0];
+    on.parameters_mut().rotors.surroundings.table_y = [-10.0, 10.0];
     let h = 0.2 + 1.0 * R; // front rotors at z/R = 1 over the table
     let s = body_at(h, 0.0);
     let t = thrust(&on, &s, 600.0);
@@ -158,10 +158,13 @@ fn half_over_a_table_edge_the_rotors_over_the_table_lift_more() {
 fn a_ceiling_pulls_the_thrust_up() {
     let mut on = plant(RotorModelKind::Quadratic, SurfaceModel::CheesemanBennett);
     let off = plant(RotorModelKind::Quadratic, SurfaceModel::Off);
-    on.surroundings.ground_altitude = -1e3; // no ground nearby
-    on.surroundings.ceiling_present = true;
-    on.surroundings.ceiling_altitude = 10.0;
-    let (k1, k2) = (on.surroundings.ceiling_k1, on.surroundings.ceiling_k2);
+    on.parameters_mut().rotors.surroundings.ground_altitude = -1e3; // no ground nearby
+    on.parameters_mut().rotors.surroundings.ceiling_present = true;
+    on.parameters_mut().rotors.surroundings.ceiling_altitude = 10.0;
+    let (k1, k2) = (
+        on.parameters().rotors.surroundings.ceiling_k1,
+        on.parameters().rotors.surroundings.ceiling_k2,
+    );
     for zc in [0.5, 1.0, 2.0] {
         let s = body_at(10.0 - zc * R, 0.0);
         let ratio = thrust(&on, &s, 600.0)[0] / thrust(&off, &s, 600.0)[0];
@@ -178,12 +181,12 @@ fn a_ceiling_pulls_the_thrust_up() {
 fn with_the_switch_off_the_loads_and_the_flight_are_bit_identical() {
     let default = plant(RotorModelKind::LoadMap, SurfaceModel::Off);
     let mut surfaces_set = default.clone();
-    surfaces_set.surroundings.ground_altitude = 49.9;
-    surfaces_set.surroundings.ceiling_present = true;
-    surfaces_set.surroundings.ceiling_altitude = 50.2;
-    surfaces_set.surroundings.table_x = [-1.0, 1.0];
-    surfaces_set.surroundings.table_y = [-1.0, 1.0];
-    surfaces_set.surroundings.table_altitude = 49.95;
+    surfaces_set.parameters_mut().rotors.surroundings.ground_altitude = 49.9;
+    surfaces_set.parameters_mut().rotors.surroundings.ceiling_present = true;
+    surfaces_set.parameters_mut().rotors.surroundings.ceiling_altitude = 50.2;
+    surfaces_set.parameters_mut().rotors.surroundings.table_x = [-1.0, 1.0];
+    surfaces_set.parameters_mut().rotors.surroundings.table_y = [-1.0, 1.0];
+    surfaces_set.parameters_mut().rotors.surroundings.table_altitude = 49.95;
     let mut s = body_at(50.0, 0.2);
     s.velocity = Vector3::new(3.0, -1.0, 0.5);
     s.rates = Vector3::new(0.1, -0.2, 0.3);
@@ -194,8 +197,8 @@ fn with_the_switch_off_the_loads_and_the_flight_are_bit_identical() {
     // And a second of flight from the same start.
     let mut log = MemoryLog::default();
     let mut runs = [default, surfaces_set].map(|mut m| {
-        m.initial.position[2] = -50.0;
-        m.omega_cmd = omega;
+        m.parameters_mut().initial.position[2] = -50.0;
+        m.inputs_mut().omega_cmd = omega;
         m.exit_initialization(0.0, &mut log).unwrap();
         for k in 0..1000 {
             m.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
@@ -203,7 +206,7 @@ fn with_the_switch_off_the_loads_and_the_flight_are_bit_identical() {
         m
     });
     let [x, y] = &mut runs;
-    assert_eq!((x.body, x.omega, x.out), (y.body, y.omega, y.out));
+    assert_eq!((x.state(), x.last_outputs()), (y.state(), y.last_outputs()));
 }
 
 #[test]
@@ -220,8 +223,8 @@ fn below_the_validity_range_the_distance_is_clamped_and_reported_once() {
     assert!((l.thrust[0] / t0 - cb(0.5)).abs() < 1e-9);
     // In flight: warned once per instance.
     let mut log = MemoryLog::default();
-    m.initial.position[2] = -0.3 * R;
-    m.omega_cmd = [300.0; 4]; // it sinks and stays low
+    m.parameters_mut().initial.position[2] = -0.3 * R;
+    m.inputs_mut().omega_cmd = [300.0; 4]; // it sinks and stays low
     m.exit_initialization(0.0, &mut log).unwrap();
     for k in 0..100 {
         m.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();

@@ -173,7 +173,7 @@ fn a_state_cannot_point_the_load_map_outside_the_resources() {
     let f = F::new();
     f.init(0.0);
     let mut e: Envelope<Quadrotor> = decode(&serialized(&f)).unwrap();
-    e.model.loadmap_file = "/etc/hostname".into();
+    e.model.parameters_mut().loadmap_file = "/etc/hostname".into();
     let (status, message) = deserialize(&encode(&e).unwrap());
     assert_eq!(status, fmi2Error);
     assert!(message.contains("loadmap_file"), "{message}");
@@ -206,7 +206,9 @@ fn a_corrupted_state_is_refused() {
         }
     }
     let mut e: Envelope<Quadrotor> = decode(&bytes).unwrap();
-    e.model.body.velocity.x = f64::NAN;
+    let (mut x, out) = (*e.model.state(), *e.model.last_outputs());
+    x.body.velocity.x = f64::NAN;
+    e.model.commit(x, out);
     let (status, message) = deserialize(&encode(&e).unwrap());
     assert_eq!(status, fmi2Error);
     assert!(
@@ -214,7 +216,7 @@ fn a_corrupted_state_is_refused() {
         "{message}"
     );
     let mut e: Envelope<Quadrotor> = decode(&bytes).unwrap();
-    e.model.params.mass = f64::MAX;
+    e.model.parameters_mut().vehicle.mass = f64::MAX;
     let (status, message) = deserialize(&encode(&e).unwrap());
     assert_eq!(status, fmi2Error);
     assert!(message.contains("mass"), "{message}");

@@ -1,7 +1,7 @@
 //! The rotor aerodynamics against measurements, momentum theory and
 //! physics (issue #3), and the load map against the model it tabulates.
 
-use quadrotor_plant::params::{DEFAULT_HOVER_TORQUE, DEFAULT_MASS, DESIGN_HOVER_OMEGA, STANDARD_GRAVITY};
+use quadrotor_plant::{DEFAULT_HOVER_TORQUE, DEFAULT_MASS, DESIGN_HOVER_OMEGA, STANDARD_GRAVITY};
 use rotor_aero::bem::{Discretization, RotorCondition};
 use rotor_aero::loadmap::{Axes, LoadMap};
 use rotor_aero::propellers::paper_15x4;
@@ -348,7 +348,7 @@ fn the_load_map_cache_regenerates_when_stale_and_reads_back_bit_for_bit() {
 fn the_blade_element_model_is_built_when_selected_and_its_faults_reported() {
     use fmi_export::logging::ModelLog;
     use fmi_export::FmuModel;
-    use quadrotor_plant::quadrotor::{Quadrotor, RotorModelKind};
+    use quadrotor_plant::{Quadrotor, RotorModelKind};
 
     struct Silent;
     impl ModelLog for Silent {
@@ -360,7 +360,7 @@ fn the_blade_element_model_is_built_when_selected_and_its_faults_reported() {
     file.airfoils[0].polars[0].cd[3] = -0.01;
     let dir = tempfile::tempdir().unwrap();
     let bytes = rotor_aero::loadmap_binary::encode(&file).unwrap();
-    let name = Quadrotor::default().loadmap_file; // the binary form
+    let name = Quadrotor::default().parameters().loadmap_file.clone(); // the binary form
     std::fs::write(dir.path().join(&name), bytes).unwrap();
     for (model, fails) in [
         (RotorModelKind::Quadratic, false),
@@ -368,7 +368,7 @@ fn the_blade_element_model_is_built_when_selected_and_its_faults_reported() {
         (RotorModelKind::BladeElement, true),
     ] {
         let mut plant = Quadrotor::instantiate(Some(dir.path()), &mut Silent).expect("the map's loads are valid");
-        plant.rotor_model = model;
+        plant.parameters_mut().rotors.rotor_model = model;
         let result = plant.exit_initialization(0.0, &mut Silent);
         if fails {
             let e = result.expect_err("the records are damaged");

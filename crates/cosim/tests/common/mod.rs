@@ -5,7 +5,7 @@
 
 use std::sync::{Arc, OnceLock};
 
-use quadrotor_plant::quadrotor::RotorAero;
+use quadrotor_plant::RotorAero;
 
 /// The default load map's rotor data (rotor_model = 2 and 3).
 pub fn default_aero() -> Arc<RotorAero> {

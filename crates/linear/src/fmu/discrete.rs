@@ -26,7 +26,7 @@ use nalgebra::DMatrix;
 /// (nothing depends on the position; a rotor's loads depend on its own
 /// speed only). Skipping an exact zero changes no bit of a finite result.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Columns {
+pub(crate) struct Columns {
     rows: usize,
     data: Vec<f64>,
     spans: Vec<(usize, usize)>,
@@ -34,7 +34,7 @@ pub struct Columns {
 
 impl Columns {
     /// Rows `rows` of `m` (in that order), all its columns.
-    pub fn of(m: &DMatrix<f64>, rows: &[usize]) -> Columns {
+    pub(crate) fn of(m: &DMatrix<f64>, rows: &[usize]) -> Columns {
         let data: Vec<f64> = (0..m.ncols())
             .flat_map(|j| rows.iter().map(move |&i| m[(i, j)]))
             .collect();
@@ -54,7 +54,7 @@ impl Columns {
 
     /// y ← y + M x, column by column in a fixed order (the same bits on
     /// every run).
-    pub fn accumulate(&self, y: &mut [f64], x: &[f64]) {
+    pub(crate) fn accumulate(&self, y: &mut [f64], x: &[f64]) {
         debug_assert!(y.len() == self.rows && x.len() >= self.spans.len());
         for (j, (&(a, b), &xj)) in self.spans.iter().zip(x).enumerate() {
             let column = &self.data[j * self.rows..(j + 1) * self.rows];
@@ -66,11 +66,11 @@ impl Columns {
 /// Largest norm of [A B]·h whose exponential is computed: far past any
 /// step whose result is finite (e^{λh} overflows f64 at λh ≈ 710), and it
 /// bounds the exponential's squarings.
-pub const MAX_NORM: f64 = 1e200;
+pub(crate) const MAX_NORM: f64 = 1e200;
 
 /// Φ and Γ of one step length ([`Columns`]): a step allocates nothing.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Discrete {
+pub(crate) struct Discrete {
     /// The step length h \[s\] they belong to.
     pub h: f64,
     n: usize,
@@ -82,7 +82,7 @@ pub struct Discrete {
 impl Discrete {
     /// Φ and Γ of ẋ = A x + B u over `h` \[s\] > 0; an error when they are
     /// not finite (an unstable mode grown past f64 over a very long step).
-    pub fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discrete, String> {
+    pub(crate) fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, h: f64) -> Result<Discrete, String> {
         let (n, m) = (a.nrows(), b.ncols());
         assert!(a.is_square() && b.nrows() == n, "A must be n×n and B n×m");
         let mut aug = DMatrix::<f64>::zeros(n + m, n + m);
@@ -111,7 +111,7 @@ impl Discrete {
 
     /// `next` = Φ `x` + Γ `u`, summed column by column in a fixed order
     /// (the same bits on every run).
-    pub fn step(&self, x: &[f64], u: &[f64], next: &mut [f64]) {
+    pub(crate) fn step(&self, x: &[f64], u: &[f64], next: &mut [f64]) {
         assert!(x.len() == self.n && u.len() == self.m && next.len() == self.n);
         next.fill(0.0);
         self.phi.accumulate(next, x);
@@ -121,7 +121,7 @@ impl Discrete {
 
 /// y ← y + a·x, element by element.
 #[inline]
-pub fn axpy(y: &mut [f64], x: &[f64], a: f64) {
+pub(crate) fn axpy(y: &mut [f64], x: &[f64], a: f64) {
     for (y, x) in y.iter_mut().zip(x) {
         *y += x * a;
     }

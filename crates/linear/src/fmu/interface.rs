@@ -4,9 +4,13 @@
 //! references, names, units and ranges, so that the linear plant drops into
 //! any system in place of the nonlinear one. It differs in two ways:
 //!
-//! * the initial conditions a trim replaces (`u0 … r0`, the Euler angles)
-//!   and the internal step `max_step` (a step is exact) are left out; the
-//!   initial position `x0, y0, z0` stays;
+//! * what the plant's rows do not mark as kept by the linear model
+//!   (`quadrotor_plant::interface::in_linear_model`) is left out: the
+//!   initial conditions a trim replaces (`u0 … r0`, the Euler angles), the
+//!   internal step `max_step` (a step is exact), and the surfaces and the
+//!   landing gear with its `contact_force` (docs/ARCHITECTURE.md §2.6–2.7:
+//!   the linearization is about a trim in free air); the initial position
+//!   `x0, y0, z0` stays;
 //! * the flight condition is added: `trim_speed`, `trim_climb_rate`,
 //!   `trim_track` (value references 300–302).
 //!
@@ -18,48 +22,11 @@ use std::sync::OnceLock;
 
 use fmi_export::variables::{row, Causality, Dependencies, Variability, Variable, VariableTable};
 use fmi_export::Interface;
+use quadrotor_plant::interface::in_linear_model;
 
 use super::model::QuadrotorLinear;
 
 type L = QuadrotorLinear;
-
-/// The plant's variables that the linear model does not have: the initial
-/// velocity, attitude and rates, the internal step, and the surfaces and
-/// ground contact of docs/ARCHITECTURE.md §2.6–2.7 (the linearization is
-/// about a trim in free air).
-pub const NOT_IN_LINEAR: &[&str] = &[
-    "u0",
-    "v0",
-    "w0",
-    "phi0",
-    "theta0",
-    "psi0",
-    "p0",
-    "q0",
-    "r0",
-    "max_step",
-    "surface_effects",
-    "rotor_radius",
-    "ground_altitude",
-    "table_altitude",
-    "table_x_min",
-    "table_x_max",
-    "table_y_min",
-    "table_y_max",
-    "ceiling_present",
-    "ceiling_altitude",
-    "ground_effect_kb",
-    "ceiling_k1",
-    "ceiling_k2",
-    "ground_contact",
-    "gear_radius",
-    "gear_depth",
-    "contact_stiffness",
-    "contact_damping",
-    "friction_coefficient",
-    "friction_slip_speed",
-    "contact_force",
-];
 
 /// The position outputs, whose dependencies stay the plant's.
 const POSITION_OUTPUTS: &[&str] = &["x", "y", "z", "altitude"];
@@ -95,7 +62,7 @@ fn condition(
 fn variables() -> Vec<Variable<L>> {
     let mut v: Vec<Variable<L>> = quadrotor_plant::interface::variables::<L>()
         .into_iter()
-        .filter(|v| !NOT_IN_LINEAR.contains(&v.name))
+        .filter(|v| in_linear_model(v.name))
         .map(|mut v| {
             if v.causality == Causality::Output && !POSITION_OUTPUTS.contains(&v.name) {
                 v.initial_dependencies = TRIM_DEPENDENCIES;
@@ -143,7 +110,7 @@ fn variables() -> Vec<Variable<L>> {
 }
 
 /// The model's interface, built once per process (immutable afterwards).
-pub fn interface() -> &'static Interface<QuadrotorLinear> {
+pub(crate) fn interface() -> &'static Interface<QuadrotorLinear> {
     static CELL: OnceLock<Interface<QuadrotorLinear>> = OnceLock::new();
     Interface::cached(&CELL, || {
         Interface::build(

@@ -34,9 +34,7 @@ use std::sync::Arc;
 use fmi_export::logging::ModelLog;
 use fmi_export::variables::{Access, Causality};
 use fmi_export::FmuModel;
-use quadrotor_plant::dynamics::rotor_targets;
-use quadrotor_plant::interface::PlantVariables;
-use quadrotor_plant::quadrotor::{Quadrotor, MAX_RATE, MAX_SPEED};
+use quadrotor_plant::{rotor_targets, PlantVariables, Quadrotor, MAX_RATE, MAX_SPEED};
 use serde::{Deserialize, Serialize};
 
 use super::discrete::{Columns, Discrete};
@@ -142,14 +140,14 @@ impl Linearization {
 pub struct QuadrotorLinear {
     /// Parameters and inputs, under the plant's names, and the outputs after
     /// each step (the plant's variable table reads and writes them here; its
-    /// `body.attitude` is not maintained).
-    pub plant: Quadrotor,
+    /// state's attitude quaternion is not maintained).
+    plant: Quadrotor,
     /// `trim_speed`: horizontal speed over the ground of the trim \[m/s\].
-    pub trim_speed: f64,
+    pub(crate) trim_speed: f64,
     /// `trim_climb_rate`: climb rate of the trim \[m/s\], positive up.
-    pub trim_climb_rate: f64,
+    pub(crate) trim_climb_rate: f64,
     /// `trim_track`: track over the ground and heading of the trim \[rad\].
-    pub trim_track: f64,
+    pub(crate) trim_track: f64,
     /// The wind the trim was computed in (the inputs at initialization) [m/s].
     trim_wind: [f64; 3],
     /// Deviation of the state from the trim (empty before initialization).
@@ -207,6 +205,28 @@ impl QuadrotorLinear {
         }
     }
 
+    /// The plant that holds the parameters, inputs and outputs under the
+    /// plant's names.
+    pub fn plant(&self) -> &Quadrotor {
+        &self.plant
+    }
+
+    /// The plant, to change its parameters and inputs (the parameters take
+    /// effect at [`QuadrotorLinear::initialize`], the inputs at the next
+    /// step).
+    pub fn plant_mut(&mut self) -> &mut Quadrotor {
+        &mut self.plant
+    }
+
+    /// Set the flight condition's parameters `trim_speed` (over the ground)
+    /// \[m/s\], `trim_climb_rate` \[m/s\] and `trim_track` \[rad\]; they
+    /// take effect at [`QuadrotorLinear::initialize`].
+    pub fn set_trim(&mut self, ground_speed: f64, climb_rate: f64, track: f64) {
+        self.trim_speed = ground_speed;
+        self.trim_climb_rate = climb_rate;
+        self.trim_track = track;
+    }
+
     /// The flight condition of the parameters, in the trim's wind.
     pub fn condition(&self) -> FlightCondition {
         FlightCondition {
@@ -241,8 +261,8 @@ impl QuadrotorLinear {
     /// trim's inputs; and 1, the input of the drift column f₀.
     fn input_deviation(&self, lin: &Linearization) -> [f64; 8] {
         let p = &self.plant;
-        let c = rotor_targets(&p.params, &p.inputs());
-        let w = p.wind_ned;
+        let c = rotor_targets(&p.parameters().vehicle, p.inputs());
+        let w = p.inputs().wind_ned;
         let u = [c[0], c[1], c[2], c[3], w[0], w[1], w[2]];
         let u0 = &lin.model.trim.u;
         std::array::from_fn(|k| if k < 7 { u[k] - u0[k] } else { 1.0 })
@@ -252,17 +272,19 @@ impl QuadrotorLinear {
     /// the others y = y_trim + C Δx + D Δu (into `y`, summed column by
     /// column); the inclination from φ and θ.
     fn store_outputs(plant: &mut Quadrotor, lin: &Linearization, dx: &[f64], du: &[f64; 8], y: &mut Vec<f64>) {
+        let (mut x, mut out) = (*plant.state(), *plant.last_outputs());
         for &(sink, k, trim) in &lin.direct {
-            sink.store(plant, trim + dx[k]);
+            sink.store(&mut x, &mut out, trim + dx[k]);
         }
         y.clear();
         y.extend_from_slice(&lin.y_trim);
         lin.c.accumulate(y, dx);
         lin.d.accumulate(y, &du[..7]);
         for (sink, &value) in lin.dense.iter().zip(y.iter()) {
-            sink.store(plant, value);
+            sink.store(&mut x, &mut out, value);
         }
-        store_inclination(plant);
+        store_inclination(&mut out);
+        plant.commit(x, out);
     }
 
     /// The absolute state x_trim + Δx inside the plant's envelope, or why not.
@@ -316,7 +338,7 @@ impl QuadrotorLinear {
     /// Build the model for the parameters and start in the trim.
     pub fn initialize(&mut self) -> Result<(), String> {
         self.plant.initialize()?;
-        self.trim_wind = self.plant.wind_ned;
+        self.trim_wind = self.plant.inputs().wind_ned;
         self.build()?;
         let lin = Arc::clone(self.linear.as_ref().expect("built"));
         self.dx = vec![0.0; lin.n()];

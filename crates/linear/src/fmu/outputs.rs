@@ -3,18 +3,20 @@
 //!
 //! QuadrotorLinear.fmu is generated from the plant's table
 //! (`quadrotor_plant::interface::variables`), whose getters read the fields
-//! of an embedded [`Quadrotor`]. After each step the linear model writes its
-//! output vector y = y_trim + C Δx + D Δu into those fields; [`Sink`] says
+//! of an embedded [`quadrotor_plant::Quadrotor`] (its state and outputs).
+//! After each step the linear model writes its output vector
+//! y = y_trim + C Δx + D Δu into those fields and commits them
+//! ([`quadrotor_plant::Quadrotor::commit`]); [`Sink`] says
 //! which field holds which output. A test writes a distinct value into every
 //! output and reads all of them back through the table, so a field missing
 //! or mixed up here fails.
 
 use conventions::wrap_angle;
-use quadrotor_plant::quadrotor::Quadrotor;
+use quadrotor_plant::{Outputs, PlantState};
 
 /// The plant field that holds one output.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Sink {
+pub(crate) enum Sink {
     /// `x`, `y`, `z`: position NED.
     Position(usize),
     /// `altitude`: the table reads −z; nothing to store.
@@ -49,7 +51,7 @@ fn rotor(name: &str, prefix: &str) -> Option<usize> {
 impl Sink {
     /// The field of output `name`; an error for a name this module does not
     /// know (an output added to the plant's table and not here).
-    pub fn of(name: &str) -> Result<Sink, String> {
+    pub(crate) fn of(name: &str) -> Result<Sink, String> {
         use Sink::*;
         Ok(match name {
             "x" => Position(0),
@@ -88,29 +90,30 @@ impl Sink {
         })
     }
 
-    /// Store `value` in `plant`. [`Sink::Inclination`] is stored by
-    /// [`store_inclination`] once the angles are in.
-    pub fn store(self, plant: &mut Quadrotor, value: f64) {
+    /// Store `value` in the plant's state `x` or outputs `out`.
+    /// [`Sink::Inclination`] is stored by [`store_inclination`] once the
+    /// angles are in.
+    pub(crate) fn store(self, x: &mut PlantState, out: &mut Outputs, value: f64) {
         use Sink::*;
         match self {
-            Position(k) => plant.body.position[k] = value,
+            Position(k) => x.body.position[k] = value,
             Altitude | Inclination => {}
-            Velocity(k) => plant.body.velocity[k] = value,
-            Rate(k) => plant.body.rates[k] = value,
-            Euler(2) => plant.out.euler[2] = wrap_angle(value),
-            Euler(k) => plant.out.euler[k] = value,
-            VelocityNed(k) => plant.out.velocity_ned[k] = value,
-            Omega(k) => plant.omega[k] = value,
-            Thrust(k) => plant.out.thrust[k] = value,
-            Torque(k) => plant.out.torque[k] = value,
-            SpecificForce(k) => plant.out.specific_force[k] = value,
+            Velocity(k) => x.body.velocity[k] = value,
+            Rate(k) => x.body.rates[k] = value,
+            Euler(2) => out.euler[2] = wrap_angle(value),
+            Euler(k) => out.euler[k] = value,
+            VelocityNed(k) => out.velocity_ned[k] = value,
+            Omega(k) => x.omega[k] = value,
+            Thrust(k) => out.thrust[k] = value,
+            Torque(k) => out.torque[k] = value,
+            SpecificForce(k) => out.specific_force[k] = value,
         }
     }
 }
 
 /// The inclination γ from the stored roll and pitch: cos γ = cos φ cos θ
 /// (the plant's definition, docs/ARCHITECTURE.md §5).
-pub fn store_inclination(plant: &mut Quadrotor) {
-    let [phi, theta, _] = plant.out.euler;
-    plant.out.inclination = (phi.cos() * theta.cos()).clamp(-1.0, 1.0).acos();
+pub(crate) fn store_inclination(out: &mut Outputs) {
+    let [phi, theta, _] = out.euler;
+    out.inclination = (phi.cos() * theta.cos()).clamp(-1.0, 1.0).acos();
 }

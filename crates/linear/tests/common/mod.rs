@@ -2,7 +2,7 @@
 
 use std::sync::{Arc, OnceLock};
 
-use quadrotor_plant::quadrotor::{Quadrotor, RotorAero};
+use quadrotor_plant::{Quadrotor, RotorAero};
 
 /// The plant with the default load map (once per test process, from the
 /// cache in target/loadmap/ when current: `rotor_aero::default_loadmap_cached`).

@@ -26,11 +26,11 @@ pub fn default_map() -> &'static rotor_aero::loadmap::LoadMapFile {
 }
 
 /// The plant's aerodynamic data from the default map.
-pub fn default_aero() -> Arc<quadrotor_plant::quadrotor::RotorAero> {
-    static AERO: OnceLock<Arc<quadrotor_plant::quadrotor::RotorAero>> = OnceLock::new();
+pub fn default_aero() -> Arc<quadrotor_plant::RotorAero> {
+    static AERO: OnceLock<Arc<quadrotor_plant::RotorAero>> = OnceLock::new();
     AERO.get_or_init(|| {
         Arc::new(
-            quadrotor_plant::quadrotor::RotorAero::from_file(default_map(), rotor_aero::DEFAULT_LOADMAP_FILE)
+            quadrotor_plant::RotorAero::from_file(default_map(), rotor_aero::DEFAULT_LOADMAP_FILE)
                 .expect("the default map is valid"),
         )
     })
