@@ -5,7 +5,7 @@
 //! R = Rz(ψ)·Ry(θ)·Rx(φ) (ZYX Euler angles: yaw ψ, pitch θ, roll φ).
 //!
 //! ```
-//! use quadrotor_plant::frames::{euler_from_quaternion, quaternion_from_euler};
+//! use quadrotor_plant::{euler_from_quaternion, quaternion_from_euler};
 //! // Yaw 90°: the body x axis (forward) points east.
 //! let q = quaternion_from_euler(0.0, 0.0, std::f64::consts::FRAC_PI_2);
 //! let east = q * nalgebra::Vector3::x();
