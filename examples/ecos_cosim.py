@@ -1,13 +1,15 @@
 """The evaluation manoeuvre in Ecos, through ecospy, from the SSP archive of
 the two FMUs.
 
-    cargo xtask package && cargo xtask ssp     # target/fmu/QuadrotorSystem.ssp
-    target/venv/bin/python examples/ecos_cosim.py [--ssp FILE.ssp]
+    apt-get install libtbb12                   # ecospy's libecosc.so links libtbb.so.12
+    python3 -m venv venv && venv/bin/pip install ecospy==0.7.2 numpy==2.4.6   # once
+    cargo xtask package && quadrotor-fmu ssp   # target/fmu/QuadrotorSystem.ssp
+    venv/bin/python examples/ecos_cosim.py [--ssp FILE.ssp]
         [--scenario examples/scenarios/evaluation.toml] [--csv FILE]
         [--set instance.variable=VALUE ...]
 
 Ecos loads the archive as is and initializes with its parameter set
-`initialValues`. The archive `cargo xtask ssp` writes plays the scenario's
+`initialValues`. The archive `quadrotor-fmu ssp` writes plays the scenario's
 operator inputs from a Manoeuvre.fmu component, and this script only
 records. From an archive written with `--series-outside` (SSP 1.0 alone has
 no time series) it drives them: before every step each input is set
@@ -49,7 +51,7 @@ def evaluate(points, t: float, linear: bool = True) -> float:
 
 def plays_its_series(ssp: Path) -> bool:
     """Does the archive carry its input series (Manoeuvre.fmu components, as
-    `cargo xtask ssp` writes by default)? Then there is nothing to drive."""
+    `quadrotor-fmu ssp` writes by default)? Then there is nothing to drive."""
     import xml.etree.ElementTree as ET
     import zipfile
 

@@ -1,7 +1,10 @@
 """Autopilot.fmu flying Quadrotor.fmu in fmpy: a minimal Gauss–Seidel master.
 
-    cargo xtask package
-    target/venv/bin/python examples/fmpy_autopilot.py [Quadrotor.fmu Autopilot.fmu]
+    python3 -m venv venv && venv/bin/pip install fmpy==0.3.32   # once
+    cargo xtask package                                         # target/fmu/*.fmu
+    venv/bin/python examples/fmpy_autopilot.py [Quadrotor.fmu Autopilot.fmu]
+
+(fmpy's version is the one fmu-tests/requirements.txt pins.)
 
 Hovers at 50 m in velocity mode, asks for 5 m/s forward at t = 1 s and a
 90° azimuth at t = 6 s, and prints speed, altitude, pitch and azimuth.

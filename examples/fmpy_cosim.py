@@ -1,10 +1,11 @@
 """Co-simulation of Quadrotor.fmu and Autopilot.fmu with fmpy's FMU2Slave.
 
-    cargo xtask package
-    target/venv/bin/python examples/fmpy_cosim.py
+    python3 -m venv venv && venv/bin/pip install fmpy==0.3.32 matplotlib==3.11.2   # once
+    cargo xtask package                                                            # target/fmu/*.fmu
+    venv/bin/python examples/fmpy_cosim.py
         # the evaluation manoeuvre (docs/ARCHITECTURE.md §6), basic and enhanced
         # autopilot: table on stdout, figures in target/fmpy_cosim/
-    target/venv/bin/python examples/fmpy_cosim.py SCENARIO.toml [--fmu-dir DIR]
+    venv/bin/python examples/fmpy_cosim.py SCENARIO.toml [--fmu-dir DIR]
         [--csv FILE] [--set instance.variable=VALUE ...]
         # any scenario file of examples/scenarios/, one run, a CSV
 
@@ -224,7 +225,7 @@ def wrap(a):
 
 
 def metrics(names, times, rows) -> dict:
-    """The demo's figures of merit (xtask/src/demo.rs), trapezoid ISEs."""
+    """The demo's figures of merit (crates/cli/src/demo.rs), trapezoid ISEs."""
     c = {n: rows[:, j] for j, n in enumerate(names)}
     h = c["plant.altitude"]
     eh = h - h[0]

@@ -1,7 +1,8 @@
 """Hover, then a differential rotor command, with Quadrotor.fmu in fmpy.
 
-    cargo xtask package
-    target/venv/bin/python examples/fmpy_hover.py [path/to/Quadrotor.fmu]
+    python3 -m venv venv && venv/bin/pip install fmpy==0.3.32   # once
+    cargo xtask package                                         # target/fmu/*.fmu
+    venv/bin/python examples/fmpy_hover.py [path/to/Quadrotor.fmu]
 
 Prints altitude and attitude at a few instants: the vehicle hovers at 50 m on
 the default 600 rad/s, then rotor 1 (front-right) is sped up by 5 rad/s at

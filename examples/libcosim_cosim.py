@@ -1,14 +1,15 @@
 """The evaluation manoeuvre in libcosim (Open Simulation Platform), through
 libcosimpy, from the SSP archive of the two FMUs.
 
-    cargo xtask package && cargo xtask ssp     # target/fmu/QuadrotorSystem.ssp
-    target/venv/bin/python examples/libcosim_cosim.py [--ssp FILE.ssp]
+    python3 -m venv venv && venv/bin/pip install libcosimpy==0.0.6 numpy==2.4.6   # once
+    cargo xtask package && quadrotor-fmu ssp   # target/fmu/QuadrotorSystem.ssp
+    venv/bin/python examples/libcosim_cosim.py [--ssp FILE.ssp]
         [--scenario examples/scenarios/evaluation.toml] [--csv FILE]
         [--set instance.variable=VALUE ...]
 
 libcosim loads the archive as is: the components, the connections and the
 parameter set `initialValues` come from SystemStructure.ssd. The archive
-`cargo xtask ssp` writes plays the scenario's operator inputs (the phi_ref /
+`quadrotor-fmu ssp` writes plays the scenario's operator inputs (the phi_ref /
 theta_ref ramps of the evaluation) itself, from a Manoeuvre.fmu component,
 and this script only records. From an archive written with
 `--series-outside` (SSP 1.0 alone has no time series) it drives them: before
@@ -52,7 +53,7 @@ def evaluate(points, t: float, linear: bool = True) -> float:
 
 def plays_its_series(ssp: Path) -> bool:
     """Does the archive carry its input series (Manoeuvre.fmu components, as
-    `cargo xtask ssp` writes by default)? Then there is nothing to drive."""
+    `quadrotor-fmu ssp` writes by default)? Then there is nothing to drive."""
     import xml.etree.ElementTree as ET
     import zipfile
 

@@ -1,9 +1,10 @@
 """An LQR for hover designed on the linear model, with python-control.
 
-    cargo xtask linearize --condition hover        # -> target/linear/hover.json
-    target/venv/bin/python examples/linear_lqr.py [target/linear/hover.json]
+    python3 -m venv venv && venv/bin/pip install control==0.10.2 numpy==2.4.6 scipy==1.17.1   # once
+    quadrotor-fmu linearize --condition hover        # -> target/linear/hover.json
+    venv/bin/python examples/linear_lqr.py [target/linear/hover.json]
 
-Reads the matrices `cargo xtask linearize` wrote (names and units included),
+Reads the matrices `quadrotor-fmu linearize` wrote (names and units included),
 keeps the four rotor commands as the control inputs (the wind is a
 disturbance), weights each state by the inverse square of a typical excursion
 (Bryson's rule: 1 m, 1 m/s, 0.1 rad, 0.1 rad/s, 10 rad/s) and each command by

@@ -1,7 +1,7 @@
 """The linear model's files read in one line and the LQR example designs a
 stabilising hover controller on them (docs/ARCHITECTURE.md §12.7).
 
-`cargo xtask test` writes target/linear/hover.json (cargo xtask linearize)
+`cargo xtask test` writes target/linear/hover.json (as `quadrotor-fmu linearize` does)
 before it runs pytest.
 """
 import json
@@ -20,7 +20,7 @@ HOVER = ROOT / "target/linear/hover.json"
 
 @pytest.fixture(autouse=True)
 def hover_model():
-    assert HOVER.is_file(), f"{HOVER} is missing: run `cargo xtask linearize` (cargo xtask test does)"
+    assert HOVER.is_file(), f"{HOVER} is missing: run `quadrotor-fmu linearize` (cargo xtask test does)"
 
 
 def test_json_and_csv_carry_the_same_matrices_with_the_fmus_names():

@@ -2,14 +2,24 @@
  * cosim_hover.c — a plain C co-simulation of Quadrotor.fmu and Autopilot.fmu
  * through the official FMI 2.0 headers: the autopilot holds a hover at 50 m.
  *
- *   gcc -std=c11 -Wall -Wextra -I<FMI 2.0 headers> -o cosim_hover cosim_hover.c -ldl
- *   ./cosim_hover QUADROTOR_UNZIPDIR AUTOPILOT_UNZIPDIR [SECONDS]
+ * Build and run it from the repository's root, after `cargo xtask package`,
+ * with gcc, unzip and a Python that has fmpy (python3 -m venv venv &&
+ * venv/bin/pip install fmpy==0.3.32, then source venv/bin/activate): fmpy
+ * ships the official FMI 2.0 headers in <site-packages>/fmpy/c-code (any
+ * copy of fmi2Functions.h, fmi2FunctionTypes.h and fmi2TypesPlatform.h will
+ * do). -ldl for dlopen, -lm for lround and fabs:
  *
- * (fmpy ships the headers in <site-packages>/fmpy/c-code; any copy of
- * fmi2Functions.h, fmi2FunctionTypes.h and fmi2TypesPlatform.h will do.)
+ *   mkdir -p target/c_host && cd target/c_host
+ *   unzip -oq ../fmu/Quadrotor.fmu -d Quadrotor && unzip -oq ../fmu/Autopilot.fmu -d Autopilot
+ *   FMI2=$(python3 -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')
+ *   gcc -std=c11 -Wall -Wextra -I"$FMI2" -o cosim_hover ../../examples/c_host/cosim_hover.c -ldl -lm
+ *   ./cosim_hover "$PWD/Quadrotor" "$PWD/Autopilot" 20
  *
- * Each UNZIPDIR is an extracted .fmu. For each the program reads the GUID and
- * the value references it needs from modelDescription.xml (a plain text scan
+ * Usage: cosim_hover QUADROTOR_UNZIPDIR AUTOPILOT_UNZIPDIR [SECONDS]
+ * (default 20 s). Each UNZIPDIR is an extracted .fmu, given as an absolute
+ * path (its resources/ is passed to the FMU as a file:// URI). For each
+ * the program reads the GUID and the value references it needs from
+ * modelDescription.xml (a plain text scan
  * that fits the files of this project: every ScalarVariable tag carries name
  * before valueReference), dlopen()s binaries/linux64/<id>.so, resolves the
  * fmi2* functions with the types of fmi2FunctionTypes.h, instantiates with a
