@@ -8,7 +8,8 @@ order under one header. A run's values depend only on (seed, run index)
 (crates/cosim/src/sweep/rng.rs), so the table equals the one-machine sweep's
 CSV line for line, whatever the chunking and the workers.
 
-    python examples/dask_sweep.py examples/sweeps/monte_carlo_mass_gains.toml \\
+    python3 -m venv venv && venv/bin/pip install "dask[distributed]==2026.11.0"   # on every host
+    venv/bin/python examples/dask_sweep.py examples/sweeps/monte_carlo_mass_gains.toml \\
         --scheduler tcp://scheduler-host:8786 --out target/sweep/mc_dask.csv
 
 Without --scheduler it starts a LocalCluster (--workers processes, one
@@ -65,7 +66,7 @@ def chunks(total: int, size: int) -> list[tuple[int, int]]:
     return [(a, min(a + size, total)) for a in range(0, total, size)]
 
 
-def dask_sweep(client, sweep: str, cli: str = str(DEFAULT_XTASK), fmu_dir: str = str(DEFAULT_FMU_DIR),
+def dask_sweep(client, sweep: str, cli: str = DEFAULT_CLI, fmu_dir: str = str(DEFAULT_FMU_DIR),
                chunk: int = 10, duration: float | None = None) -> str:
     """The sweep's whole CSV text, flown in chunks of `chunk` runs on the
     workers of `client` (a dask.distributed.Client)."""

@@ -1,5 +1,5 @@
 """fmpy's command line on Quadrotor.fmu, exactly as the README shows it
-(section "fmpy's command line"): the rotor commands of
+(the paragraph "fmpy's command line"): the rotor commands of
 examples/fmpy_rotor_commands.csv (a yaw pulse on the counter-clockwise
 rotors 2 and 4, then a collective pulse), no autopilot, and the plot
 `--show-plot` draws. The command is read from the README, so the documented
