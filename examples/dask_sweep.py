@@ -8,7 +8,8 @@ order under one header. A run's values depend only on (seed, run index)
 (crates/cosim/src/sweep/rng.rs), so the table equals the one-machine sweep's
 CSV line for line, whatever the chunking and the workers.
 
-    python examples/dask_sweep.py examples/sweeps/monte_carlo_mass_gains.toml \\
+    python3 -m venv venv && venv/bin/pip install "dask[distributed]==2026.11.0"   # on every host
+    venv/bin/python examples/dask_sweep.py examples/sweeps/monte_carlo_mass_gains.toml \\
         --scheduler tcp://scheduler-host:8786 --out target/sweep/mc_dask.csv
 
 Without --scheduler it starts a LocalCluster (--workers processes, one

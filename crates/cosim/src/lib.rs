@@ -17,8 +17,6 @@
 //! * [`metrics`] — integral square errors and peaks.
 //! * [`sweep`] — grids and seeded Monte Carlo sweeps of a scenario on many
 //!   threads (`quadrotor-fmu sweep`).
-//! * [`fuzz`] — a call-sequence fuzzer over an FMU's C API, its oracles and
-//!   its own model of the FMI 2.0 state machine (`cargo xtask fuzz`).
 //!
 //! ```no_run
 //! use cosim::{Scenario, Simulation};
@@ -32,7 +30,6 @@
 
 pub mod error;
 pub mod fmu_archive;
-pub mod fuzz;
 pub mod library;
 pub mod metrics;
 pub mod recorder;

@@ -34,9 +34,7 @@ use std::sync::Arc;
 use fmi_export::logging::ModelLog;
 use fmi_export::variables::{Access, Causality};
 use fmi_export::FmuModel;
-use quadrotor_plant::dynamics::rotor_targets;
-use quadrotor_plant::interface::PlantVariables;
-use quadrotor_plant::quadrotor::{Quadrotor, MAX_RATE, MAX_SPEED};
+use quadrotor_plant::{rotor_targets, PlantVariables, Quadrotor, MAX_RATE, MAX_SPEED};
 use serde::{Deserialize, Serialize};
 
 use super::discrete::{Columns, Discrete};
@@ -57,6 +55,15 @@ pub const FAR_ROTOR: f64 = 0.1;
 /// central difference of x ↦ x rounds by about ε|x|/h ≈ 1e-8 at the step
 /// sizes of [`crate::linearize()`]; anything larger is a real dependence.
 pub const IDENTITY_ROW: f64 = 1e-6;
+
+/// How many step lengths' Φ, Γ an instance keeps. A host's communication
+/// steps are its own arithmetic: fmpy's t_(n+1) − t_n takes 15 distinct
+/// values a few ulps apart over 40 s at 1 ms (6 of them 95 % of the steps),
+/// and a cache of one recomputed the exponential at nearly every step
+/// (2000 steps through fmpy took 7 to 13 times as long as on the clean
+/// grid; with 8, as long). Each entry is exact for its h: the cache changes
+/// no bit.
+pub const ZOH_CACHE: usize = 8;
 
 /// The linear model of one trim, with what a step reads.
 ///
@@ -142,14 +149,14 @@ impl Linearization {
 pub struct QuadrotorLinear {
     /// Parameters and inputs, under the plant's names, and the outputs after
     /// each step (the plant's variable table reads and writes them here; its
-    /// `body.attitude` is not maintained).
-    pub plant: Quadrotor,
+    /// state's attitude quaternion is not maintained).
+    plant: Quadrotor,
     /// `trim_speed`: horizontal speed over the ground of the trim \[m/s\].
-    pub trim_speed: f64,
+    pub(crate) trim_speed: f64,
     /// `trim_climb_rate`: climb rate of the trim \[m/s\], positive up.
-    pub trim_climb_rate: f64,
+    pub(crate) trim_climb_rate: f64,
     /// `trim_track`: track over the ground and heading of the trim \[rad\].
-    pub trim_track: f64,
+    pub(crate) trim_track: f64,
     /// The wind the trim was computed in (the inputs at initialization) [m/s].
     trim_wind: [f64; 3],
     /// Deviation of the state from the trim (empty before initialization).
@@ -159,9 +166,9 @@ pub struct QuadrotorLinear {
     /// The trim and matrices, rebuilt from the parameters on restore.
     #[serde(skip)]
     linear: Option<Arc<Linearization>>,
-    /// Φ, Γ of the last step length.
+    /// Φ, Γ of the last [`ZOH_CACHE`] step lengths, the latest first.
     #[serde(skip)]
-    zoh: Option<Arc<Discrete>>,
+    zoh: Vec<Arc<Discrete>>,
     /// Scratch for the next state (no allocation per step).
     #[serde(skip)]
     next: Vec<f64>,
@@ -181,7 +188,7 @@ impl Default for QuadrotorLinear {
             dx: Vec::new(),
             far_warned: false,
             linear: None,
-            zoh: None,
+            zoh: Vec::new(),
             next: Vec::new(),
             y: Vec::new(),
         }
@@ -205,6 +212,28 @@ impl QuadrotorLinear {
             plant,
             ..Default::default()
         }
+    }
+
+    /// The plant that holds the parameters, inputs and outputs under the
+    /// plant's names.
+    pub fn plant(&self) -> &Quadrotor {
+        &self.plant
+    }
+
+    /// The plant, to change its parameters and inputs (the parameters take
+    /// effect at [`QuadrotorLinear::initialize`], the inputs at the next
+    /// step).
+    pub fn plant_mut(&mut self) -> &mut Quadrotor {
+        &mut self.plant
+    }
+
+    /// Set the flight condition's parameters `trim_speed` (over the ground)
+    /// \[m/s\], `trim_climb_rate` \[m/s\] and `trim_track` \[rad\]; they
+    /// take effect at [`QuadrotorLinear::initialize`].
+    pub fn set_trim(&mut self, ground_speed: f64, climb_rate: f64, track: f64) {
+        self.trim_speed = ground_speed;
+        self.trim_climb_rate = climb_rate;
+        self.trim_track = track;
     }
 
     /// The flight condition of the parameters, in the trim's wind.
@@ -233,7 +262,7 @@ impl QuadrotorLinear {
         let t = trim(&self.plant, &cond).map_err(|e| format!("the linear model's trim: {e}"))?;
         let model = linearize(&self.plant, &t)?;
         self.linear = Some(Arc::new(Linearization::new(model)?));
-        self.zoh = None;
+        self.zoh.clear();
         Ok(())
     }
 
@@ -241,8 +270,8 @@ impl QuadrotorLinear {
     /// trim's inputs; and 1, the input of the drift column f₀.
     fn input_deviation(&self, lin: &Linearization) -> [f64; 8] {
         let p = &self.plant;
-        let c = rotor_targets(&p.params, &p.inputs());
-        let w = p.wind_ned;
+        let c = rotor_targets(&p.parameters().vehicle, p.inputs());
+        let w = p.inputs().wind_ned;
         let u = [c[0], c[1], c[2], c[3], w[0], w[1], w[2]];
         let u0 = &lin.model.trim.u;
         std::array::from_fn(|k| if k < 7 { u[k] - u0[k] } else { 1.0 })
@@ -252,17 +281,19 @@ impl QuadrotorLinear {
     /// the others y = y_trim + C Δx + D Δu (into `y`, summed column by
     /// column); the inclination from φ and θ.
     fn store_outputs(plant: &mut Quadrotor, lin: &Linearization, dx: &[f64], du: &[f64; 8], y: &mut Vec<f64>) {
+        let (mut x, mut out) = (*plant.state(), *plant.last_outputs());
         for &(sink, k, trim) in &lin.direct {
-            sink.store(plant, trim + dx[k]);
+            sink.store(&mut x, &mut out, trim + dx[k]);
         }
         y.clear();
         y.extend_from_slice(&lin.y_trim);
         lin.c.accumulate(y, dx);
         lin.d.accumulate(y, &du[..7]);
         for (sink, &value) in lin.dense.iter().zip(y.iter()) {
-            sink.store(plant, value);
+            sink.store(&mut x, &mut out, value);
         }
-        store_inclination(plant);
+        store_inclination(&mut out);
+        plant.commit(x, out);
     }
 
     /// The absolute state x_trim + Δx inside the plant's envelope, or why not.
@@ -316,7 +347,7 @@ impl QuadrotorLinear {
     /// Build the model for the parameters and start in the trim.
     pub fn initialize(&mut self) -> Result<(), String> {
         self.plant.initialize()?;
-        self.trim_wind = self.plant.wind_ned;
+        self.trim_wind = self.plant.inputs().wind_ned;
         self.build()?;
         let lin = Arc::clone(self.linear.as_ref().expect("built"));
         self.dx = vec![0.0; lin.n()];
@@ -355,13 +386,18 @@ impl FmuModel for QuadrotorLinear {
         let Some(lin) = self.linear.clone() else {
             return Err("the linear model was not built (fmi2ExitInitializationMode did not succeed)".into());
         };
-        let zoh = match &self.zoh {
-            Some(z) if z.h == h => Arc::clone(z),
-            _ => {
+        let zoh = match self.zoh.iter().position(|z| z.h == h) {
+            Some(i) => {
+                // the latest first: a host's few step lengths stay in front
+                self.zoh[..=i].rotate_right(1);
+                Arc::clone(&self.zoh[0])
+            }
+            None => {
                 let z = Arc::new(
                     Discrete::new(&lin.model.a, &lin.b_drift, h).map_err(|e| format!("at t = {time} s: {e}"))?,
                 );
-                self.zoh = Some(Arc::clone(&z));
+                self.zoh.truncate(ZOH_CACHE - 1);
+                self.zoh.insert(0, Arc::clone(&z));
                 z
             }
         };
@@ -395,7 +431,7 @@ impl FmuModel for QuadrotorLinear {
     fn save_state(&self) -> QuadrotorLinear {
         QuadrotorLinear {
             linear: None,
-            zoh: None,
+            zoh: Vec::new(),
             next: Vec::new(),
             y: Vec::new(),
             ..self.clone()
@@ -410,7 +446,7 @@ impl FmuModel for QuadrotorLinear {
         self.trim_wind = saved.trim_wind;
         self.far_warned = saved.far_warned;
         self.linear = None;
-        self.zoh = None;
+        self.zoh.clear();
         self.dx = Vec::new();
         if !saved.dx.is_empty() {
             if saved.trim_wind.iter().any(|w| !w.is_finite()) {
