@@ -15,6 +15,8 @@
 //! * [`logging`] — log categories, the `"%s"` discipline, the model's log.
 //! * [`resource_uri`] — `fmuResourceLocation` → path.
 //! * [`parameter_file`] — the one policy for files that parameters name.
+//! * [`variant`] — one binary serving another model identifier with other
+//!   start values (a vehicle built from a vehicle file).
 //! * [`fmu_state`] — versioned, pointer-free serialized FMU states.
 //! * [`documentation`] — `documentation/index.html` from the table.
 //! * [`units`] — the units of every model, each defined once.
@@ -36,5 +38,6 @@ pub mod parameter_file;
 pub mod resource_uri;
 pub mod units;
 pub mod variables;
+pub mod variant;
 
 pub use model::{FmuModel, Interface};

@@ -25,6 +25,14 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     /// validated. `resources` is the unpacked `resources/` directory.
     fn instantiate(resources: Option<&Path>, log: &mut dyn ModelLog) -> Result<Self, String>;
 
+    /// After fmi2Instantiate has applied the start values of a model
+    /// variant (`crate::variant`; none for the model itself): load what the
+    /// parameters name from the resources, so that a missing or corrupt file
+    /// makes fmi2Instantiate fail. The default loads nothing.
+    fn load_resources(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+        Ok(())
+    }
+
     /// fmi2ExitInitializationMode: check the parameters as a whole and set the
     /// initial state from them. `start_time` is fmi2SetupExperiment's
     /// startTime (0 if the importer never called it): the time of the

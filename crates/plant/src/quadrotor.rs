@@ -396,18 +396,24 @@ impl FmuModel for Quadrotor {
         super::interface::interface()
     }
 
-    /// With a resource location the default load map is read and
-    /// validated here, so a missing or corrupt map makes fmi2Instantiate
-    /// fail (NULL) with a message that names the file and the fault.
+    /// The plant with its defaults; nothing is read yet (a model variant's
+    /// start values, `loadmap_file` among them, come first:
+    /// [`FmuModel::load_resources`]).
     fn instantiate(resources: Option<&Path>, _log: &mut dyn ModelLog) -> Result<Self, String> {
-        let mut m = Quadrotor {
+        Ok(Quadrotor {
             resources: resources.map(Path::to_path_buf),
             ..Default::default()
-        };
-        if let Some(dir) = resources {
-            m.aero = Some(Arc::new(RotorAero::read(dir, &m.params.loadmap_file)?));
+        })
+    }
+
+    /// With a resource location the load map `loadmap_file` names is read
+    /// and validated here, so a missing or corrupt map makes fmi2Instantiate
+    /// fail (NULL) with a message that names the file and the fault.
+    fn load_resources(&mut self, _log: &mut dyn ModelLog) -> Result<(), String> {
+        if let Some(dir) = self.resources.clone() {
+            self.aero = Some(Arc::new(RotorAero::read(&dir, &self.params.loadmap_file)?));
         }
-        Ok(m)
+        Ok(())
     }
 
     /// Every input and parameter within the ranges of the table (the same

@@ -367,7 +367,8 @@ fn the_blade_element_model_is_built_when_selected_and_its_faults_reported() {
         (RotorModelKind::LoadMap, false),
         (RotorModelKind::BladeElement, true),
     ] {
-        let mut plant = Quadrotor::instantiate(Some(dir.path()), &mut Silent).expect("the map's loads are valid");
+        let mut plant = Quadrotor::instantiate(Some(dir.path()), &mut Silent).unwrap();
+        plant.load_resources(&mut Silent).expect("the map's loads are valid");
         plant.parameters_mut().rotors.rotor_model = model;
         let result = plant.exit_initialization(0.0, &mut Silent);
         if fails {
@@ -389,7 +390,8 @@ fn the_blade_element_model_is_built_when_selected_and_its_faults_reported() {
         rotor_aero::loadmap_binary::encode(&file).unwrap(),
     )
     .unwrap();
-    let e = Quadrotor::instantiate(Some(dir.path()), &mut Silent).expect_err("a polar column is short");
+    let mut plant = Quadrotor::instantiate(Some(dir.path()), &mut Silent).unwrap();
+    let e = plant.load_resources(&mut Silent).expect_err("a polar column is short");
     assert!(e.contains(&name) && e.contains("different lengths"), "{e}");
     // the default map's records build the model the map was computed from
     let aero = common::default_aero();

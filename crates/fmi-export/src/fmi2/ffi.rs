@@ -17,6 +17,7 @@ use crate::fmi2::types::*;
 use crate::logging::{Category, Logger};
 use crate::model::FmuModel;
 use crate::resource_uri::resource_path;
+use crate::variant::Variant;
 
 use fmi2Status::{fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK};
 
@@ -174,16 +175,10 @@ pub unsafe fn instantiate<M: FmuModel>(
             let kind = if fmu_type == FMI2_MODEL_EXCHANGE { "Model Exchange" } else { "an unknown fmuType" };
             return fail(format!("{kind} (fmuType = {fmu_type}) was requested; this FMU provides Co-Simulation only"));
         }
-        let expected = &M::interface().guid;
-        match c_str(guid, "fmuGUID") {
-            Ok(g) if g == expected => {}
-            Ok(g) => {
-                return fail(format!(
-                    "fmuGUID '{g}' does not match this binary's GUID '{expected}' (modelDescription.xml and binary from different builds?)"
-                ))
-            }
+        let given_guid = match c_str(guid, "fmuGUID") {
+            Ok(g) => g,
             Err(e) => return fail(e),
-        }
+        };
         let resources = if resource_location.is_null() {
             None
         } else {
@@ -203,13 +198,43 @@ pub unsafe fn instantiate<M: FmuModel>(
             }
             Some(path)
         };
+        // a model variant (docs/ARCHITECTURE.md §5.7) brings its identity
+        // and start values; its GUID is that of the description they give
+        let variant = match resources.as_deref().map(Variant::read).transpose() {
+            Ok(v) => v.flatten(),
+            Err(e) => return fail(e),
+        };
+        if variant.is_none() && given_guid != M::interface().guid {
+            return fail(format!(
+                "fmuGUID '{given_guid}' does not match this binary's GUID '{}' (modelDescription.xml and binary from different builds?)",
+                M::interface().guid
+            ));
+        }
         let mut model_log = logger.clone();
-        let model = match M::instantiate(resources.as_deref(), &mut model_log) {
+        let mut model = match M::instantiate(resources.as_deref(), &mut model_log) {
             Ok(m) => m,
             Err(e) => return fail(e),
         };
-        let inst = Instance::new(name, logger.clone(), logging_on != FMI2_FALSE, model, resources);
-        inst.log_event(&format!("instantiated {} (GUID {expected})", M::MODEL_IDENTIFIER));
+        let (expected, id) = match &variant {
+            None => (M::interface().guid.clone(), M::MODEL_IDENTIFIER.to_owned()),
+            Some(v) => {
+                if let Err(e) = v.apply(&mut model) {
+                    return fail(format!("{}: {e}", crate::variant::VARIANT_FILE_NAME));
+                }
+                (v.model_description(&model).0, v.model_identifier.clone())
+            }
+        };
+        if given_guid != expected {
+            return fail(format!(
+                "fmuGUID '{given_guid}' does not match the GUID '{expected}' of the model variant {id} its resources describe (modelDescription.xml and {} from different builds, or one of them edited?)",
+                crate::variant::VARIANT_FILE_NAME
+            ));
+        }
+        if let Err(e) = model.load_resources(&mut model_log) {
+            return fail(e);
+        }
+        let inst = Instance::with_guid(name, logger.clone(), logging_on != FMI2_FALSE, model, resources, expected.clone());
+        inst.log_event(&format!("instantiated {id} (GUID {expected})"));
         Box::into_raw(Box::new(inst)) as fmi2Component
     }))
     .unwrap_or(std::ptr::null_mut())

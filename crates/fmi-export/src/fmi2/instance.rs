@@ -37,6 +37,9 @@ pub struct Instance<M: FmuModel> {
     string_cache: Vec<CString>,
     /// The unpacked resources directory.
     pub resources: Option<PathBuf>,
+    /// The GUID this instance was instantiated with: the model's, or its
+    /// variant's (`crate::variant`). FMU states carry it.
+    guid: String,
 }
 
 /// A saved FMU state (fmi2GetFMUstate).
@@ -97,6 +100,18 @@ impl<M: FmuModel> Snapshot<M> {
 impl<M: FmuModel> Instance<M> {
     /// A freshly instantiated instance around `model`.
     pub fn new(name: &str, logger: Logger, logging_on: bool, model: M, resources: Option<PathBuf>) -> Self {
+        Self::with_guid(name, logger, logging_on, model, resources, M::interface().guid.clone())
+    }
+
+    /// [`Instance::new`] of a model variant, whose GUID is `guid`.
+    pub fn with_guid(
+        name: &str,
+        logger: Logger,
+        logging_on: bool,
+        model: M,
+        resources: Option<PathBuf>,
+        guid: String,
+    ) -> Self {
         Instance {
             magic: Self::MAGIC,
             name: name.to_owned(),
@@ -111,6 +126,7 @@ impl<M: FmuModel> Instance<M> {
             initial_state_stale: true,
             string_cache: Vec::new(),
             resources,
+            guid,
         }
     }
 
@@ -527,7 +543,7 @@ impl<M: FmuModel> Instance<M> {
     /// fmi2SerializeFMUstate's bytes (layout: [`crate::fmu_state`]).
     pub fn serialize(&self, s: &Snapshot<M>) -> Result<Vec<u8>, String> {
         fmu_state::encode(&fmu_state::Envelope {
-            guid: M::interface().guid.clone(),
+            guid: self.guid.clone(),
             machine_state: s.state.to_tag(),
             time: s.time,
             stop_time: s.stop_time,
@@ -542,11 +558,10 @@ impl<M: FmuModel> Instance<M> {
     /// before the model sees anything, and the model checks its own part.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
         let e: fmu_state::Envelope<M::State> = fmu_state::decode(bytes)?;
-        if e.guid != M::interface().guid {
+        if e.guid != self.guid {
             return Err(format!(
                 "the FMU state belongs to GUID {}, this FMU is {}",
-                e.guid,
-                M::interface().guid
+                e.guid, self.guid
             ));
         }
         let state = MachineState::from_tag(e.machine_state)

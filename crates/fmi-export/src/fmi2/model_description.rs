@@ -95,6 +95,28 @@ pub(crate) fn start_text<M>(access: &Access<M>, defaults: &M) -> String {
     }
 }
 
+/// What a modelDescription calls its model: the `modelIdentifier` (also
+/// the shared library's name) and the one-line description. A model's own
+/// are its [`FmuModel`] constants ([`Identity::of`]); a model variant
+/// (`crate::variant`) has its own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Identity<'a> {
+    /// `modelIdentifier` and `modelName`.
+    pub model_identifier: &'a str,
+    /// `description`.
+    pub description: &'a str,
+}
+
+impl Identity<'static> {
+    /// The model's own identity.
+    pub fn of<M: FmuModel>() -> Identity<'static> {
+        Identity {
+            model_identifier: M::MODEL_IDENTIFIER,
+            description: M::DESCRIPTION,
+        }
+    }
+}
+
 /// Generate `(guid, modelDescription.xml)`.
 pub fn generate<M: FmuModel>(
     table: &VariableTable<M>,
@@ -102,7 +124,20 @@ pub fn generate<M: FmuModel>(
     experiment: &DefaultExperiment,
     defaults: &M,
 ) -> (String, String) {
-    let body = document::<M>(table, units, experiment, defaults, "@GUID@");
+    generate_as(Identity::of::<M>(), table, units, experiment, defaults)
+}
+
+/// Generate `(guid, modelDescription.xml)` under `identity`: the GUID is a
+/// name-based UUID of the whole description, so a description that differs
+/// in anything (a start value, the identifier) has another GUID.
+pub fn generate_as<M: FmuModel>(
+    identity: Identity,
+    table: &VariableTable<M>,
+    units: &[UnitDefinition],
+    experiment: &DefaultExperiment,
+    defaults: &M,
+) -> (String, String) {
+    let body = document::<M>(identity, table, units, experiment, defaults, "@GUID@");
     let guid = format!(
         "{{{}}}",
         uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes()).hyphenated()
@@ -111,6 +146,7 @@ pub fn generate<M: FmuModel>(
 }
 
 fn document<M: FmuModel>(
+    identity: Identity,
     table: &VariableTable<M>,
     units: &[UnitDefinition],
     experiment: &DefaultExperiment,
@@ -118,13 +154,13 @@ fn document<M: FmuModel>(
     guid: &str,
 ) -> String {
     let mut x = String::new();
-    let id = M::MODEL_IDENTIFIER;
+    let id = identity.model_identifier;
     // `write!` into a String cannot fail.
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
         r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{}" author="quadrotor-fmu developers" version="{}" generationTool="quadrotor-fmu {}" variableNamingConvention="flat">"#,
-        escape(M::DESCRIPTION),
+        escape(identity.description),
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),
     );

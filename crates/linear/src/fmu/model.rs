@@ -366,11 +366,16 @@ impl FmuModel for QuadrotorLinear {
         super::interface::interface()
     }
 
-    /// As Quadrotor.fmu: with a resource location the default load map is
-    /// read and validated here (a missing or corrupt map: NULL, with the
-    /// file and the fault).
+    /// As Quadrotor.fmu: the plant with its defaults, nothing read yet.
     fn instantiate(resources: Option<&Path>, log: &mut dyn ModelLog) -> Result<Self, String> {
         Ok(QuadrotorLinear::with_plant(Quadrotor::instantiate(resources, log)?))
+    }
+
+    /// As Quadrotor.fmu: with a resource location the load map is read and
+    /// validated here (a missing or corrupt map: NULL, with the file and
+    /// the fault).
+    fn load_resources(&mut self, log: &mut dyn ModelLog) -> Result<(), String> {
+        self.plant_mut().load_resources(log)
     }
 
     /// Every input and parameter within the ranges of the table, then
