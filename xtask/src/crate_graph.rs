@@ -14,7 +14,10 @@ use crate::repo_root;
 
 /// The crates that may link the co-simulation master's stack: the master,
 /// the command line and the fuzzer (which load FMUs through it) and xtask.
-const MASTER_CRATES: &[&str] = &["cosim", "quadrotor-fmu", "fmi-fuzz", "xtask"];
+///
+/// The vehicle file's reader may link `toml` too: it is read by the command
+/// line, never by an FMU.
+const MASTER_CRATES: &[&str] = &["cosim", "quadrotor-fmu", "quadrotor-vehicle", "fmi-fuzz", "xtask"];
 /// The master's stack: archives, XML, dynamic loading, scenario files.
 const MASTER_STACK: &[&str] = &["zip", "quick-xml", "libloading", "toml", "tempfile"];
 
@@ -61,6 +64,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "quadrotor-linear",
             "quadrotor-manoeuvre",
             "quadrotor-wind",
+            "quadrotor-vehicle",
             "cosim",
         ],
     ),

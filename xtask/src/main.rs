@@ -114,6 +114,38 @@ fn demo(confined: bool) -> Result<(), String> {
     }
 }
 
+/// `quadrotor-fmu vehicle build` of every file of `examples/vehicles/` into
+/// `target/vehicles/<file stem>/`, with the tuned autopilot's FMU.
+fn build_example_vehicles() -> Result<(), String> {
+    let root = repo_root();
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root.join("examples/vehicles"))
+        .map_err(|e| format!("examples/vehicles: {e}"))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    for file in files {
+        let stem = file
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let started = std::time::Instant::now();
+        let built = quadrotor_fmu::vehicle_build::build(&quadrotor_fmu::vehicle_build::BuildArgs {
+            file: file.clone(),
+            fmu_dir: root.join("target/fmu"),
+            out: Some(root.join("target/vehicles").join(&stem)),
+            autopilot_fmu: true,
+            quiet: true,
+        })?;
+        eprintln!(
+            "xtask: built {} in {:.1} s",
+            built.fmu.display(),
+            started.elapsed().as_secs_f64()
+        );
+    }
+    Ok(())
+}
+
 /// Run one stage of `cargo xtask test`, noting how long it took.
 fn stage<T>(
     times: &mut Vec<(&'static str, f64)>,
@@ -176,6 +208,9 @@ fn test_stages(times: &mut Vec<(&'static str, f64)>, preparing: &mut Option<Prep
     // (crates/cosim/tests/, crates/cli/tests/) drive the packaged .fmu
     // archives, as an importer does.
     let fmus = stage(times, "package (release build, load map)", package::package)?;
+    // the example vehicles, built as a user builds theirs: the Rust tests
+    // (crates/cli/tests/vehicles.rs) and the importer tests read them
+    stage(times, "vehicle build examples/vehicles/*.toml", build_example_vehicles)?;
     stage(times, "cargo test (build and run)", || {
         let mut t = cargo();
         t.args(["test", "--workspace"]);

@@ -98,16 +98,64 @@ pub const REGIONS: &[Region] = &[
     },
 ];
 
+/// How another vehicle's envelope relates to the paper's: rotor speeds
+/// scaled to its motor limit, inflow speeds to its tip speed there (as its
+/// load map's default envelope is, docs/VEHICLE.md). The paper's vehicle is
+/// [`Scale::PAPER`], ones exactly.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scale {
+    /// Rotor-speed factor.
+    pub omega: f64,
+    /// Inflow-speed factor.
+    pub speed: f64,
+}
+
+impl Scale {
+    /// The paper's vehicle.
+    pub const PAPER: Scale = Scale { omega: 1.0, speed: 1.0 };
+
+    /// A vehicle with the motor limit `max_speed` [rad/s] and rotor radius
+    /// `radius` \[m\].
+    pub fn of(max_speed: f64, radius: f64) -> Scale {
+        Scale {
+            omega: max_speed / 1200.0,
+            speed: max_speed * radius / (1200.0 * 0.1905),
+        }
+    }
+}
+
+impl Region {
+    /// The region for a vehicle of scale `k`.
+    pub fn scaled(&self, k: Scale) -> Region {
+        let s = |(a, b): (f64, f64), f: f64| (a * f, b * f);
+        Region {
+            name: self.name,
+            omega: s(self.omega, k.omega),
+            v_axial: s(self.v_axial, k.speed),
+            v_inplane: s(self.v_inplane, k.speed),
+        }
+    }
+}
+
 /// The samples of the flight envelope (module docs) of `map`, `radius` its
 /// rotor radius, for a vehicle hovering at `omega_hover`.
 pub fn samples(map: &LoadMap, omega_hover: f64, axes: &rotor_aero::loadmap::Axes) -> Vec<Sample> {
+    samples_scaled(map, omega_hover, axes, Scale::PAPER)
+}
+
+/// [`samples`] for a vehicle of scale `k`: the paper's envelope scaled.
+pub fn samples_scaled(map: &LoadMap, omega_hover: f64, axes: &rotor_aero::loadmap::Axes, k: Scale) -> Vec<Sample> {
     let rho = map.reference_density;
     let hover = map.lookup(omega_hover, 0.0, 0.0, rho).0.thrust;
+    let region = REGIONS[0].scaled(k);
+    let (o_lo, o_hi) = region.omega;
+    let (a_lo, a_hi) = region.v_axial;
+    let v_max = region.v_inplane.1;
     let mut out = Vec::new();
-    for &omega in axes.omega.iter().filter(|&&o| (300.0..=1200.0).contains(&o)) {
+    for &omega in axes.omega.iter().filter(|&&o| (o_lo..=o_hi).contains(&o)) {
         for &v_inplane in &axes.v_inplane {
-            for &v_axial in axes.v_axial.iter().filter(|&&v| (-4.0..=20.0).contains(&v)) {
-                if v_axial.hypot(v_inplane) > 25.0 {
+            for &v_axial in axes.v_axial.iter().filter(|&&v| (a_lo..=a_hi).contains(&v)) {
+                if v_axial.hypot(v_inplane) > v_max {
                     continue;
                 }
                 let (loads, clamped) = map.lookup(omega, v_inplane, v_axial, rho);
@@ -231,18 +279,28 @@ pub fn run(args: &FitArgs) -> Result<(Fit, String), String> {
 /// Fit the map `file`, and the text of the report; `omega_hover` sets the
 /// thrust band (default: the autopilot's `omega_hover`).
 pub fn run_on(file: &LoadMapFile, omega_hover: Option<f64>) -> Result<(Fit, String), String> {
+    run_scaled(file, omega_hover, Scale::PAPER)
+}
+
+/// [`run_on`] for a vehicle of scale `k`.
+pub fn run_scaled(file: &LoadMapFile, omega_hover: Option<f64>, k: Scale) -> Result<(Fit, String), String> {
     let map = LoadMap::from_file(file, "load map")?;
     let radius = 0.5 * file.propeller.diameter;
     let omega_hover = omega_hover.unwrap_or(AutopilotParams::default().omega_hover);
-    let s = samples(&map, omega_hover, &file.axes);
+    let s = samples_scaled(&map, omega_hover, &file.axes, k);
     let fit = fit(&s, radius)?;
     let m = rounded(&fit.model);
     let mut out = String::new();
     out.push_str(&format!(
         "autopilot thrust model T = k_T W^2 (1 + c_ax l + c_ip m + c_ax2 l^2 + c_ip2 m^2 + c_axip l m), l = V_ax/(W R), m = V_ip/(W R)\n\
-         fitted to {} samples of the map ({}; W 300..1200 rad/s, V_ax -4..20 m/s, |V| <= 25 m/s, T within 0.5..4 x T(omega_hover = {omega_hover} rad/s))\n\n",
+         fitted to {} samples of the map ({}; W {}..{} rad/s, V_ax {}..{} m/s, |V| <= {} m/s, T within 0.5..4 x T(omega_hover = {omega_hover} rad/s))\n\n",
         s.len(),
-        file.propeller.name
+        file.propeller.name,
+        REGIONS[0].scaled(k).omega.0,
+        REGIONS[0].scaled(k).omega.1,
+        REGIONS[0].scaled(k).v_axial.0,
+        REGIONS[0].scaled(k).v_axial.1,
+        REGIONS[0].scaled(k).v_inplane.1,
     ));
     out.push_str(&format!(
         "  k_T (information; cancels from the law) = {:.6e} N s^2/rad^2\n",
@@ -264,8 +322,8 @@ pub fn run_on(file: &LoadMapFile, omega_hover: Option<f64>) -> Result<(Fit, Stri
         "  {:<28} {:>7} {:>9} {:>9}\n",
         "region", "samples", "max", "rms"
     ));
-    for r in REGIONS {
-        let (n, max, rms) = errors(&fit, &s, r);
+    for r in REGIONS.iter().map(|r| r.scaled(k)) {
+        let (n, max, rms) = errors(&fit, &s, &r);
         out.push_str(&format!(
             "  {:<28} {n:>7} {:>8.2}% {:>8.2}%   (W {:?}, V_ax {:?}, V_ip {:?})\n",
             r.name,

@@ -17,7 +17,7 @@ use wind::Wind;
 /// One FMU the project ships.
 pub struct FmuSpec {
     /// modelIdentifier (= shared-library name).
-    pub id: &'static str,
+    pub id: String,
     /// Cargo package of its cdylib.
     pub crate_name: &'static str,
     /// modelDescription.xml.
@@ -56,14 +56,14 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
     let w = Wind::default();
     Ok(vec![
         FmuSpec {
-            id: Quadrotor::MODEL_IDENTIFIER,
+            id: Quadrotor::MODEL_IDENTIFIER.to_owned(),
             crate_name: "quadrotor-fmu-plant",
             model_description: Quadrotor::interface().model_description.clone(),
             documentation: documentation::html::<Quadrotor>(quadrotor_plant::interface::DOCUMENTATION_HTML, &q),
             resources,
         },
         FmuSpec {
-            id: QuadrotorLinear::MODEL_IDENTIFIER,
+            id: QuadrotorLinear::MODEL_IDENTIFIER.to_owned(),
             crate_name: "quadrotor-fmu-linear",
             model_description: QuadrotorLinear::interface().model_description.clone(),
             documentation: documentation::html::<QuadrotorLinear>(
@@ -73,7 +73,7 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             resources: linear_resources,
         },
         FmuSpec {
-            id: Autopilot::MODEL_IDENTIFIER,
+            id: Autopilot::MODEL_IDENTIFIER.to_owned(),
             crate_name: "quadrotor-fmu-autopilot",
             model_description: Autopilot::interface().model_description.clone(),
             documentation: documentation::html::<Autopilot>(quadrotor_autopilot::interface::DOCUMENTATION_HTML, &a),
@@ -83,7 +83,7 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             )],
         },
         FmuSpec {
-            id: Manoeuvre::MODEL_IDENTIFIER,
+            id: Manoeuvre::MODEL_IDENTIFIER.to_owned(),
             crate_name: "quadrotor-fmu-manoeuvre",
             model_description: Manoeuvre::interface().model_description.clone(),
             documentation: documentation::html::<Manoeuvre>(manoeuvre::interface::DOCUMENTATION_HTML, &m),
@@ -99,7 +99,7 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             ],
         },
         FmuSpec {
-            id: Wind::MODEL_IDENTIFIER,
+            id: Wind::MODEL_IDENTIFIER.to_owned(),
             crate_name: "quadrotor-fmu-wind",
             model_description: Wind::interface().model_description.clone(),
             documentation: documentation::html::<Wind>(wind::interface::DOCUMENTATION_HTML, &w),

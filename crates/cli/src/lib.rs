@@ -19,6 +19,10 @@
 //! * [`loadmap`] — the default load map and the rotor model's report
 //!   against the measurements; [`fit_rotor`] the autopilot's thrust model
 //!   fitted to a map.
+//! * [`vehicle_build`] — a vehicle file made into its own FMU, an autopilot
+//!   tuned for it ([`autopilot_tuning`]) and a report ([`vehicle_report`]);
+//!   [`specifications`] the autopilot's step specifications, flown
+//!   in-process.
 //! * [`scenarios`] — the example scenarios, built into the binary.
 //! * [`figures`] — PNG figures of recorded flights.
 //! * [`fmu_package`] — writing an `.fmu` archive (model description,
@@ -28,6 +32,7 @@
 //!   the list of confined flights: what the tests of the pair use.
 #![warn(missing_docs)]
 
+pub mod autopilot_tuning;
 pub mod closed_loop;
 pub mod confined;
 pub mod cosim_cmd;
@@ -41,8 +46,11 @@ pub mod loadmap;
 pub mod manoeuvre;
 pub mod replay;
 pub mod scenarios;
+pub mod specifications;
 pub mod ssp;
 pub mod sweep;
+pub mod vehicle_build;
+pub mod vehicle_report;
 
 use std::path::{Path, PathBuf};
 

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use quadrotor_fmu::{cosim_cmd, demo, demo_confined, fit_rotor, linearize, loadmap, replay, ssp, sweep};
+use quadrotor_fmu::{cosim_cmd, demo, demo_confined, fit_rotor, linearize, loadmap, replay, ssp, sweep, vehicle_build};
 
 /// Fly the quadrotor FMUs: the paper's evaluation, any scenario or sweep through the
 /// co-simulation master, SSP archives, trim and linearization, the load map.
@@ -37,6 +37,10 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Your vehicle from one file (docs/VEHICLE.md): `vehicle build FILE.toml` writes its FMU, an
+    /// autopilot parameter set tuned for it and a report.
+    #[command(subcommand)]
+    Vehicle(vehicle_build::VehicleCommand),
     /// The evaluation flight as one self-contained HTML page (3-D replay, plots, table) from the
     /// demo's CSVs.
     Replay(replay::ReplayArgs),
@@ -78,6 +82,7 @@ fn main() -> ExitCode {
             fmu_dir,
             out,
         } => demo_confined::run(&fmu_dir, &out.unwrap_or_else(|| "target/demo/confined".into())),
+        Command::Vehicle(c) => vehicle_build::run(c),
         Command::Replay(args) => replay::replay(args),
         Command::Cosim(args) => cosim_cmd::cosim(args),
         Command::Sweep(args) => sweep::sweep(args),

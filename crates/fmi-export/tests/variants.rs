@@ -136,9 +136,11 @@ fn resources_with(variant: &str, tag: &str) -> (PathBuf, String) {
 }
 
 fn doubled() -> (Variant, String) {
-    let mut m = Plain::default();
-    m.gain = 2.0;
-    m.label = "doubled".into();
+    let m = Plain {
+        gain: 2.0,
+        label: "doubled".into(),
+        ..Default::default()
+    };
     let v = Variant::of("Doubled", "the test model with twice the gain", &m, &Plain::default());
     let (guid, xml) = v.model_description(&m);
     assert!(xml.contains(r#"modelIdentifier="Doubled""#) && xml.contains(&guid));

@@ -1,0 +1,263 @@
+//! An autopilot tuned for a vehicle by a stated method
+//! (docs/ARCHITECTURE.md §4.8): each loop keeps the crossover and the
+//! margins it has on the paper's vehicle.
+//!
+//! The autopilot's inner loops act on the rotor speeds through the mixer
+//! (eqs. 5–7). Linearized at hover, a rotor-speed increment of the cyclic
+//! or collective signal gives an angular or vertical acceleration in
+//! proportion to the loop's control effectiveness (the autopilot's
+//! parameter documentation, `quadrotor_autopilot::params`):
+//!
+//! * roll and pitch: b ∝ dT/dΩ · l / I_xx (I_yy);
+//! * yaw: b ∝ dQ/dΩ / I_zz;
+//! * climb: b ∝ dT/dΩ / m,
+//!
+//! with the hover slopes of the vehicle's own load map through its hover
+//! point, dT/dΩ = 2 T_H/Ω_H = m g/(2 Ω_H) and dQ/dΩ = 2 Q_H/Ω_H (the
+//! slopes of T = k Ω² through the hover point; the default vehicle's
+//! documented ones). A loop's open-loop gain is its controller's gain times
+//! b, so scaling each loop's gains by b_paper/b_vehicle keeps its open-loop
+//! transfer function — crossover, phase and gain margins — as long as the
+//! rest of the loop (the motor lag, the sample time) is the same; the
+//! report states the vehicle's motor lag against the paper's. The outer
+//! loops (velocity, altitude) act through attitude and climb-rate demands
+//! whose response the inner loops keep: their gains stay. The command
+//! limits follow the vehicle (its hover speed and motor limit), and the
+//! flight-velocity coupling's thrust model is fitted to the vehicle's map
+//! ([`crate::fit_rotor`]).
+
+use std::fmt::Write as _;
+
+use fmi_export::FmuModel;
+use quadrotor_autopilot::Autopilot;
+
+use crate::closed_loop::{get_real, set_real};
+use crate::vehicle_build::VehiclePlant;
+
+/// The paper's vehicle, as the autopilot's defaults are tuned for it.
+pub mod paper {
+    /// Mass \[kg\].
+    pub const MASS: f64 = quadrotor_plant::DEFAULT_MASS;
+    /// Principal inertia [kg·m²].
+    pub const INERTIA: [f64; 3] = [0.077, 0.077, 0.142];
+    /// Arm length \[m\].
+    pub const ARM: f64 = 0.30;
+    /// Hover rotor speed [rad/s].
+    pub const OMEGA_HOVER: f64 = quadrotor_plant::DESIGN_HOVER_OMEGA;
+    /// Hover torque of a rotor [N·m].
+    pub const HOVER_TORQUE: f64 = quadrotor_plant::DEFAULT_HOVER_TORQUE;
+    /// Motor time constant \[s\].
+    pub const MOTOR_TIME_CONSTANT: f64 = 0.03;
+}
+
+/// Standard gravity [m/s²].
+const G: f64 = 9.80665;
+
+/// Control effectiveness of the loops (the common factors of the mixer
+/// left out: only ratios are used).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Effectiveness {
+    /// dT/dΩ · l / I_xx [1/(rad·s)].
+    pub roll: f64,
+    /// dT/dΩ · l / I_yy.
+    pub pitch: f64,
+    /// dQ/dΩ / I_zz.
+    pub yaw: f64,
+    /// dT/dΩ / m [m/(s·rad)].
+    pub climb: f64,
+}
+
+impl Effectiveness {
+    /// From mass, inertia, arm, hover speed and hover torque.
+    pub fn of(mass: f64, inertia: [f64; 3], arm: f64, omega_hover: f64, hover_torque: f64) -> Effectiveness {
+        let dt = mass * G / (2.0 * omega_hover);
+        let dq = 2.0 * hover_torque / omega_hover;
+        Effectiveness {
+            roll: dt * arm / inertia[0],
+            pitch: dt * arm / inertia[1],
+            yaw: dq / inertia[2],
+            climb: dt / mass,
+        }
+    }
+
+    /// The paper's vehicle's.
+    pub fn paper() -> Effectiveness {
+        Effectiveness::of(
+            paper::MASS,
+            paper::INERTIA,
+            paper::ARM,
+            paper::OMEGA_HOVER,
+            paper::HOVER_TORQUE,
+        )
+    }
+}
+
+/// The tuned parameters and how they came about.
+#[derive(Debug, Clone)]
+pub struct Tuning {
+    /// (autopilot parameter, value), every one that differs from the
+    /// default, in the table's order.
+    pub values: Vec<(String, f64)>,
+    /// The paper's and the vehicle's effectiveness.
+    pub effectiveness: (Effectiveness, Effectiveness),
+    /// The thrust model's fit to the vehicle's map: (max, rms) relative
+    /// error over the evaluation region.
+    pub thrust_fit: (f64, f64),
+    /// The vehicle's motor lag against the paper's \[s\].
+    pub motor_time_constant: (f64, f64),
+}
+
+/// The autopilot parameters scaled with each loop's effectiveness.
+const ROLL: [&str; 2] = ["kp_phi", "kd_phi"];
+const PITCH: [&str; 2] = ["kp_theta", "kd_theta"];
+const YAW: [&str; 4] = ["kp_psi", "ki_psi", "kd_psi", "k_wf"];
+const CLIMB: [&str; 3] = ["kp_w", "ki_w", "kd_w"];
+
+/// `x` to 4 significant digits: a gain needs no more, and the paper's own
+/// vehicle (whose mass and hover torque are written to 7 digits) gets the
+/// defaults exactly.
+fn significant(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let e = x.abs().log10().floor() as i32 - 3;
+    let scale = 10f64.powi(-e);
+    (x * scale).round() / scale
+}
+
+/// Tune the autopilot for the vehicle of `vp`.
+pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
+    let v = &vp.vehicle;
+    let paper = Effectiveness::paper();
+    let mine = Effectiveness::of(
+        v.airframe.mass,
+        v.airframe.inertia,
+        v.airframe.arm_length,
+        v.hover.omega_hover,
+        v.hover.hover_torque,
+    );
+    let defaults = Autopilot::default();
+    let mut values: Vec<(String, f64)> = Vec::new();
+    let mut push = |name: &str, x: f64| values.push((name.to_owned(), x));
+    for (names, ratio) in [
+        (&ROLL[..], paper.roll / mine.roll),
+        (&PITCH[..], paper.pitch / mine.pitch),
+        (&YAW[..], paper.yaw / mine.yaw),
+        (&CLIMB[..], paper.climb / mine.climb),
+    ] {
+        for n in names {
+            push(n, significant(get_real(&defaults, n)? * ratio));
+        }
+    }
+    let omega_hover = (v.hover.omega_hover * 10.0).round() / 10.0;
+    let speed_ratio = omega_hover / paper::OMEGA_HOVER;
+    push("omega_hover", omega_hover);
+    push("omega_max", v.motors.max_speed);
+    push(
+        "omega_min",
+        significant(get_real(&defaults, "omega_min")? * speed_ratio),
+    );
+    push(
+        "max_yaw_command",
+        significant(get_real(&defaults, "max_yaw_command")? * speed_ratio),
+    );
+    let scale = crate::fit_rotor::Scale::of(v.motors.max_speed, v.rotor.geometry.radius);
+    let (fit, _) = crate::fit_rotor::run_scaled(&vp.map_file, Some(v.hover.omega_hover), scale)?;
+    let m = crate::fit_rotor::rounded(&fit.model);
+    push("thrust_model_radius", v.rotor.geometry.radius);
+    for (n, x) in [
+        ("thrust_model_c_ax", m.c_ax),
+        ("thrust_model_c_ip", m.c_ip),
+        ("thrust_model_c_ax2", m.c_ax2),
+        ("thrust_model_c_ip2", m.c_ip2),
+        ("thrust_model_c_axip", m.c_axip),
+    ] {
+        push(n, x);
+    }
+    let samples = crate::fit_rotor::samples_scaled(&vp.map, v.hover.omega_hover, &vp.map_file.axes, scale);
+    let (_, max, rms) = crate::fit_rotor::errors(&fit, &samples, &crate::fit_rotor::REGIONS[1].scaled(scale));
+    // order as the table, keep what differs from the defaults
+    let table = &Autopilot::interface().table;
+    let mut ordered: Vec<(String, f64)> = Vec::new();
+    for var in table.all() {
+        if let Some((n, x)) = values.iter().find(|(n, _)| n == var.name) {
+            if get_real(&defaults, n)? != *x {
+                ordered.push((n.clone(), *x));
+            }
+        }
+    }
+    let t = Tuning {
+        values: ordered,
+        effectiveness: (paper, mine),
+        thrust_fit: (max, rms),
+        motor_time_constant: (paper::MOTOR_TIME_CONSTANT, v.motors.time_constant),
+    };
+    t.autopilot()?; // the values pass the autopilot's own checks
+    Ok(t)
+}
+
+impl Tuning {
+    /// The autopilot with the tuned values (through its table's setters and
+    /// ranges).
+    pub fn autopilot(&self) -> Result<Autopilot, String> {
+        let mut a = Autopilot::default();
+        for (n, x) in &self.values {
+            set_real(&mut a, n, *x)?;
+        }
+        Autopilot::interface()
+            .table
+            .check_values(&a)
+            .map_err(|e| format!("the tuned autopilot: {e}"))?;
+        Ok(a)
+    }
+
+    /// The values as an SSP 1.0 parameter set (`.ssv`).
+    pub fn ssv(&self, vehicle: &str) -> String {
+        let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+        let _ = writeln!(
+            s,
+            "<ssv:ParameterSet xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{vehicle}_autopilot\">"
+        );
+        s.push_str("  <ssv:Parameters>\n");
+        for (n, x) in &self.values {
+            let _ = writeln!(
+                s,
+                "    <ssv:Parameter name=\"{n}\"><ssv:Real value=\"{}\"/></ssv:Parameter>",
+                fmi_export::fmi2::model_description::real(*x)
+            );
+        }
+        s.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+        s
+    }
+
+    /// The values as the `[fmu.start]` table of a scenario's autopilot.
+    pub fn start_table(&self) -> String {
+        let mut s =
+            String::from("# the autopilot tuned for the vehicle: its [fmu.start] values in a scenario\n[fmu.start]\n");
+        for (n, x) in &self.values {
+            let _ = writeln!(s, "{n} = {x:?}");
+        }
+        s
+    }
+
+    /// A scenario flying the vehicle's FMU with the tuned autopilot: hover
+    /// at 20 m for 10 s, then a 2 m/s forward step.
+    pub fn hover_scenario(&self, vehicle: &str) -> String {
+        let mut s = format!(
+            "# {vehicle} and Autopilot.fmu with the gains tuned for it: a hover at 20 m, then 2 m/s forward.\n\
+             # quadrotor-fmu cosim {vehicle}_hover.toml --fmu-dir DIR (DIR holding {vehicle}.fmu and Autopilot.fmu)\n\
+             name = \"{vehicle}_hover\"\nduration = 20.0\nstep = 0.001\n\n\
+             [[fmu]]\ninstance = \"plant\"\nfile = \"{vehicle}.fmu\"\n[fmu.start]\nz0 = -20.0\n\n\
+             [[fmu]]\ninstance = \"autopilot\"\nfile = \"Autopilot.fmu\"\n[fmu.start]\nmode = 0\n"
+        );
+        for (n, x) in &self.values {
+            let _ = writeln!(s, "{n} = {x:?}");
+        }
+        s.push_str(
+            "\n[connections]\nby_name = [[\"plant\", \"autopilot\"], [\"autopilot\", \"plant\"]]\n\n\
+             [[input]]\nvariable = \"autopilot.u_ref\"\npoints = [[0.0, 0.0], [10.0, 0.0], [10.0, 2.0]]\n\n\
+             [output]\nvariables = [\"plant.altitude\", \"plant.v_n\", \"plant.psi\", \"plant.phi\", \"plant.theta\"]\ncsv_interval = 0.01\n",
+        );
+        s
+    }
+}
