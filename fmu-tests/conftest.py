@@ -124,14 +124,36 @@ def lin_unzipdir(lin_fmu_path, tmp_path_factory) -> Path:
     return Path(extract(str(lin_fmu_path), tmp_path_factory.mktemp("linear_fmu")))
 
 
-@pytest.fixture(params=["Quadrotor", "QuadrotorLinear"])
+# the example vehicles' FMUs (examples/vehicles/*.toml, built by cargo xtask
+# test into target/vehicles/<stem>/): model variants of Quadrotor.fmu's binary
+VEHICLE_STEMS = ["paper", "quad500_apc11x4.7sf", "micro_apc4.2x4", "heavy_apc16x8e", "stand10_pitch_only"]
+
+
+def vehicle_fmu(stem: str) -> Path:
+    """The plant FMU of the example vehicle `stem` (missing FAILS)."""
+    d = REPO / "target" / "vehicles" / stem
+    found = [f for f in sorted(d.glob("*.fmu")) if not f.stem.endswith("Autopilot")] if d.is_dir() else []
+    if not found:
+        pytest.fail(f"{d}: no vehicle FMU (cargo xtask test builds the example vehicles: quadrotor-fmu vehicle "
+                    f"build examples/vehicles/{stem}.toml --out target/vehicles/{stem} --autopilot-fmu)",
+                    pytrace=False)
+    return found[0]
+
+
+@pytest.fixture(params=["Quadrotor", "QuadrotorLinear"] + [f"vehicle:{s}" for s in VEHICLE_STEMS])
 def plant_fmu(request):
     """(path, modelDescription) of each plant FMU in turn: the importer
-    tests that fly a hover run on Quadrotor.fmu and on QuadrotorLinear.fmu,
-    which has the same variables."""
+    tests that fly a hover run on Quadrotor.fmu, on QuadrotorLinear.fmu,
+    which has the same variables, and on each example vehicle's FMU (the
+    plant with its own map and parameters, hovering at its default
+    inputs)."""
+    from fmpy import read_model_description
     if request.param == "Quadrotor":
         return request.getfixturevalue("fmu_path"), request.getfixturevalue("md")
-    return request.getfixturevalue("lin_fmu_path"), request.getfixturevalue("lin_md")
+    if request.param == "QuadrotorLinear":
+        return request.getfixturevalue("lin_fmu_path"), request.getfixturevalue("lin_md")
+    path = vehicle_fmu(request.param.split(":", 1)[1])
+    return path, read_model_description(str(path), validate=False)
 
 
 @pytest.fixture(scope="session")

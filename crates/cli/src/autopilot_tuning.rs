@@ -129,12 +129,17 @@ fn significant(x: f64) -> f64 {
 pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
     let v = &vp.vehicle;
     let paper = Effectiveness::paper();
+    let hover_torque = vp
+        .map
+        .lookup(vp.omega_hover, 0.0, 0.0, crate::vehicle_build::REFERENCE_DENSITY)
+        .0
+        .torque;
     let mine = Effectiveness::of(
         v.airframe.mass,
         v.airframe.inertia,
         v.airframe.arm_length,
-        v.hover.omega_hover,
-        v.hover.hover_torque,
+        vp.omega_hover,
+        hover_torque,
     );
     let defaults = Autopilot::default();
     let mut values: Vec<(String, f64)> = Vec::new();
@@ -149,7 +154,7 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
             push(n, significant(get_real(&defaults, n)? * ratio));
         }
     }
-    let omega_hover = (v.hover.omega_hover * 10.0).round() / 10.0;
+    let omega_hover = (vp.omega_hover * 10.0).round() / 10.0;
     let speed_ratio = omega_hover / paper::OMEGA_HOVER;
     push("omega_hover", omega_hover);
     push("omega_max", v.motors.max_speed);
@@ -162,7 +167,7 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
         significant(get_real(&defaults, "max_yaw_command")? * speed_ratio),
     );
     let scale = crate::fit_rotor::Scale::of(v.motors.max_speed, v.rotor.geometry.radius);
-    let (fit, _) = crate::fit_rotor::run_scaled(&vp.map_file, Some(v.hover.omega_hover), scale)?;
+    let (fit, _) = crate::fit_rotor::run_scaled(&vp.map_file, Some(vp.omega_hover), scale)?;
     let m = crate::fit_rotor::rounded(&fit.model);
     push("thrust_model_radius", v.rotor.geometry.radius);
     for (n, x) in [
@@ -174,7 +179,7 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
     ] {
         push(n, x);
     }
-    let samples = crate::fit_rotor::samples_scaled(&vp.map, v.hover.omega_hover, &vp.map_file.axes, scale);
+    let samples = crate::fit_rotor::samples_scaled(&vp.map, vp.omega_hover, &vp.map_file.axes, scale);
     let (_, max, rms) = crate::fit_rotor::errors(&fit, &samples, &crate::fit_rotor::REGIONS[1].scaled(scale));
     // order as the table, keep what differs from the defaults
     let table = &Autopilot::interface().table;

@@ -76,6 +76,35 @@ pub struct VehiclePlant {
     pub plant: Quadrotor,
     /// The map's file name in the FMU's resources.
     pub map_name: String,
+    /// The rotor speed at which four rotors of the map carry the weight at
+    /// the reference density [rad/s]: the plant's hover, the rotor
+    /// commands' start values ([`hover_command`]).
+    pub omega_hover: f64,
+}
+
+/// The rotor speed at which four rotors of `map` carry `weight` \[N\] in
+/// still air at the reference density: bisection on the map's static thrust
+/// (which grows with Ω), to the last bit. Rounded to 0.01 rad/s when that
+/// keeps the thrust within 1e-7 of the weight (the precision the paper's
+/// vehicle's mass is written with: it hovers at 600 rad/s exactly).
+pub fn hover_command(map: &LoadMap, weight: f64, omega_max: f64) -> f64 {
+    let thrust = |w: f64| 4.0 * map.lookup(w, 0.0, 0.0, REFERENCE_DENSITY).0.thrust;
+    let (mut lo, mut hi) = (0.0f64, omega_max);
+    while hi - lo > 1e-12 * omega_max {
+        let mid = 0.5 * (lo + hi);
+        if thrust(mid) < weight {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let exact = 0.5 * (lo + hi);
+    let rounded = (exact * 100.0).round() / 100.0;
+    if (thrust(rounded) - weight).abs() <= 1e-7 * weight {
+        rounded
+    } else {
+        exact
+    }
 }
 
 /// Generate the vehicle's load map (`progress(done, total)` after each
@@ -95,8 +124,13 @@ pub fn plant_of(v: Vehicle, map_file: LoadMapFile) -> Result<VehiclePlant, Strin
     let mut plant = Quadrotor::with_aero(Arc::new(aero));
     let a = &v.airframe;
     let m = &v.motors;
-    let (hover, _) = map.lookup(v.hover.omega_hover, 0.0, 0.0, REFERENCE_DENSITY);
-    let w2 = v.hover.omega_hover * v.hover.omega_hover;
+    let omega_hover = hover_command(
+        &map,
+        v.airframe.mass * quadrotor_plant::STANDARD_GRAVITY,
+        v.motors.max_speed,
+    );
+    let (hover, _) = map.lookup(omega_hover, 0.0, 0.0, REFERENCE_DENSITY);
+    let w2 = omega_hover * omega_hover;
     let mut reals: Vec<(&str, f64)> = vec![
         ("mass", a.mass),
         ("Ixx", a.inertia[0]),
@@ -113,6 +147,11 @@ pub fn plant_of(v: Vehicle, map_file: LoadMapFile) -> Result<VehiclePlant, Strin
         ("k_torque", hover.torque / w2),
         ("rotor_radius", v.rotor.geometry.radius),
     ];
+    // the rotor commands start at the map's hover speed: the plant alone
+    // hovers with its default inputs, as the default plant does at 600 rad/s
+    for name in ["omega_cmd_1", "omega_cmd_2", "omega_cmd_3", "omega_cmd_4"] {
+        reals.push((name, omega_hover));
+    }
     if let Some(g) = &v.gear {
         reals.push(("gear_radius", g.radius));
         reals.push(("gear_depth", g.depth));
@@ -140,6 +179,7 @@ pub fn plant_of(v: Vehicle, map_file: LoadMapFile) -> Result<VehiclePlant, Strin
         map,
         plant,
         map_name,
+        omega_hover,
     })
 }
 

@@ -49,7 +49,7 @@ pub const VARIANT_FILE_NAME: &str = "variant.txt";
 /// The first line of a variant file.
 const HEADER: &str = "# quadrotor-fmu model variant";
 
-/// A model variant: an identity and start values of parameters.
+/// A model variant: an identity and start values of parameters and inputs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variant {
     /// The `modelIdentifier`: letters, digits and `_`, not starting with a
@@ -63,14 +63,14 @@ pub struct Variant {
 
 impl Variant {
     /// A variant of `M` named `model_identifier` with `starts` taken from
-    /// `model`'s current parameter values: every parameter whose value
+    /// `model`'s current values: every parameter and input whose value
     /// differs from `M`'s defaults (as the modelDescription writes it).
     pub fn of<M: FmuModel>(model_identifier: &str, description: &str, model: &M, defaults: &M) -> Variant {
         let table = &M::interface().table;
         let starts = table
             .all()
             .iter()
-            .filter(|v| v.causality == Causality::Parameter && v.variability != Variability::Constant)
+            .filter(|v| settable(v.causality, v.variability))
             .filter_map(|v| {
                 let now = value_text(&v.access, model);
                 (now != value_text(&v.access, defaults)).then(|| (v.name.to_owned(), now))
@@ -154,8 +154,10 @@ impl Variant {
             let v = table
                 .by_name(name)
                 .ok_or_else(|| format!("the variant sets '{name}', which {} has not", M::MODEL_IDENTIFIER))?;
-            if v.causality != Causality::Parameter || v.variability == Variability::Constant {
-                return Err(format!("the variant sets '{name}', which is not a parameter"));
+            if !settable(v.causality, v.variability) {
+                return Err(format!(
+                    "the variant sets '{name}', which is not a parameter or an input"
+                ));
             }
             let bad = |what: &str| format!("the variant's {name} = '{text}' is not {what}");
             match &v.access {
@@ -219,6 +221,12 @@ impl Variant {
         let text = VARIANT_FILE.read_text(VARIANT_FILE_NAME, Some(resources))?;
         Variant::parse(&text, VARIANT_FILE_NAME).map(Some)
     }
+}
+
+/// What a variant may give a start value: parameters and inputs (both
+/// have one in the modelDescription and may be set before initialization).
+fn settable(causality: Causality, variability: Variability) -> bool {
+    matches!(causality, Causality::Parameter | Causality::Input) && variability != Variability::Constant
 }
 
 /// A parameter's value as the modelDescription's `start` writes it.

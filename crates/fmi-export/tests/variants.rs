@@ -197,7 +197,7 @@ fn a_variant_that_sets_what_it_may_not_is_refused_naming_it() {
     for (text, fault) in [
         ("start gain = 20", "gain"), // out of its range [0, 10]
         ("start gain = fast", "is not a number"),
-        ("start y = 1", "'y', which is not a parameter"),
+        ("start y = 1", "'y', which is not a parameter or an input"),
         ("start nope = 1", "'nope', which Plain has not"),
     ] {
         let file = format!("# quadrotor-fmu model variant\nmodel_identifier = Bad\ndescription = d\n{text}\n");

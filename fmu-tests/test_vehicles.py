@@ -1,0 +1,135 @@
+"""The FMUs of the example vehicles (examples/vehicles/*.toml, built by
+`cargo xtask test` into target/vehicles/<stem>/ with `quadrotor-fmu vehicle
+build --autopilot-fmu`): fmpy's validation of the vehicle and of its tuned
+autopilot, the plant alone hovering at its default inputs, and the vehicle
+and its tuned autopilot flown as a pair through fmpy's FMU2Slave and
+through the project's master. (fmu-manipulation-toolbox's checker, libcosim,
+Ecos and the C host run on every vehicle FMU through conftest.py's
+`plant_fmu` fixture, as on Quadrotor.fmu.)
+
+Each vehicle FMU is a model variant of Quadrotor.fmu's binary: another
+modelIdentifier and GUID, the same variables. Tolerances: the plant alone
+starts at its hover speed and holds 50 m within 1 cm over 2 s (its trim is
+the map's hover node to 0.01 rad/s: a residual acceleration of order 1e-4
+m/s² at most); the pair holds the altitude within 5 cm through a 2 m/s
+step, which it reaches within 5 % (the specifications the Rust tests check
+in-process, here through the C ABI)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from conftest import VEHICLE_STEMS, vehicle_fmu
+from cosim_helpers import REPO, cli, fmu_dir_with, read_csv
+
+VEHICLES = REPO / "target" / "vehicles"
+
+
+@pytest.fixture(params=VEHICLE_STEMS)
+def vehicle(request):
+    plant = vehicle_fmu(request.param)
+    autopilot = plant.with_name(plant.stem + "Autopilot.fmu")
+    if not autopilot.is_file():
+        pytest.fail(f"{autopilot} is missing (built with --autopilot-fmu)", pytrace=False)
+    return request.param, plant, autopilot
+
+
+def test_fmpy_validates_the_vehicle_fmus(vehicle):
+    from fmpy.validation import validate_fmu
+    _, plant, autopilot = vehicle
+    for f in (plant, autopilot):
+        problems = validate_fmu(str(f))
+        assert problems == [], f"{f.name}: {problems}"
+        md = read_model_description(str(f))
+        assert md.coSimulation.modelIdentifier == f.stem
+
+
+def hover_alone(fmu: Path, tmp: Path) -> float:
+    """The plant alone from 50 m at its default inputs (its hover speed):
+    the largest altitude excursion over 2 s at 1 ms."""
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    d = extract(str(fmu), str(tmp / fmu.stem))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName="alone")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([vr["z0"]], [-50.0])
+    s.exitInitializationMode()
+    worst = 0.0
+    for k in range(2000):
+        s.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+        worst = max(worst, abs(s.getReal([vr["altitude"]])[0] - 50.0))
+    s.terminate()
+    s.freeInstance()
+    return worst
+
+
+def test_each_vehicle_alone_hovers_at_its_default_inputs(vehicle, tmp_path):
+    stem, plant, _ = vehicle
+    worst = hover_alone(plant, tmp_path)
+    print(f"{stem}: largest altitude excursion over 2 s {worst:.2e} m")
+    assert worst < 0.01
+
+
+def test_the_pair_flies_a_velocity_step_through_fmpy(vehicle, tmp_path):
+    """FMU2Slave plant and tuned autopilot, Gauss-Seidel at 1 ms: hover,
+    then u_ref 2 m/s from 2 s."""
+    stem, plant, autopilot = vehicle
+    slaves = {}
+    for role, f in (("plant", plant), ("autopilot", autopilot)):
+        md = read_model_description(str(f))
+        d = extract(str(f), str(tmp_path / role))
+        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                      instanceName=role)
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        slaves[role] = (s, {v.name: v.valueReference for v in md.modelVariables}, md)
+    p, pv, pmd = slaves["plant"]
+    a, av, amd = slaves["autopilot"]
+    p.setReal([pv["z0"]], [-50.0])
+    a.setInteger([av["mode"]], [0])
+    wired = [v.name for v in pmd.modelVariables if v.causality == "output" and v.name in av
+             and next(x for x in amd.modelVariables if x.name == v.name).causality == "input"]
+    commands = [f"omega_cmd_{i}" for i in range(1, 5)]
+    p.exitInitializationMode()
+    a.setReal([av[n] for n in wired], p.getReal([pv[n] for n in wired]))
+    a.exitInitializationMode()
+    h, speeds, alts = 1e-3, [], []
+    for k in range(10000):
+        t = k * h
+        if k == 2000:
+            a.setReal([av["u_ref"]], [2.0])
+        a.setReal([av[n] for n in wired], p.getReal([pv[n] for n in wired]))
+        a.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        p.setReal([pv[n] for n in commands], a.getReal([av[n] for n in commands]))
+        p.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        vn, alt = p.getReal([pv["v_n"], pv["altitude"]])
+        speeds.append(vn)
+        alts.append(alt)
+    for s, _, _ in slaves.values():
+        s.terminate()
+        s.freeInstance()
+    print(f"{stem}: v_n at 10 s {speeds[-1]:.3f} m/s, altitude {min(alts):.3f}..{max(alts):.3f} m")
+    assert abs(speeds[-1] - 2.0) < 0.1
+    assert max(abs(x - 50.0) for x in alts) < 0.05
+
+
+def test_the_generated_hover_scenario_flies_through_our_master(vehicle, tmp_path):
+    stem, plant, autopilot = vehicle
+    from conftest import DEFAULT_AUTOPILOT_FMU
+    fmus = fmu_dir_with(tmp_path / "fmus", plant, DEFAULT_AUTOPILOT_FMU)
+    scenario = next((VEHICLES / stem).glob("*_hover.toml"))
+    csv = tmp_path / "hover.csv"
+    cli("cosim", str(scenario), "--fmu-dir", str(fmus), "--csv", str(csv))
+    names, t, rows = read_csv(csv)
+    alt = rows[:, names.index("plant.altitude")]
+    vn = rows[:, names.index("plant.v_n")]
+    assert np.max(np.abs(alt - 20.0)) < 0.05, np.max(np.abs(alt - 20.0))
+    assert abs(vn[-1] - 2.0) < 0.1, vn[-1]
