@@ -227,7 +227,7 @@ def manoeuvre(unzipdir, md, ap_unzipdir, ap_md, enhanced, coupled=False):
     tilted = t < 14.0
     return {
         "t": t, "rec": rec, "rec_ap": rec_ap, "hold": hold,
-        # trapezoid rule over every 1 ms point, as cosim::metrics::ise_trapezoid;
+        # trapezoid rule over every 1 ms point, as cosim::ise_trapezoid;
         # the run starts in trim on the held altitude at psi = 0: e(t0) = 0
         "ise_h": ise_trapezoid(eh, H),
         "ise_psi": ise_trapezoid(epsi, H),

@@ -569,7 +569,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             v_inplane: vec![0.0, 10.0, 30.0],
             v_axial: vec![-15.0, -5.0, 5.0, 20.0],
         };
-        let rotor = rotor_aero::propellers::paper_15x4();
+        let rotor = rotor_aero::paper_15x4();
         let gen = |threads: usize| {
             let (rotor, axes) = (&rotor, &axes);
             move || rotor_aero::loadmap::generate_with_threads(rotor, axes, 1.225, threads, &|_, _| {}).map(|_| ())
@@ -580,7 +580,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             "3 x 3 x 4 nodes (quick)",
         )
     } else {
-        let rotor = rotor_aero::propellers::paper_15x4();
+        let rotor = rotor_aero::paper_15x4();
         let axes = rotor_aero::loadmap::Axes::default_envelope();
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         let gen = |threads: usize| {

@@ -376,13 +376,13 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
     };
     let mut base_model = Autopilot::default();
     // Off the trivial point: a tilted, moving, climbing vehicle with references set.
-    base_model.measured.v_ned = [1.0, -2.0, 0.5];
-    base_model.measured.rates = [0.1, -0.2, 0.3];
-    base_model.measured.euler = [0.1, 0.2, 0.3];
-    base_model.measured.altitude = 50.0;
-    base_model.operator.u_ref = 1.0;
-    base_model.operator.phi_ref = 0.2;
-    base_model.params.omega_hover = 610.0; // inside the limits, so every limit can show
+    base_model.measured_mut().v_ned = [1.0, -2.0, 0.5];
+    base_model.measured_mut().rates = [0.1, -0.2, 0.3];
+    base_model.measured_mut().euler = [0.1, 0.2, 0.3];
+    base_model.measured_mut().altitude = 50.0;
+    base_model.operator_mut().u_ref = 1.0;
+    base_model.operator_mut().phi_ref = 0.2;
+    base_model.params_mut().omega_hover = 610.0; // inside the limits, so every limit can show
     let base = initial_outputs(&base_model);
     for knob in iface
         .table
@@ -423,7 +423,7 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
     }
     // and the declared ones are real: the rotor commands follow omega_hover
     let mut m = base_model.clone();
-    m.params.omega_hover = 620.0;
+    m.params_mut().omega_hover = 620.0;
     assert_ne!(initial_outputs(&m)[0], base[0]);
 }
 
@@ -435,7 +435,7 @@ fn autopilot_outputs_do_not_feed_through() {
     assert!(iface.model_description.contains(r#"dependencies=""/>"#));
     let mut m = Autopilot::default();
     let mut log = MemoryLog::default();
-    m.measured.altitude = 50.0;
+    m.measured_mut().altitude = 50.0;
     m.exit_initialization(0.0, &mut log).unwrap();
     m.do_step(0.0, 1e-3, &mut log).unwrap();
     let outputs = |m: &Autopilot| -> Vec<u64> {
@@ -708,10 +708,8 @@ fn wind_table_ranges_are_what_the_model_enforces() {
     // without the shear: its profile may exceed 100 m/s aloft for legal
     // wind_speed, reference_height and roughness_length, which the model
     // refuses as a whole (wind_model.rs tests that)
-    let base = wind::Wind {
-        wind_shear: false,
-        ..wind::Wind::default()
-    };
+    let mut base = wind::Wind::default();
+    base.parameters_mut().wind_shear = false;
     for v in wind::Wind::interface()
         .table
         .all()

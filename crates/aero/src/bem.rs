@@ -55,9 +55,9 @@ use super::polar::{wrap_pi, Airfoil};
 use crate::loads::RotorLoads;
 
 /// Dynamic viscosity of air [Pa·s] (ISA sea level), for the Reynolds number.
-pub const AIR_VISCOSITY: f64 = 1.789e-5;
+pub(crate) const AIR_VISCOSITY: f64 = 1.789e-5;
 /// Iteration limit of the induced-velocity solution.
-pub const MAX_ITERATIONS: usize = 100;
+pub(crate) const MAX_ITERATIONS: usize = 100;
 
 /// Calibration of the airfoil data per span-wise section (the paper's
 /// "validation": lift and drag coefficients adjusted to measured thrust and
@@ -187,7 +187,7 @@ struct Sums {
 /// within its bounds (sizes from a file are bounded before anything is
 /// allocated from them). Cheap: a load-map reader runs them on every file
 /// whose blade-element model it builds only on demand.
-pub fn check_parts(
+pub(crate) fn check_parts(
     geometry: &PropellerGeometry,
     n_airfoils: usize,
     calibration: &Calibration,

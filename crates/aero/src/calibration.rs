@@ -22,13 +22,13 @@ use super::measurements::{StaticPoint, SweepPoint};
 
 /// Density used for the non-dimensional comparisons [kg/m³] (the UIUC
 /// coefficients are density-free; ρ only enters the Reynolds number).
-pub const TEST_DENSITY: f64 = 1.225;
+pub(crate) const TEST_DENSITY: f64 = 1.225;
 
 /// Number of fitted parameters: ln k_L, ln k_D.
 const N: usize = 2;
 
 /// Model C_T and C_P at rotor speed `rpm` and advance ratio `j`.
-pub fn coefficients(rotor: &BladeElementRotor, rpm: f64, j: f64) -> Result<(f64, f64), String> {
+pub(crate) fn coefficients(rotor: &BladeElementRotor, rpm: f64, j: f64) -> Result<(f64, f64), String> {
     let n = rpm / 60.0;
     let d = 2.0 * rotor.geometry.radius;
     let rho = TEST_DENSITY;
@@ -88,7 +88,7 @@ fn residuals(
 }
 
 /// Fit k_L, k_D and Δα₀ to the static data (see the module documentation).
-pub fn calibrate(
+pub(crate) fn calibrate(
     sets: &[(&BladeElementRotor, &[StaticPoint])],
     shifts: &[f64],
     fitted_to: &str,
@@ -215,7 +215,7 @@ impl SweepComparison {
 }
 
 /// Predict every point of the sweeps.
-pub fn predict_sweeps(
+pub(crate) fn predict_sweeps(
     rotor: &BladeElementRotor,
     sweeps: &[super::measurements::Sweep],
 ) -> Result<Vec<SweepComparison>, String> {

@@ -161,7 +161,7 @@ impl PropellerGeometry {
     /// kept at every station and the blade angles are rescaled so that the
     /// local pitch keeps its distribution, tan β' = tan β · (P'/D')/(P/D).
     /// This is how the paper's 15×4″ is derived from the measured APC
-    /// 11×3.8SF (see [`crate::propellers`]).
+    /// 11×3.8SF (see the crate's `propellers` module).
     pub fn rescaled(&self, name: &str, source: &str, diameter: f64, pitch_ratio_factor: f64) -> PropellerGeometry {
         PropellerGeometry {
             name: name.to_owned(),

@@ -29,9 +29,9 @@
 //!   monotone at ideal autorotation).
 
 /// Strength C₀ of the turbulent-mixing term.
-pub const MIXING_STRENGTH: f64 = 0.25;
+pub(crate) const MIXING_STRENGTH: f64 = 0.25;
 /// Width Z₀ of its onset in z = V_ax/v₀.
-pub const MIXING_ONSET: f64 = 1.0;
+pub(crate) const MIXING_ONSET: f64 = 1.0;
 
 /// Mixing coefficient c(z) and its derivative dc/dz.
 #[inline]
@@ -52,7 +52,7 @@ fn mixing(z: f64) -> (f64, f64) {
 /// its derivative with respect to `v`. Also returns the mass-flow velocity
 /// √(…) [m/s].
 #[inline]
-pub fn momentum(v: f64, v_ax: f64, v_ip: f64) -> (f64, f64, f64) {
+pub(crate) fn momentum(v: f64, v_ax: f64, v_ip: f64) -> (f64, f64, f64) {
     if v == 0.0 {
         let u = v_ip.hypot(v_ax);
         return (0.0, u, u);
@@ -69,38 +69,38 @@ pub fn momentum(v: f64, v_ax: f64, v_ip: f64) -> (f64, f64, f64) {
     (m, dm, u)
 }
 
-/// Mean induced velocity [m/s] for a given thrust `thrust` \[N\] (the inverse
-/// of [`momentum`]), by bracketed bisection: the induced velocity momentum
-/// theory alone gives for a known thrust (the tests check the model with it).
-pub fn induced_for_thrust(thrust: f64, rho: f64, area: f64, v_ax: f64, v_ip: f64) -> f64 {
-    let target = thrust / (2.0 * rho * area);
-    if target == 0.0 {
-        return 0.0;
-    }
-    let sign = target.signum();
-    let f = |v: f64| momentum(v, v_ax, v_ip).0 - target;
-    let mut lo = 0.0;
-    let mut hi = sign * (target.abs().sqrt() + 1.0);
-    while f(hi) * sign < 0.0 {
-        hi *= 2.0;
-    }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid == lo || mid == hi {
-            break;
-        }
-        if f(mid) * sign < 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Mean induced velocity [m/s] for a given thrust `thrust` \[N\] (the inverse
+    /// of [`momentum`]), by bracketed bisection: the induced velocity momentum
+    /// theory alone gives for a known thrust (the tests check the model with it).
+    fn induced_for_thrust(thrust: f64, rho: f64, area: f64, v_ax: f64, v_ip: f64) -> f64 {
+        let target = thrust / (2.0 * rho * area);
+        if target == 0.0 {
+            return 0.0;
+        }
+        let sign = target.signum();
+        let f = |v: f64| momentum(v, v_ax, v_ip).0 - target;
+        let mut lo = 0.0;
+        let mut hi = sign * (target.abs().sqrt() + 1.0);
+        while f(hi) * sign < 0.0 {
+            hi *= 2.0;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid == lo || mid == hi {
+                break;
+            }
+            if f(mid) * sign < 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
 
     #[test]
     fn hover_and_climb_are_momentum_theory() {

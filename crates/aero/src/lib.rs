@@ -1,33 +1,45 @@
 //! Rotor aerodynamics (paper section 2, docs/ARCHITECTURE.md §3): airfoil polars, blade
 //! geometry, the blade-element model with Glauert inflow, its calibration
 //! against measured propeller data, and the load maps interpolated by the
-//! plant in real time.
+//! plant in real time. The crate shows what other crates use, re-exported
+//! here; the load map's two file formats are namespaces of their own.
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`polar`] | airfoil tables, post-stall extension to ±180°, lookup in α and Re |
-//! | [`geometry`] | chord/twist stations, hub cut-out, the four airfoil sections |
-//! | [`induced`] | the momentum side: Glauert with the vortex-ring/windmill extension |
-//! | [`bem`] | the blade-element solution: six loads for (Ω, V_ip, V_ax, ρ) |
-//! | [`measurements`] | UIUC static and J-sweep data, the 14×4.8 bench test |
-//! | [`propellers`] | the built-in APC propellers, the derived 15×4″, their airfoils |
-//! | [`calibration`] | the fit of lift/drag factors on static data, sweep predictions |
-//! | [`validation`] | the figures against measurements and momentum theory, the printed report |
+//! | `polar` | airfoil tables, post-stall extension to ±180°, lookup in α and Re ([`Airfoil`], [`PolarTable`], [`Coefficients`]) |
+//! | `geometry` | chord/twist stations, hub cut-out, the four airfoil sections ([`PropellerGeometry`], [`Section`]) |
+//! | `induced` | the momentum side: Glauert with the vortex-ring/windmill extension |
+//! | `bem` | the blade-element solution: six loads for (Ω, V_ip, V_ax, ρ) ([`BladeElementRotor`], [`RotorCondition`]) |
+//! | `loads` | the six loads of one rotor in its frame ([`RotorLoads`]) |
+//! | `measurements` | UIUC static and J-sweep data, the 14×4.8 bench test ([`MeasuredPropeller`]) |
+//! | `propellers` | the built-in APC propellers, the derived 15×4″ ([`paper_15x4`]), their airfoils |
+//! | `calibration` | the fit of lift/drag factors on static data ([`CalibrationResult`]), sweep predictions ([`SweepComparison`]) |
+//! | `validation` | the figures against measurements and momentum theory ([`validate_apc`], [`hover_figures`]), the printed [`report`] |
 //! | [`loadmap`] | the map file format, its generator, validation and trilinear lookup |
 //! | [`loadmap_binary`] | the map's compact binary form (what the FMUs read) |
 #![warn(missing_docs)]
+#![warn(unreachable_pub)]
 
-pub mod bem;
-pub mod calibration;
-pub mod geometry;
-pub mod induced;
+mod bem;
+mod calibration;
+mod geometry;
+mod induced;
 pub mod loadmap;
 pub mod loadmap_binary;
-pub mod loads;
-pub mod measurements;
-pub mod polar;
-pub mod propellers;
-pub mod validation;
+mod loads;
+mod measurements;
+mod polar;
+mod propellers;
+mod validation;
+
+pub use bem::{BladeElementRotor, Calibration, Discretization, RotorCondition, RotorSolution};
+pub use calibration::{CalibrationResult, SweepComparison};
+pub use geometry::{PropellerGeometry, Section};
+pub use loads::RotorLoads;
+pub use measurements::{MeasuredPropeller, StaticPoint, Sweep, SweepPoint};
+pub use polar::{Airfoil, Coefficients, PolarTable};
+pub use propellers::paper_15x4;
+pub use validation::{hover_figures, report, validate_apc, PropellerValidation};
 
 /// File name of the default load map's JSON form (the documented,
 /// human-readable source) in Quadrotor.fmu's resources and the cache.

@@ -84,7 +84,7 @@ fn parse_sweep(name: &str, rpm: f64, text: &str) -> Result<Sweep, String> {
 /// One point of the 14×4.8″ multirotor bench test (thrust and torque
 /// measured directly).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BenchPoint {
+pub(crate) struct BenchPoint {
     /// Rotor speed [rad/s].
     pub omega: f64,
     /// Thrust \[N\].
@@ -151,7 +151,7 @@ fn measured(
 }
 
 /// APC 11×3.8SF (UIUC Vol. 1): static test and seven J-sweeps.
-pub fn apc_11x3_8sf() -> MeasuredPropeller {
+pub(crate) fn apc_11x3_8sf() -> MeasuredPropeller {
     measured(
         "APC 11x3.8SF",
         11.0,
@@ -172,7 +172,7 @@ pub fn apc_11x3_8sf() -> MeasuredPropeller {
 }
 
 /// APC 11×4.7SF (UIUC Vol. 1): static test and seven J-sweeps.
-pub fn apc_11x4_7sf() -> MeasuredPropeller {
+pub(crate) fn apc_11x4_7sf() -> MeasuredPropeller {
     measured(
         "APC 11x4.7SF",
         11.0,
@@ -194,7 +194,7 @@ pub fn apc_11x4_7sf() -> MeasuredPropeller {
 
 /// Aero-naut CAM Carbon 15×6 folding propeller (UIUC Vol. 3), static test:
 /// the nearest measured propeller to the paper's 15×4″ by diameter.
-pub fn aeronaut_15x6_static() -> Vec<StaticPoint> {
+pub(crate) fn aeronaut_15x6_static() -> Vec<StaticPoint> {
     parse_static(
         "ancf_15x6_static.txt",
         include_str!("../../../data/uiuc_ancf_15x6/ancf_15x6_static.txt"),
@@ -204,7 +204,7 @@ pub fn aeronaut_15x6_static() -> Vec<StaticPoint> {
 
 /// The 14×4.8″ carbon multirotor propeller bench test (mit-gfx), thrust and
 /// torque against rotor speed.
-pub fn bench_14x4_8() -> Vec<BenchPoint> {
+pub(crate) fn bench_14x4_8() -> Vec<BenchPoint> {
     parse_bench(
         "motor_14inch_prop.txt",
         include_str!("../../../data/static_bench_14x4.8_carbon_mitgfx/motor_14inch_prop.txt"),

@@ -25,11 +25,11 @@
 use std::f64::consts::PI;
 
 /// Resampling step of the extended tables \[rad\] (0.25°).
-pub const ALPHA_STEP: f64 = PI / 720.0;
+pub(crate) const ALPHA_STEP: f64 = PI / 720.0;
 /// Number of samples over [−π, π].
 const SAMPLES: usize = 1441;
 /// Drag coefficient of the blade broadside to the flow (α = ±90°).
-pub const CD_MAX: f64 = 1.3;
+pub(crate) const CD_MAX: f64 = 1.3;
 /// Lift reduction of the reversed airfoil (flow from the trailing edge).
 const REVERSED_LIFT_FACTOR: f64 = 0.7;
 
@@ -396,7 +396,7 @@ impl Airfoil {
     }
 }
 
-pub use conventions::wrap_angle as wrap_pi;
+pub(crate) use conventions::wrap_angle as wrap_pi;
 
 #[cfg(test)]
 mod tests {

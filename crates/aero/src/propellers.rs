@@ -43,7 +43,7 @@ fn airfoil(name: &str, source: &str, files: &[(&str, &str)]) -> Airfoil {
 }
 
 /// Eppler E63 (4.25 % thick), XFOIL polars at Ncrit 6.
-pub fn eppler_e63() -> Airfoil {
+pub(crate) fn eppler_e63() -> Airfoil {
     airfoil(
         "Eppler E63",
         "xflr5 v6.61 (XFOIL) polars, Ncrit 6, Mach 0, data/airfoil_polars_xfoil/eppler_e63_ncrit6",
@@ -57,7 +57,7 @@ pub fn eppler_e63() -> Airfoil {
 }
 
 /// Clark Y (11.7 % thick), XFOIL polars at Ncrit 7.
-pub fn clark_y() -> Airfoil {
+pub(crate) fn clark_y() -> Airfoil {
     airfoil(
         "Clark Y",
         "xflr5 v6.61 (XFOIL) polars, Ncrit 7, Mach 0, data/airfoil_polars_xfoil/clark_y_ncrit7",
@@ -106,7 +106,7 @@ fn uiuc_geometry(name: &str, file: &str, text: &str, diameter_in: f64) -> Propel
 }
 
 /// Measured geometry of the APC 11×3.8SF.
-pub fn apc_11x3_8sf_geometry() -> PropellerGeometry {
+pub(crate) fn apc_11x3_8sf_geometry() -> PropellerGeometry {
     uiuc_geometry(
         "APC 11x3.8SF",
         "apcsf_11x3.8_geom.txt",
@@ -116,7 +116,7 @@ pub fn apc_11x3_8sf_geometry() -> PropellerGeometry {
 }
 
 /// Measured geometry of the APC 11×4.7SF.
-pub fn apc_11x4_7sf_geometry() -> PropellerGeometry {
+pub(crate) fn apc_11x4_7sf_geometry() -> PropellerGeometry {
     uiuc_geometry(
         "APC 11x4.7SF",
         "apcsf_11x4.7_geom.txt",
@@ -127,7 +127,7 @@ pub fn apc_11x4_7sf_geometry() -> PropellerGeometry {
 
 /// The paper's 15×4″ two-blade propeller, derived from the APC 11×3.8SF
 /// (see the module documentation).
-pub fn paper_15x4_geometry() -> PropellerGeometry {
+pub(crate) fn paper_15x4_geometry() -> PropellerGeometry {
     let base = apc_11x3_8sf_geometry();
     base.rescaled(
         "15x4 (derived from APC 11x3.8SF)",
@@ -139,13 +139,13 @@ pub fn paper_15x4_geometry() -> PropellerGeometry {
 
 /// Reynolds-number band of the zero-lift correction: where the 11″ blades
 /// and the 15×4″ work (0.75 R at 4000–6500 rpm, and the 15×4″ in hover).
-pub const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
+pub(crate) const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
 
 /// Zero-lift angle correction Δα₀ \[deg\] of each section, from its airfoil's
 /// polars alone ([`Airfoil::zero_lift_shift_deg`] over
 /// [`ZERO_LIFT_RE_BAND`]): ≈ 3.0° for the E63, ≈ 1.3° for the Clark Y. A
 /// modelling correction, not a fit to any propeller measurement.
-pub fn zero_lift_shifts(geometry: &PropellerGeometry, airfoils: &[Airfoil]) -> Vec<f64> {
+pub(crate) fn zero_lift_shifts(geometry: &PropellerGeometry, airfoils: &[Airfoil]) -> Vec<f64> {
     geometry
         .sections
         .iter()
@@ -161,11 +161,11 @@ pub fn zero_lift_shifts(geometry: &PropellerGeometry, airfoils: &[Airfoil]) -> V
 /// J-sweeps to be predicted were measured at 3000–6000 rpm and the paper's
 /// 15×4″ hovers at Reynolds numbers above 150 000; below 4000 rpm the 11″
 /// blades run at Re < 80 000, where the XFOIL tables are least reliable.
-pub const CALIBRATION_MIN_RPM: f64 = 4000.0;
+pub(crate) const CALIBRATION_MIN_RPM: f64 = 4000.0;
 
 /// Calibrate a geometry on the static points (at or above
 /// [`CALIBRATION_MIN_RPM`]) of a measured propeller.
-pub fn calibrated(
+pub(crate) fn calibrated(
     geometry: PropellerGeometry,
     measured: &MeasuredPropeller,
 ) -> Result<(BladeElementRotor, CalibrationResult), String> {
@@ -198,7 +198,7 @@ pub fn paper_15x4() -> BladeElementRotor {
 }
 
 /// A blade-element rotor for a geometry with a calibration.
-pub fn rotor(geometry: PropellerGeometry, calibration: Calibration) -> BladeElementRotor {
+pub(crate) fn rotor(geometry: PropellerGeometry, calibration: Calibration) -> BladeElementRotor {
     BladeElementRotor::new(geometry, apc_airfoils(), calibration, Discretization::default())
         .expect("built-in propeller is consistent")
 }

@@ -10,9 +10,9 @@ use super::measurements::{aeronaut_15x6_static, apc_11x3_8sf, apc_11x4_7sf, benc
 use super::propellers::{apc_11x3_8sf_geometry, apc_11x4_7sf_geometry, calibrated, paper_15x4};
 
 /// Largest advance ratio of the J-sweep target.
-pub const SWEEP_J_MAX: f64 = 0.4;
+pub(crate) const SWEEP_J_MAX: f64 = 0.4;
 /// Below this measured |C_T| the sweep target is absolute (0.01), not 10 %.
-pub const NEAR_ZERO_CT: f64 = 0.02;
+pub(crate) const NEAR_ZERO_CT: f64 = 0.02;
 
 /// The validation of one APC propeller.
 #[derive(Debug, Clone)]
@@ -32,7 +32,7 @@ pub struct PropellerValidation {
 
 impl PropellerValidation {
     /// Worst relative C_T error over the sweep points with J ≤ 0.4 and
-    /// |C_T| ≥ [`NEAR_ZERO_CT`], and the worst absolute error of the others.
+    /// |C_T| ≥ `NEAR_ZERO_CT` (0.02), and the worst absolute error of the others.
     pub fn sweep_ct_worst(&self) -> (f64, f64) {
         let mut rel: f64 = 0.0;
         let mut abs: f64 = 0.0;
@@ -68,7 +68,10 @@ impl PropellerValidation {
 }
 
 /// Calibrate on the static data and predict everything else.
-pub fn validate(measured: MeasuredPropeller, geometry: super::geometry::PropellerGeometry) -> PropellerValidation {
+pub(crate) fn validate(
+    measured: MeasuredPropeller,
+    geometry: super::geometry::PropellerGeometry,
+) -> PropellerValidation {
     let (rotor, calibration) = calibrated(geometry, &measured).expect("calibration converges");
     let statics = measured
         .static_points

@@ -13,7 +13,7 @@ fn small_map() -> LoadMapFile {
         v_inplane: vec![0.0, 10.0, 30.0],
         v_axial: vec![-15.0, -5.0, 5.0, 20.0],
     };
-    generate_with_threads(&rotor_aero::propellers::paper_15x4(), &axes, 1.225, 2, &|_, _| {}).unwrap()
+    generate_with_threads(&rotor_aero::paper_15x4(), &axes, 1.225, 2, &|_, _| {}).unwrap()
 }
 
 /// Every float of the axes, density and loads as its bit pattern (so that
@@ -52,7 +52,7 @@ fn round_trip_is_bit_identical(json_file: &LoadMapFile) {
         let (a, ca) = via_json.lookup(x.0, x.1, x.2, 1.1);
         let (b, cb) = via_bin.lookup(x.0, x.1, x.2, 1.1);
         assert_eq!(ca, cb);
-        let l = |r: rotor_aero::loads::RotorLoads| {
+        let l = |r: rotor_aero::RotorLoads| {
             [
                 r.thrust,
                 r.h_force,
@@ -222,7 +222,7 @@ fn parallel_generation_is_bit_identical_to_serial_and_deterministic() {
         v_inplane: vec![0.0, 6.0, 30.0],
         v_axial: vec![-15.0, -3.0, 0.0, 2.0, 20.0],
     };
-    let rotor = rotor_aero::propellers::paper_15x4();
+    let rotor = rotor_aero::paper_15x4();
     let run = |threads| generate_with_threads(&rotor, &axes, 1.225, threads, &|_, _| {}).unwrap();
     let serial = run(1);
     for threads in [2, 5, 2] {

@@ -34,7 +34,7 @@ fn small_map() -> LoadMapFile {
         v_inplane: vec![0.0, 10.0, 30.0],
         v_axial: vec![-15.0, -5.0, 5.0, 20.0],
     };
-    rotor_aero::loadmap::generate(&rotor_aero::propellers::paper_15x4(), &axes, 1.225, &|_, _| {}).unwrap()
+    rotor_aero::loadmap::generate(&rotor_aero::paper_15x4(), &axes, 1.225, &|_, _| {}).unwrap()
 }
 
 /// Every path to a leaf or container of the JSON tree (object keys and

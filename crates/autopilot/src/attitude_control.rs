@@ -21,23 +21,23 @@
 use super::pid::{increment_allowed_by_limit, Pid, PidGains, PidOutput};
 use super::velocity_control::adaptive_ki;
 
-pub use conventions::wrap_angle as wrap_pi;
+pub(crate) use conventions::wrap_angle as wrap_pi;
 
 /// PD law of roll or pitch: k_p (reference − angle) − k_d rate [rad/s].
-pub fn pd(gains: &PidGains, reference: f64, angle: f64, rate: f64) -> f64 {
+pub(crate) fn pd(gains: &PidGains, reference: f64, angle: f64, rate: f64) -> f64 {
     gains.kp * (reference - angle) - gains.kd * rate
 }
 
 /// The yaw controller's state.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct YawControl {
+pub(crate) struct YawControl {
     /// The yaw PID.
     pub pid: Pid,
 }
 
 /// One evaluation of the yaw law.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct YawOutput {
+pub(crate) struct YawOutput {
     /// u_Ψ after the limit [rad/s].
     pub u: f64,
     /// The law before the limit, with its integral candidate.
@@ -48,7 +48,7 @@ impl YawControl {
     /// u_Ψ for this sample; `coupling` is the enhanced-azimuth term,
     /// `error_scale` e_a of the integral's adaptive coefficient.
     #[allow(clippy::too_many_arguments)]
-    pub fn evaluate(
+    pub(crate) fn evaluate(
         &self,
         gains: &PidGains,
         psi_ref: f64,
@@ -71,7 +71,7 @@ impl YawControl {
 
     /// Take the integral's increment if neither the limit nor the rotors
     /// forbid it.
-    pub fn advance(&mut self, o: &YawOutput, limit: f64, rotors_allow: bool) {
+    pub(crate) fn advance(&mut self, o: &YawOutput, limit: f64, rotors_allow: bool) {
         let inc = o.unlimited.integral_increment;
         if rotors_allow && increment_allowed_by_limit(o.unlimited.u, limit, inc) {
             self.pid.integrate(inc);

@@ -50,7 +50,7 @@ use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
 
 /// Limit of the attitude-mode references `phi_ref`, `theta_ref` \[rad\] (80°).
-pub const ATTITUDE_REFERENCE_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
+pub(crate) const ATTITUDE_REFERENCE_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
 
 /// Flight mode (`mode` input).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
@@ -107,7 +107,7 @@ pub struct OperatorInputs {
 
 /// The controller's memory.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct ControllerState {
+pub(crate) struct ControllerState {
     /// Horizontal velocity controllers.
     pub velocity: VelocityControl,
     /// Flight-level controller.
@@ -147,19 +147,21 @@ pub struct Outputs {
     pub delta_omega_velocity: f64,
 }
 
-/// The autopilot.
+/// The autopilot: its parameters, inputs, controller state and held
+/// outputs. A host reaches them through the variable table (fmi2Set/Get)
+/// and the FMU state; Rust code through the accessors below.
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Autopilot {
     /// Parameters.
-    pub params: AutopilotParams,
+    pub(crate) params: AutopilotParams,
     /// Measured inputs.
-    pub measured: Measurements,
+    pub(crate) measured: Measurements,
     /// Operator inputs.
-    pub operator: OperatorInputs,
+    pub(crate) operator: OperatorInputs,
     /// Controller state.
-    pub state: ControllerState,
+    pub(crate) state: ControllerState,
     /// Outputs of the last step.
-    pub out: Outputs,
+    pub(crate) out: Outputs,
     /// The parameters as last validated by a step: a step validates again
     /// only when a tunable parameter has changed since (comparing is a
     /// tenth of the cost of validating). Not part of a saved FMU state: a
@@ -169,8 +171,44 @@ pub struct Autopilot {
 }
 
 impl Autopilot {
+    /// The parameters.
+    pub fn params(&self) -> &AutopilotParams {
+        &self.params
+    }
+
+    /// The parameters, to change (all are tunable: a step validates them
+    /// again as a whole when they changed, as after fmi2SetReal).
+    pub fn params_mut(&mut self) -> &mut AutopilotParams {
+        &mut self.params
+    }
+
+    /// The measured inputs.
+    pub fn measured(&self) -> &Measurements {
+        &self.measured
+    }
+
+    /// The measured inputs, to set before a step.
+    pub fn measured_mut(&mut self) -> &mut Measurements {
+        &mut self.measured
+    }
+
+    /// The operator's inputs.
+    pub fn operator(&self) -> &OperatorInputs {
+        &self.operator
+    }
+
+    /// The operator's inputs, to set before a step.
+    pub fn operator_mut(&mut self) -> &mut OperatorInputs {
+        &mut self.operator
+    }
+
+    /// The outputs of the last step (after initialization: the hover trim).
+    pub fn outputs(&self) -> &Outputs {
+        &self.out
+    }
+
     /// Reset the controller and set the trim outputs (initialization).
-    pub fn initialize(&mut self) -> Result<(), String> {
+    pub(crate) fn initialize(&mut self) -> Result<(), String> {
         self.params.validate()?;
         self.state = ControllerState {
             last_mode: self.operator.mode,
@@ -187,7 +225,7 @@ impl Autopilot {
 
     /// One sample of the controller with sample time `h` \[s\]: the new state
     /// and outputs, not committed.
-    pub fn compute(&self, h: f64) -> (ControllerState, Outputs) {
+    pub(crate) fn compute(&self, h: f64) -> (ControllerState, Outputs) {
         let p = &self.params;
         let m = &self.measured;
         let op = &self.operator;
@@ -370,7 +408,7 @@ impl FmuModel for Autopilot {
     }
 
     /// Every input and parameter within the ranges of the table (the same
-    /// check a restored FMU state gets), then [`Autopilot::initialize`].
+    /// check a restored FMU state gets), then the controller's reset to rest and the trim outputs.
     fn exit_initialization(&mut self, _start_time: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
         Self::interface().table.check_values(self)?;
         self.initialize()

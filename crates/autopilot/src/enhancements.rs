@@ -64,33 +64,33 @@ use super::washout::Washout;
 
 /// |Φ| the exact rate target (VC-4) uses at most \[rad\]: 80°, the limit of
 /// the attitude references (docs/ARCHITECTURE.md §4.1); tan 80° = 5.7.
-pub const KINEMATIC_ROLL_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
+pub(crate) const KINEMATIC_ROLL_LIMIT: f64 = 80.0 * std::f64::consts::PI / 180.0;
 
 /// The yaw rate that holds the Euler azimuth while the vehicle pitches at
 /// the body rate `q` \[rad/s\] with roll `phi` \[rad\]: r* = −q·tan Φ (VC-4)
 /// \[rad/s\], from ψ̇ = (q sin Φ + r cos Φ)/cos Θ = 0 (ZYX, §1.2).
-pub fn kinematic_yaw_rate(q: f64, phi: f64) -> f64 {
+pub(crate) fn kinematic_yaw_rate(q: f64, phi: f64) -> f64 {
     -q * phi.clamp(-KINEMATIC_ROLL_LIMIT, KINEMATIC_ROLL_LIMIT).tan()
 }
 
 /// Lowest cos γ the inclination compensation uses (γ ≈ 75.5°: ΔΩ ≤ Ω_H).
-pub const COS_GAMMA_FLOOR: f64 = 0.25;
+pub(crate) const COS_GAMMA_FLOOR: f64 = 0.25;
 
 /// cos γ = cos Φ cos Θ (eq. 10).
-pub fn cos_inclination(phi: f64, theta: f64) -> f64 {
+pub(crate) fn cos_inclination(phi: f64, theta: f64) -> f64 {
     phi.cos() * theta.cos()
 }
 
 /// ΔΩ = (1/√cos γ − 1)·Ω_H (eq. 14) [rad/s], cos γ floored at
 /// [`COS_GAMMA_FLOOR`].
-pub fn delta_omega_gamma(phi: f64, theta: f64, omega_hover: f64) -> f64 {
+pub(crate) fn delta_omega_gamma(phi: f64, theta: f64, omega_hover: f64) -> f64 {
     let c = cos_inclination(phi, theta).max(COS_GAMMA_FLOOR);
     (1.0 / c.sqrt() - 1.0) * omega_hover
 }
 
 /// The azimuth enhancement: k_wf·WoF(Φ·Θ) [rad/s of u_Ψ].
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct AzimuthCoupling {
+pub(crate) struct AzimuthCoupling {
     /// The washout filter of Φ·Θ \[rad²\].
     pub washout: Washout,
 }
@@ -102,7 +102,7 @@ impl AzimuthCoupling {
     }
 
     /// Advance the filter over a step of `h` s.
-    pub fn advance(&mut self, phi: f64, theta: f64, h: f64, tau: f64) {
+    pub(crate) fn advance(&mut self, phi: f64, theta: f64, h: f64, tau: f64) {
         self.washout.advance(phi * theta, h, tau);
     }
 }

@@ -21,7 +21,7 @@ use super::washout::FilteredDerivative;
 
 /// State of the flight-level controller.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct FlightLevel {
+pub(crate) struct FlightLevel {
     /// The held altitude \[m\] (valid when `holding`).
     pub altitude_hold: f64,
     /// Whether an altitude is held (the operator's climb demand is zero).
@@ -34,7 +34,7 @@ pub struct FlightLevel {
 
 /// One evaluation of the flight-level controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FlightLevelOutput {
+pub(crate) struct FlightLevelOutput {
     /// Demanded climb rate c_D [m/s].
     pub climb_demand: f64,
     /// The vertical-speed law: u_W and its integral candidate.
@@ -44,7 +44,7 @@ pub struct FlightLevelOutput {
 impl FlightLevel {
     /// Latch or release the hold, then evaluate both laws.
     #[allow(clippy::too_many_arguments)]
-    pub fn evaluate(
+    pub(crate) fn evaluate(
         &mut self,
         altitude: f64,
         climb_rate: f64,
@@ -75,7 +75,7 @@ impl FlightLevel {
 
     /// Advance the derivative filter by the step's decay `decay_d` =
     /// e^(−h/τ_d) ([`crate::washout::decay`]) and, if allowed, the integral.
-    pub fn advance(&mut self, out: &FlightLevelOutput, climb_rate: f64, decay_d: f64, allow: bool) {
+    pub(crate) fn advance(&mut self, out: &FlightLevelOutput, climb_rate: f64, decay_d: f64, allow: bool) {
         if allow {
             self.vertical_speed.integrate(out.pid.integral_increment);
         }

@@ -635,7 +635,7 @@ fn variables() -> Vec<Variable<A>> {
 
 /// The units the table uses, with SI base-unit exponents
 /// (kg, m, s, A, K, mol, cd, rad).
-pub fn units() -> Vec<UnitDefinition> {
+pub(crate) fn units() -> Vec<UnitDefinition> {
     fmi_export::units::named(&[
         "1",
         "m",
@@ -654,7 +654,7 @@ pub fn units() -> Vec<UnitDefinition> {
 }
 
 /// The model's interface, built once per process (immutable afterwards).
-pub fn interface() -> &'static Interface<Autopilot> {
+pub(crate) fn interface() -> &'static Interface<Autopilot> {
     static CELL: OnceLock<Interface<Autopilot>> = OnceLock::new();
     Interface::cached(&CELL, || {
         Interface::build(

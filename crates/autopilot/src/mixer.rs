@@ -33,15 +33,15 @@
 //! integral, (1 − w_Ω)·(eq. 7 column) for the cyclic ones.
 
 /// Eq. 7, roll column.
-pub const ROLL: [f64; 4] = [-0.33, -0.33, 0.33, 0.33];
+pub(crate) const ROLL: [f64; 4] = [-0.33, -0.33, 0.33, 0.33];
 /// Eq. 7, pitch column.
-pub const PITCH: [f64; 4] = [0.33, -0.33, -0.33, 0.33];
+pub(crate) const PITCH: [f64; 4] = [0.33, -0.33, -0.33, 0.33];
 /// Eq. 7, yaw column.
-pub const YAW: [f64; 4] = [-0.34, 0.34, -0.34, 0.34];
+pub(crate) const YAW: [f64; 4] = [-0.34, 0.34, -0.34, 0.34];
 
 /// How a rotor's command was limited.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum Saturation {
+pub(crate) enum Saturation {
     /// Within [omega_min, omega_max].
     #[default]
     None,
@@ -53,7 +53,7 @@ pub enum Saturation {
 
 /// The result of Control Signal Formation.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Mixer {
+pub(crate) struct Mixer {
     /// Ω_C (eq. 7) [rad/s].
     pub cyclic: [f64; 4],
     /// Ω before the clamp [rad/s].
@@ -68,14 +68,14 @@ pub struct Mixer {
 }
 
 /// Ω_C of eq. 7 [rad/s].
-pub fn cyclic(u_phi: f64, u_theta: f64, u_psi: f64) -> [f64; 4] {
+pub(crate) fn cyclic(u_phi: f64, u_theta: f64, u_psi: f64) -> [f64; 4] {
     std::array::from_fn(|i| u_phi * ROLL[i] + u_theta * PITCH[i] + u_psi * YAW[i])
 }
 
 impl Mixer {
     /// Eqs. 5–8 and the clamp. `collective` is u_O [rad/s].
     #[allow(clippy::too_many_arguments)]
-    pub fn form(
+    pub(crate) fn form(
         omega_hover: f64,
         w_omega: f64,
         collective: f64,
@@ -123,7 +123,7 @@ impl Mixer {
     /// May an integral whose increment changes rotor i by
     /// `sensitivity[i]·increment` take it? No if that deepens any
     /// saturation.
-    pub fn allows(&self, sensitivity: &[f64; 4], increment: f64) -> bool {
+    pub(crate) fn allows(&self, sensitivity: &[f64; 4], increment: f64) -> bool {
         let rotors = (0..4).all(|i| {
             let d = sensitivity[i] * increment;
             match self.saturation[i] {
@@ -136,11 +136,6 @@ impl Mixer {
         let shift =
             !((self.collective_shift < 0.0 && collective > 0.0) || (self.collective_shift > 0.0 && collective < 0.0));
         rotors && shift
-    }
-
-    /// Is any rotor clamped, or the collective shifted?
-    pub fn any_saturated(&self) -> bool {
-        self.collective_shift != 0.0 || self.saturation.iter().any(|s| *s != Saturation::None)
     }
 }
 
@@ -200,7 +195,6 @@ mod tests {
         assert_eq!(m.command[0], 1000.0 - 34.0, "the yaw differential survives");
         assert_eq!(m.collective_shift, -67.0);
         assert_eq!(m.saturation, [Saturation::None; 4]);
-        assert!(m.any_saturated());
         let collective = [0.5; 4];
         assert!(
             !m.allows(&collective, 1.0),
@@ -226,6 +220,6 @@ mod tests {
         let m = Mixer::form(600.0, 0.5, 10.0, 20.0, -30.0, 40.0, 100.0, 1000.0);
         assert_eq!(m.collective_shift, 0.0);
         assert_eq!(m.command, m.unclamped);
-        assert!(!m.any_saturated());
+        assert_eq!(m.saturation, [Saturation::None; 4]);
     }
 }

@@ -123,18 +123,18 @@ pub struct AutopilotParams {
     /// Enhanced azimuth (washout of Φ·Θ into the yaw signal) on/off.
     pub enhanced_azimuth: bool,
     /// k_wf [(rad/s)/rad²]: gain of WoF(Φ·Θ) into u_Ψ. Default −1500: see
-    /// [`super::enhancements`] for the derivation (−k_d,ψ/(2τ) with τ = 0.1 s).
+    /// the crate's `enhancements` module for the derivation (−k_d,ψ/(2τ) with τ = 0.1 s).
     pub k_wf: f64,
     /// τ of WoF(s) = τs/(τs + 1) \[s\]. Default 0.1 s (see
-    /// [`super::enhancements`]).
+    /// the crate's `enhancements` module).
     pub washout_time_constant: f64,
-    /// Flight-velocity coupling (issue #10, [`super::rotor_inflow`]) on/off:
+    /// Flight-velocity coupling (the crate's `rotor_inflow` module) on/off:
     /// the collective increment ΔΩ_v of (VC-3) from the measured velocity
     /// and attitude, times k_γ, added to u_W. With `enhanced_altitude` it
     /// replaces eq. 14's ΔΩ (it includes the inclination); alone it
     /// compensates the inflow only. With `enhanced_azimuth` on as well,
     /// the exact kinematic yaw-rate target r* = −q tan Φ (VC-4,
-    /// [`super::enhancements::kinematic_yaw_rate`]) times k_d,ψ replaces the
+    /// `kinematic_yaw_rate` of the `enhancements` module) times k_d,ψ replaces the
     /// washout term k_wf·WoF(Φ·Θ). Default off (the published results
     /// unchanged).
     pub enhanced_velocity: bool,
@@ -148,7 +148,7 @@ pub struct AutopilotParams {
 
 /// The default thrust-model coefficients: the output of
 /// `cargo xtask fit-autopilot-rotor` for the default load map.
-pub const DEFAULT_THRUST_MODEL: ThrustModel = ThrustModel {
+pub(crate) const DEFAULT_THRUST_MODEL: ThrustModel = ThrustModel {
     radius: 0.1905,
     c_ax: FIT_C_AX,
     c_ip: FIT_C_IP,

@@ -13,7 +13,7 @@
 //! anti-windup of [`super::mixer`]): I ← I + k_i·e·h with the actual sample
 //! time h (exact for the input held over the step).
 
-/// Gains of one loop. Units depend on the loop (see [`super::params`]).
+/// Gains of one loop. Units depend on the loop (see [`AutopilotParams`](crate::AutopilotParams)).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PidGains {
     /// Proportional gain k_p.
@@ -26,14 +26,14 @@ pub struct PidGains {
 
 /// The state of one PID loop: its integral.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct Pid {
+pub(crate) struct Pid {
     /// Integral term I (unit of the loop's output).
     pub integral: f64,
 }
 
 /// One evaluation of a PID law, split in its terms.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PidOutput {
+pub(crate) struct PidOutput {
     /// k_p·e + I − k_d·ẏ (unit of the loop's output).
     pub u: f64,
     /// The increment the integral would take over this step, k_i·e·h.
@@ -45,7 +45,7 @@ impl Pid {
     /// step of `h` s. `ki` may differ from `gains.ki` (the adaptive law of
     /// the velocity loops); the candidate is taken or not by
     /// [`Pid::integrate`].
-    pub fn evaluate(&self, gains: &PidGains, ki: f64, error: f64, rate: f64, h: f64) -> PidOutput {
+    pub(crate) fn evaluate(&self, gains: &PidGains, ki: f64, error: f64, rate: f64, h: f64) -> PidOutput {
         PidOutput {
             u: gains.kp * error + self.integral - gains.kd * rate,
             integral_increment: ki * error * h,
@@ -53,7 +53,7 @@ impl Pid {
     }
 
     /// Take the increment (anti-windup decided by the caller).
-    pub fn integrate(&mut self, increment: f64) {
+    pub(crate) fn integrate(&mut self, increment: f64) {
         self.integral += increment;
     }
 }

@@ -63,7 +63,7 @@ use super::enhancements::{cos_inclination, COS_GAMMA_FLOOR};
 
 /// Limit of |V_ax| and V_ip the coupling uses [m/s]: the flight envelope the
 /// default coefficients were fitted over (|V| ≤ 25 m/s).
-pub const INFLOW_LIMIT: f64 = 25.0;
+pub(crate) const INFLOW_LIMIT: f64 = 25.0;
 
 /// The dimensionless coefficients and the radius of the thrust model (VC-1).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -123,7 +123,7 @@ impl ThrustModel {
 /// Axial and in-plane inflow (V_ax, V_ip) [m/s] of a rotor disk with normal
 /// −z_body from the NED velocity and the ZYX attitude (no wind, no
 /// rotation): v_b = Rᵀ·v_NED, V_ax = −(v_b)_z, V_ip = |(v_b)_xy|.
-pub fn inflow(v_ned: [f64; 3], phi: f64, theta: f64, psi: f64) -> (f64, f64) {
+pub(crate) fn inflow(v_ned: [f64; 3], phi: f64, theta: f64, psi: f64) -> (f64, f64) {
     let (sf, cf) = phi.sin_cos();
     let (st, ct) = theta.sin_cos();
     let (sp, cp) = psi.sin_cos();
@@ -139,7 +139,7 @@ pub fn inflow(v_ned: [f64; 3], phi: f64, theta: f64, psi: f64) -> (f64, f64) {
 /// hover thrust's vertical component at this inflow; `with_inclination`
 /// selects cos γ_c = cos γ (floored at [`COS_GAMMA_FLOOR`]) or 1. Speeds
 /// clamped to [`INFLOW_LIMIT`], result to [−Ω_H/2, Ω_H].
-pub fn delta_omega_velocity(
+pub(crate) fn delta_omega_velocity(
     model: &ThrustModel,
     v_ned: [f64; 3],
     euler: [f64; 3],

@@ -25,20 +25,20 @@ use super::pid::{increment_allowed_by_limit, Pid, PidGains, PidOutput};
 use super::washout::FilteredDerivative;
 
 /// (u_h, v_h): the NED horizontal velocity in the heading frame [m/s].
-pub fn heading_frame(v_n: f64, v_e: f64, psi: f64) -> (f64, f64) {
+pub(crate) fn heading_frame(v_n: f64, v_e: f64, psi: f64) -> (f64, f64) {
     let (s, c) = psi.sin_cos();
     (v_n * c + v_e * s, -v_n * s + v_e * c)
 }
 
 /// The adaptive integral coefficient k_i / (1 + (e/e_a)²).
-pub fn adaptive_ki(ki: f64, error: f64, error_scale: f64) -> f64 {
+pub(crate) fn adaptive_ki(ki: f64, error: f64, error_scale: f64) -> f64 {
     let r = error / error_scale;
     ki / (1.0 + r * r)
 }
 
 /// State of the horizontal velocity controllers.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct VelocityControl {
+pub(crate) struct VelocityControl {
     /// Longitudinal PID (output: forward tilt demand a_u \[rad\]).
     pub longitudinal: Pid,
     /// Lateral PID (output: right tilt demand a_v \[rad\]).
@@ -51,7 +51,7 @@ pub struct VelocityControl {
 
 /// One evaluation of the velocity controllers.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct VelocityDemand {
+pub(crate) struct VelocityDemand {
     /// Φ_D, limited \[rad\].
     pub phi: f64,
     /// Θ_D, limited \[rad\].
@@ -64,7 +64,7 @@ pub struct VelocityDemand {
 
 /// Inputs of one evaluation.
 #[derive(Debug, Clone, Copy)]
-pub struct VelocityInputs {
+pub(crate) struct VelocityInputs {
     /// Measured heading-frame velocities [m/s].
     pub u_h: f64,
     /// See `u_h`.
@@ -79,7 +79,7 @@ impl VelocityControl {
     /// Γ_D for this sample (the integrals are advanced by
     /// [`VelocityControl::advance`]).
     #[allow(clippy::too_many_arguments)]
-    pub fn evaluate(
+    pub(crate) fn evaluate(
         &mut self,
         x: &VelocityInputs,
         gu: &PidGains,
@@ -110,7 +110,7 @@ impl VelocityControl {
     /// the step's e^(−h/τ_d) ([`crate::washout::decay`]). `rotors_allow`
     /// says whether the rotor saturation lets each integral (longitudinal,
     /// lateral) take its increment.
-    pub fn advance(
+    pub(crate) fn advance(
         &mut self,
         x: &VelocityInputs,
         d: &VelocityDemand,

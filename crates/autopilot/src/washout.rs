@@ -17,7 +17,7 @@
 /// Washout (high-pass) filter state. Units: the output has the unit of the
 /// input.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct Washout {
+pub(crate) struct Washout {
     /// Low-pass state z (unit of the input).
     pub lowpass: f64,
     /// Whether the state has been set from a first sample (a filter that
@@ -29,7 +29,7 @@ impl Washout {
     /// The output at the current sample, τs/(τs + 1) applied to `x`:
     /// x − z. On the very first sample the filter is primed with `x`
     /// (output 0: the filter starts in equilibrium with its input).
-    pub fn output(&mut self, x: f64) -> f64 {
+    pub(crate) fn output(&mut self, x: f64) -> f64 {
         if !self.primed {
             self.lowpass = x;
             self.primed = true;
@@ -40,19 +40,19 @@ impl Washout {
     /// Advance the state over a step of `h` > 0 s with `x` held, time
     /// constant `tau` ≥ 0 s (τ = 0: the low-pass follows the input at once,
     /// the washout passes nothing).
-    pub fn advance(&mut self, x: f64, h: f64, tau: f64) {
+    pub(crate) fn advance(&mut self, x: f64, h: f64, tau: f64) {
         self.advance_by(x, decay(h, tau));
     }
 
     /// [`Self::advance`] with the step's decay `a` = [`decay`]`(h, τ)`
     /// computed by the caller (filters of one τ share one `exp`).
-    pub fn advance_by(&mut self, x: f64, a: f64) {
+    pub(crate) fn advance_by(&mut self, x: f64, a: f64) {
         self.lowpass = a * self.lowpass + (1.0 - a) * x;
     }
 }
 
 /// e^(−h/τ), with τ = 0 → 0.
-pub fn decay(h: f64, tau: f64) -> f64 {
+pub(crate) fn decay(h: f64, tau: f64) -> f64 {
     if tau > 0.0 {
         (-h / tau).exp()
     } else {
@@ -64,7 +64,7 @@ pub fn decay(h: f64, tau: f64) -> f64 {
 /// measured signal for the D terms of the velocity loops (derivative on the
 /// measurement, so a step of the reference gives no derivative kick).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
-pub struct FilteredDerivative {
+pub(crate) struct FilteredDerivative {
     /// The washout it is built on.
     pub washout: Washout,
 }
@@ -72,7 +72,7 @@ pub struct FilteredDerivative {
 impl FilteredDerivative {
     /// The filtered rate of `x` at this sample [unit of x per second]; 0 for
     /// τ_d = 0 (no filter means no usable derivative of a sampled signal).
-    pub fn output(&mut self, x: f64, tau_d: f64) -> f64 {
+    pub(crate) fn output(&mut self, x: f64, tau_d: f64) -> f64 {
         let y = self.washout.output(x);
         if tau_d > 0.0 {
             y / tau_d
@@ -81,13 +81,8 @@ impl FilteredDerivative {
         }
     }
 
-    /// Advance over a step of `h` s with `x` held.
-    pub fn advance(&mut self, x: f64, h: f64, tau_d: f64) {
-        self.washout.advance(x, h, tau_d);
-    }
-
     /// Advance with the step's decay `a` = [`decay`]`(h, τ_d)`.
-    pub fn advance_by(&mut self, x: f64, a: f64) {
+    pub(crate) fn advance_by(&mut self, x: f64, a: f64) {
         self.washout.advance_by(x, a);
     }
 }
@@ -152,7 +147,7 @@ mod tests {
         for k in 0..1000 {
             let x = 3.0 * h * k as f64;
             last = d.output(x, tau_d);
-            d.advance(x, h, tau_d);
+            d.advance_by(x, decay(h, tau_d));
         }
         // the closed form of the ramp test above: S h/(1 − a)/τ_d (1 − a^k → 1)
         let a = (-h / tau_d).exp();

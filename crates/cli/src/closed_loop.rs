@@ -15,7 +15,7 @@
 //! steps (its commands computed from the measurements at t), its outputs are
 //! passed to the plant, and the plant steps over [t, t + h]. Time is
 //! t = k·h from the step index, never accumulated. This is exactly what the
-//! master of [`cosim::system`] does with `algorithm = "gauss-seidel"` and
+//! master of `cosim` ([`cosim::System`]) does with `algorithm = "gauss-seidel"` and
 //! the controller listed first; `fmu-tests/` checks that the packaged FMUs
 //! give the same figures.
 //!
@@ -28,10 +28,11 @@ use fmi_export::FmuModel;
 use quadrotor_autopilot::Autopilot;
 use quadrotor_plant::Quadrotor;
 
-use cosim::metrics::{ise_trapezoid, wrap_angle};
+use conventions::wrap_angle;
+use cosim::ise_trapezoid;
 
 /// The getter of `M`'s Real variable `name`.
-pub fn real_getter<M: FmuModel>(name: &str) -> Result<fn(&M) -> f64, String> {
+pub(crate) fn real_getter<M: FmuModel>(name: &str) -> Result<fn(&M) -> f64, String> {
     match M::interface().table.by_name(name).map(|v| &v.access) {
         Some(Access::Real { get, .. }) => Ok(*get),
         Some(_) => Err(format!("{}: '{name}' is not a Real variable", M::MODEL_IDENTIFIER)),
@@ -40,7 +41,7 @@ pub fn real_getter<M: FmuModel>(name: &str) -> Result<fn(&M) -> f64, String> {
 }
 
 /// The setter of `M`'s settable Real variable `name`.
-pub fn real_setter<M: FmuModel>(name: &str) -> Result<Setter<M, f64>, String> {
+pub(crate) fn real_setter<M: FmuModel>(name: &str) -> Result<Setter<M, f64>, String> {
     match M::interface().table.by_name(name).map(|v| &v.access) {
         Some(Access::Real { set: Some(set), .. }) => Ok(*set),
         Some(Access::Real { set: None, .. }) => Err(format!("{}: '{name}' cannot be set", M::MODEL_IDENTIFIER)),
@@ -117,13 +118,12 @@ pub struct ClosedLoop<P: FmuModel, C: FmuModel> {
     plant: P,
     controller: C,
     /// Communication step \[s\].
-    pub h: f64,
+    h: f64,
     /// Steps taken.
-    pub steps: u64,
+    steps: u64,
     /// Added to the controller's output of each named connection on its way
-    /// to the plant (a disturbance, e.g. `("omega_cmd_1", 40.0)`; none by
-    /// default).
-    pub command_offset: Vec<(String, f64)>,
+    /// to the plant ([`ClosedLoop::set_command_offsets`]).
+    command_offset: Vec<(String, f64)>,
     to_controller: Vec<Link<P, C>>,
     to_plant: Vec<Link<C, P>>,
     log: MemoryLog,
@@ -166,6 +166,18 @@ impl<P: FmuModel, C: FmuModel> ClosedLoop<P, C> {
         self.steps as f64 * self.h
     }
 
+    /// Communication steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Add `offset` to the controller's output of each named connection on
+    /// its way to the plant, from the next step on (a disturbance, e.g.
+    /// `("omega_cmd_1", 40.0)` rad/s; none by default).
+    pub fn set_command_offsets(&mut self, offsets: Vec<(String, f64)>) {
+        self.command_offset = offsets;
+    }
+
     /// One communication step of the pair.
     pub fn step(&mut self) -> Result<(), String> {
         let t = self.time();
@@ -177,14 +189,6 @@ impl<P: FmuModel, C: FmuModel> ClosedLoop<P, C> {
         self.plant.do_step(t, self.h, &mut self.log)?;
         self.steps += 1;
         Ok(())
-    }
-
-    /// The names connected plant → controller and controller → plant.
-    pub fn connections(&self) -> (Vec<&'static str>, Vec<&'static str>) {
-        (
-            self.to_controller.iter().map(|l| l.name).collect(),
-            self.to_plant.iter().map(|l| l.name).collect(),
-        )
     }
 
     /// A Real variable of the plant, by name.
@@ -201,11 +205,6 @@ impl<P: FmuModel, C: FmuModel> ClosedLoop<P, C> {
     /// the operator's references.
     pub fn set_controller(&mut self, name: &str, value: f64) -> Result<(), String> {
         set_real(&mut self.controller, name, value)
-    }
-
-    /// Warnings and events logged by either model so far.
-    pub fn log(&self) -> &MemoryLog {
-        &self.log
     }
 }
 
@@ -323,8 +322,8 @@ pub fn run_manoeuvre(
     Ok(ManoeuvreResult {
         ise_altitude: ise_trapezoid(&t, &eh),
         ise_azimuth: ise_trapezoid(&t, &epsi),
-        max_altitude_error: cosim::metrics::peak_abs(&eh),
-        max_azimuth_error: cosim::metrics::peak_abs(&epsi),
+        max_altitude_error: cosim::peak_abs(&eh),
+        max_azimuth_error: cosim::peak_abs(&epsi),
         peak_speed,
         peak_inclination,
         saturated_fraction: saturated as f64 / n as f64,

@@ -1,5 +1,5 @@
 //! The flights near surfaces and in turbulence: the built-in scenarios
-//! ([`crate::scenarios`], the files of `examples/scenarios/`) and the
+//! (`scenarios`, the files of `examples/scenarios/`) and the
 //! variants flown from them, in one list that `quadrotor-fmu demo
 //! --confined` draws and tabulates and `crates/cli/tests/confined_scenarios.rs`
 //! checks against the design targets (docs/ARCHITECTURE.md §2.6–2.7 for the surfaces and the gear,
@@ -16,7 +16,7 @@ type Result<T> = std::result::Result<T, String>;
 
 /// Rotor radius R of the default vehicle \[m\] (the paper's 15″ propeller):
 /// the hover heights below are fractions of its diameter.
-pub const ROTOR_RADIUS: f64 = quadrotor_plant::DEFAULT_ROTOR_RADIUS;
+pub(crate) const ROTOR_RADIUS: f64 = quadrotor_plant::DEFAULT_ROTOR_RADIUS;
 
 /// One flight of the set.
 #[derive(Debug, Clone)]
@@ -125,7 +125,7 @@ pub fn flights(turbulence_duration: Option<f64>) -> Result<Vec<Flight>> {
 /// The altitude error of `r`, a recording of `f`: altitude −
 /// altitude_hold \[m\] at each recorded time (columns `plant.altitude`,
 /// `autopilot.altitude_hold`, which every scenario file of the set records).
-pub fn altitude_error(f: &Flight, r: &Recording) -> Result<Vec<f64>> {
+pub(crate) fn altitude_error(f: &Flight, r: &Recording) -> Result<Vec<f64>> {
     let col = |n: &str| {
         r.column(n)
             .ok_or_else(|| format!("{}: the recording has no column {n}", f.scenario.source.display()))

@@ -7,7 +7,7 @@ use cosim::{Scenario, Simulation};
 
 /// Apply `--set instance.variable=VALUE` overrides (the value in TOML
 /// syntax) to the scenario's start values.
-pub fn apply_sets(scenario: &mut Scenario, sets: &[String]) -> Result<(), String> {
+pub(crate) fn apply_sets(scenario: &mut Scenario, sets: &[String]) -> Result<(), String> {
     let usage = "--set takes instance.variable=VALUE";
     for s in sets {
         let (target, value) = s.split_once('=').ok_or(usage)?;

@@ -20,28 +20,27 @@
 use std::path::Path;
 use std::time::Instant;
 
-use cosim::metrics::FlightMetrics;
-use cosim::{Recording, Scenario, Simulation};
+use cosim::{FlightMetrics, Recording, Scenario, Simulation};
 
 use crate::figures::draw_figures;
 
 /// One flight of the evaluation manoeuvre.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Variant {
+pub(crate) struct Variant {
     /// Both enhancements on (docs/ARCHITECTURE.md §4) or both off.
-    pub enhanced: bool,
+    pub(crate) enhanced: bool,
     /// The flight-velocity coupling (§4.7, `enhanced_velocity`) on as well;
     /// flown with the load-map rotors only, whose inflow its model is
     /// fitted to (with the quadratic rotors there is no inflow effect to
     /// compensate and the model would add one).
-    pub coupled: bool,
+    pub(crate) coupled: bool,
     /// `rotor_model` of the plant: 2 load map, 1 quadratic.
-    pub rotor_model: i64,
+    pub(crate) rotor_model: i64,
 }
 
 impl Variant {
     /// The five flights, in the order flown.
-    pub const ALL: [Variant; 5] = [
+    pub(crate) const ALL: [Variant; 5] = [
         Variant::new(false, false, 2),
         Variant::new(true, false, 2),
         Variant::new(true, true, 2),
@@ -58,13 +57,13 @@ impl Variant {
     }
 
     /// Is this the flight of (enhanced, coupled) with `rotor_model`.
-    pub fn is(self, enhanced: bool, coupled: bool, rotor_model: i64) -> bool {
+    pub(crate) fn is(self, enhanced: bool, coupled: bool, rotor_model: i64) -> bool {
         self == Variant::new(enhanced, coupled, rotor_model)
     }
 
     /// "basic" / "enhanced" / "coupled" (enhanced + velocity coupling): the
     /// name in file names and data.
-    pub fn autopilot(self) -> &'static str {
+    pub(crate) fn autopilot(self) -> &'static str {
         match (self.enhanced, self.coupled) {
             (_, true) => "coupled",
             (true, false) => "enhanced",
@@ -74,7 +73,7 @@ impl Variant {
 
     /// "basic" / "enhanced" / "enhanced + coupling": the name in tables
     /// and legends.
-    pub fn label(self) -> &'static str {
+    pub(crate) fn label(self) -> &'static str {
         if self.coupled {
             "enhanced + coupling"
         } else {
@@ -83,7 +82,7 @@ impl Variant {
     }
 
     /// "loadmap" / "quadratic".
-    pub fn rotors(self) -> &'static str {
+    pub(crate) fn rotors(self) -> &'static str {
         if self.rotor_model == 1 {
             "quadratic"
         } else {
@@ -92,12 +91,12 @@ impl Variant {
     }
 
     /// `evaluation_<autopilot>_<rotors>`.
-    pub fn stem(self) -> String {
+    pub(crate) fn stem(self) -> String {
         format!("evaluation_{}_{}", self.autopilot(), self.rotors())
     }
 
     /// The scenario with this variant's overrides.
-    pub fn apply(self, base: &Scenario) -> Result<Scenario, String> {
+    pub(crate) fn apply(self, base: &Scenario) -> Result<Scenario, String> {
         let mut s = base.clone();
         s.name = self.stem();
         s.set_start("plant", "rotor_model", self.rotor_model)
@@ -115,25 +114,25 @@ impl Variant {
 
 /// The figures of merit of one flight (docs/ARCHITECTURE.md §6).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Metrics {
+pub(crate) struct Metrics {
     /// max √(v_n² + v_e²) [m/s].
-    pub peak_speed: f64,
+    pub(crate) peak_speed: f64,
     /// max γ \[rad\].
-    pub peak_inclination: f64,
+    pub(crate) peak_inclination: f64,
     /// ∫(h − h(t0))² dt [m²·s]: h_hold is the start altitude (climb_rate_ref
     /// is zero all along, so the autopilot holds the altitude it started at).
-    pub ise_altitude: f64,
+    pub(crate) ise_altitude: f64,
     /// ∫ wrap(ψ − ψ_ref)² dt [rad²·s].
-    pub ise_azimuth: f64,
+    pub(crate) ise_azimuth: f64,
     /// h(t0) − min h \[m\].
-    pub altitude_loss: f64,
+    pub(crate) altitude_loss: f64,
 }
 
 impl Metrics {
     /// From a recording with `plant.{v_n,v_e,inclination,altitude,psi}` and
     /// `autopilot.psi_ref`: the figures of [`FlightMetrics::of`], the one
     /// implementation the demo and the sweeps use.
-    pub fn of(r: &Recording) -> Result<Metrics, String> {
+    pub(crate) fn of(r: &Recording) -> Result<Metrics, String> {
         let m = FlightMetrics::of(r)?;
         Ok(Metrics {
             peak_speed: m.peak_speed,
@@ -146,7 +145,7 @@ impl Metrics {
 }
 
 /// The evaluation scenario every variant starts from.
-pub fn evaluation() -> Result<Scenario, String> {
+pub(crate) fn evaluation() -> Result<Scenario, String> {
     crate::scenarios::builtin("evaluation").expect("the evaluation scenario is built in")
 }
 
@@ -231,7 +230,7 @@ pub fn run(fmu_dir: &Path, out: &Path) -> Result<(), String> {
 }
 
 /// The table of the demo (Markdown).
-pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
+pub(crate) fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
     let find = |enhanced: bool, coupled: bool| {
         runs.iter()
             .find(|(v, ..)| v.is(enhanced, coupled, 2))
@@ -303,7 +302,7 @@ pub fn table(runs: &[(Variant, Metrics, f64, u64)]) -> String {
 }
 
 /// The table as JSON, for the test that re-flies it through fmpy.
-pub fn table_json(runs: &[(Variant, Metrics)]) -> String {
+pub(crate) fn table_json(runs: &[(Variant, Metrics)]) -> String {
     let runs: Vec<serde_json::Value> = runs
         .iter()
         .map(|(v, m)| {
@@ -329,7 +328,7 @@ pub fn table_json(runs: &[(Variant, Metrics)]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cosim::metrics::ise_trapezoid;
+    use cosim::ise_trapezoid;
 
     fn recording(scale: f64) -> Recording {
         let names = [

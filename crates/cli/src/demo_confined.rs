@@ -32,7 +32,7 @@ fn target(key: &str) -> &'static str {
 }
 
 /// The table of the flights (Markdown), errors in mm.
-pub fn table(runs: &[(Flight, AltitudeError)]) -> String {
+pub(crate) fn table(runs: &[(Flight, AltitudeError)]) -> String {
     let mut s = String::from(
         "| flight | target | max over the flight | steady (from) | last 2 s | steady rms |\n\
          |---|---|---:|---:|---:|---:|\n",

@@ -15,15 +15,15 @@ pub(crate) fn column(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
 }
 
 /// One figure: a signal of every run against time.
-pub struct Figure {
+pub(crate) struct Figure {
     /// File name.
-    pub file: &'static str,
+    pub(crate) file: &'static str,
     /// Title (the paper's caption).
-    pub title: &'static str,
+    pub(crate) title: &'static str,
     /// y-axis label.
-    pub y_label: &'static str,
+    pub(crate) y_label: &'static str,
     /// The value plotted, from a recording.
-    pub signal: fn(&Recording) -> Result<Vec<f64>, String>,
+    pub(crate) signal: fn(&Recording) -> Result<Vec<f64>, String>,
 }
 
 fn deg(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
@@ -31,7 +31,7 @@ fn deg(r: &Recording, name: &str) -> Result<Vec<f64>, String> {
 }
 
 /// The paper's Figs. 15–20.
-pub const FIGURES: [Figure; 6] = [
+pub(crate) const FIGURES: [Figure; 6] = [
     Figure {
         file: "fig15_roll.png",
         title: "Fig. 15 Roll angle for basic and enhanced autopilot",
@@ -85,7 +85,7 @@ pub(crate) fn register_font() -> Result<(), String> {
 
 /// Draw every figure of [`FIGURES`] for the labelled recordings into `dir`;
 /// returns the files written.
-pub fn draw_figures(dir: &Path, runs: &[(&str, &Recording)]) -> Result<Vec<PathBuf>, String> {
+pub(crate) fn draw_figures(dir: &Path, runs: &[(&str, &Recording)]) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let mut written = Vec::new();
     for f in &FIGURES {
@@ -101,7 +101,7 @@ pub fn draw_figures(dir: &Path, runs: &[(&str, &Recording)]) -> Result<Vec<PathB
 }
 
 /// One PNG (1000 × 560) of `series` (label, t, y) against time.
-pub fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Vec<f64>)]) -> Result<(), String> {
+pub(crate) fn draw(path: &Path, title: &str, y_label: &str, series: &[(&str, &[f64], Vec<f64>)]) -> Result<(), String> {
     use plotters::prelude::*;
     register_font()?;
     let err = |e: &dyn std::fmt::Display| e.to_string();

@@ -1,11 +1,11 @@
 //! `quadrotor-fmu fit-autopilot-rotor`: the coefficients of the autopilot's
-//! thrust model (VC-1 of `quadrotor_autopilot::rotor_inflow`) fitted to the
+//! thrust model (VC-1 of `quadrotor_autopilot::ThrustModel`) fitted to the
 //! default rotor's load map, the fit's error over the flight envelope, and
 //! whether they equal the autopilot's defaults (docs/ARCHITECTURE.md §4.7).
 //!
 //! The autopilot never reads the plant's map (crate map, §7): the fit runs
 //! here, and its result becomes the parameters' defaults
-//! (`quadrotor_autopilot::params`), checked by the test below.
+//! (`quadrotor_autopilot::AutopilotParams`), checked by the test below.
 //!
 //! **Samples.** The map's own nodes (no interpolation error) with
 //! Ω ∈ [300, 1200] rad/s, V_ax ∈ [−4, 20] m/s (below −4 m/s of descent the
@@ -25,8 +25,7 @@
 
 use std::path::PathBuf;
 
-use quadrotor_autopilot::params::AutopilotParams;
-use quadrotor_autopilot::rotor_inflow::ThrustModel;
+use quadrotor_autopilot::{AutopilotParams, ThrustModel};
 use rotor_aero::loadmap::{LoadMap, LoadMapFile};
 
 /// Options of `quadrotor-fmu fit-autopilot-rotor`.
@@ -34,56 +33,56 @@ use rotor_aero::loadmap::{LoadMap, LoadMapFile};
 pub struct FitArgs {
     /// A load map file (binary or JSON) [default: the one packaged in FMU_DIR/Quadrotor.fmu].
     #[arg(long)]
-    pub map: Option<PathBuf>,
+    pub(crate) map: Option<PathBuf>,
     /// Where Quadrotor.fmu is, when no --map is given.
     #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
-    pub fmu_dir: PathBuf,
+    pub(crate) fmu_dir: PathBuf,
     /// Hover rotor speed of the vehicle [rad/s] (sets the thrust band; default: the autopilot's omega_hover).
     #[arg(long)]
-    pub omega_hover: Option<f64>,
+    pub(crate) omega_hover: Option<f64>,
 }
 
 /// Decimals the coefficients are printed (and stored in params.rs) with.
-pub const DECIMALS: usize = 5;
+pub(crate) const DECIMALS: usize = 5;
 
 /// One sample of the map: (Ω, V_ax, V_ip, T).
 #[derive(Debug, Clone, Copy)]
-pub struct Sample {
+pub(crate) struct Sample {
     /// Ω [rad/s].
-    pub omega: f64,
+    pub(crate) omega: f64,
     /// V_ax [m/s].
-    pub v_axial: f64,
+    pub(crate) v_axial: f64,
     /// V_ip [m/s].
-    pub v_inplane: f64,
+    pub(crate) v_inplane: f64,
     /// T_map \[N\].
-    pub thrust: f64,
+    pub(crate) thrust: f64,
 }
 
 /// The fit's result.
 #[derive(Debug, Clone, Copy)]
-pub struct Fit {
+pub(crate) struct Fit {
     /// k_T [N·s²/rad²].
-    pub k_t: f64,
+    pub(crate) k_t: f64,
     /// R and the five coefficients.
-    pub model: ThrustModel,
+    pub(crate) model: ThrustModel,
 }
 
 /// A region of the samples for the error table.
-pub struct Region {
+pub(crate) struct Region {
     /// Its name in the table.
-    pub name: &'static str,
+    pub(crate) name: &'static str,
     /// Ω range [rad/s].
-    pub omega: (f64, f64),
+    pub(crate) omega: (f64, f64),
     /// V_ax range [m/s].
-    pub v_axial: (f64, f64),
+    pub(crate) v_axial: (f64, f64),
     /// V_ip range [m/s].
-    pub v_inplane: (f64, f64),
+    pub(crate) v_inplane: (f64, f64),
 }
 
 /// The regions of the error table: the flight envelope and the rotor states
 /// of the evaluation manoeuvre (docs/ARCHITECTURE.md §6: γ up to 60° at up
 /// to 20 m/s, Ω_H√2 ≈ 850 rad/s up to the 1200 rad/s limit).
-pub const REGIONS: &[Region] = &[
+pub(crate) const REGIONS: &[Region] = &[
     Region {
         name: "flight envelope (fitted)",
         omega: (300.0, 1200.0),
@@ -100,7 +99,7 @@ pub const REGIONS: &[Region] = &[
 
 /// The samples of the flight envelope (module docs) of `map`, `radius` its
 /// rotor radius, for a vehicle hovering at `omega_hover`.
-pub fn samples(map: &LoadMap, omega_hover: f64, axes: &rotor_aero::loadmap::Axes) -> Vec<Sample> {
+pub(crate) fn samples(map: &LoadMap, omega_hover: f64, axes: &rotor_aero::loadmap::Axes) -> Vec<Sample> {
     let rho = map.reference_density;
     let hover = map.lookup(omega_hover, 0.0, 0.0, rho).0.thrust;
     let mut out = Vec::new();
@@ -139,7 +138,7 @@ fn features(s: &Sample, r: f64) -> [f64; 6] {
 }
 
 /// Weighted linear least squares (module docs) over `samples`.
-pub fn fit(samples: &[Sample], radius: f64) -> Result<Fit, String> {
+pub(crate) fn fit(samples: &[Sample], radius: f64) -> Result<Fit, String> {
     const N: usize = 6;
     let mut a = [[0.0f64; N]; N];
     let mut b = [0.0f64; N];
@@ -191,7 +190,7 @@ pub fn fit(samples: &[Sample], radius: f64) -> Result<Fit, String> {
 }
 
 /// Round to the printed precision.
-pub fn rounded(model: &ThrustModel) -> ThrustModel {
+pub(crate) fn rounded(model: &ThrustModel) -> ThrustModel {
     let r = |x: f64| {
         let s = 10f64.powi(DECIMALS as i32);
         (x * s).round() / s
@@ -208,7 +207,7 @@ pub fn rounded(model: &ThrustModel) -> ThrustModel {
 
 /// (count, max, rms) of the relative thrust error of `fit` over the samples
 /// inside `region`.
-pub fn errors(fit: &Fit, samples: &[Sample], region: &Region) -> (usize, f64, f64) {
+pub(crate) fn errors(fit: &Fit, samples: &[Sample], region: &Region) -> (usize, f64, f64) {
     let inside = |(lo, hi): (f64, f64), x: f64| lo <= x && x <= hi;
     let e: Vec<f64> = samples
         .iter()
@@ -223,14 +222,14 @@ pub fn errors(fit: &Fit, samples: &[Sample], region: &Region) -> (usize, f64, f6
 }
 
 /// Load the map, fit, and the text of the report.
-pub fn run(args: &FitArgs) -> Result<(Fit, String), String> {
+pub(crate) fn run(args: &FitArgs) -> Result<(Fit, String), String> {
     let file = crate::loadmap::given_or_packaged(args.map.as_deref(), &args.fmu_dir)?;
     run_on(&file, args.omega_hover)
 }
 
 /// Fit the map `file`, and the text of the report; `omega_hover` sets the
 /// thrust band (default: the autopilot's `omega_hover`).
-pub fn run_on(file: &LoadMapFile, omega_hover: Option<f64>) -> Result<(Fit, String), String> {
+pub(crate) fn run_on(file: &LoadMapFile, omega_hover: Option<f64>) -> Result<(Fit, String), String> {
     let map = LoadMap::from_file(file, "load map")?;
     let radius = 0.5 * file.propeller.diameter;
     let omega_hover = omega_hover.unwrap_or(AutopilotParams::default().omega_hover);

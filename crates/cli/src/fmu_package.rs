@@ -76,7 +76,7 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             id: Autopilot::MODEL_IDENTIFIER,
             crate_name: "quadrotor-fmu-autopilot",
             model_description: Autopilot::interface().model_description.clone(),
-            documentation: documentation::html::<Autopilot>(quadrotor_autopilot::interface::DOCUMENTATION_HTML, &a),
+            documentation: documentation::html::<Autopilot>(quadrotor_autopilot::DOCUMENTATION_HTML, &a),
             resources: vec![(
                 "README.txt".into(),
                 b"Resources of Autopilot.fmu (none are needed: the controller has no data files).\n".to_vec(),
@@ -86,14 +86,14 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             id: Manoeuvre::MODEL_IDENTIFIER,
             crate_name: "quadrotor-fmu-manoeuvre",
             model_description: Manoeuvre::interface().model_description.clone(),
-            documentation: documentation::html::<Manoeuvre>(manoeuvre::interface::DOCUMENTATION_HTML, &m),
+            documentation: documentation::html::<Manoeuvre>(manoeuvre::DOCUMENTATION_HTML, &m),
             resources: vec![
                 (
                     "README.txt".into(),
                     b"Resources of Manoeuvre.fmu: schedule.csv is the default schedule (schedule_file), the evaluation manoeuvre of examples/scenarios/evaluation.toml; the format is in documentation/index.html.\n".to_vec(),
                 ),
                 (
-                    manoeuvre::model::DEFAULT_SCHEDULE_FILE.into(),
+                    manoeuvre::DEFAULT_SCHEDULE_FILE.into(),
                     default_schedule()?.into_bytes(),
                 ),
             ],
@@ -102,7 +102,7 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
             id: Wind::MODEL_IDENTIFIER,
             crate_name: "quadrotor-fmu-wind",
             model_description: Wind::interface().model_description.clone(),
-            documentation: documentation::html::<Wind>(wind::interface::DOCUMENTATION_HTML, &w),
+            documentation: documentation::html::<Wind>(wind::DOCUMENTATION_HTML, &w),
             resources: vec![(
                 "README.txt".into(),
                 b"Resources of Wind.fmu (none are needed: the wind model has no data files).\n".to_vec(),
@@ -113,7 +113,7 @@ pub fn specs(loadmap: Option<(&Path, &Path)>) -> Result<Vec<FmuSpec>, String> {
 
 /// The default schedule of Manoeuvre.fmu: the evaluation manoeuvre, from
 /// its scenario file (one source of truth), with the autopilot's mode.
-pub fn default_schedule() -> Result<String, String> {
+pub(crate) fn default_schedule() -> Result<String, String> {
     let scenario = crate::demo::evaluation()?;
     let (_, made) = crate::manoeuvre::self_contained(&scenario)?;
     let m = made.first().ok_or("the evaluation scenario has no input series")?;

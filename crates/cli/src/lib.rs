@@ -6,41 +6,43 @@
 //! directory (`--fmu-dir`, by default `target/fmu` as `cargo xtask package`
 //! writes it) and writes into a directory of the user's (`--out`).
 //!
-//! * [`demo`] — the paper's evaluation through Quadrotor.fmu and
-//!   Autopilot.fmu: CSVs, the Figs. 15–20, the ISE table, the replay page;
-//!   [`demo_confined`] the flights near surfaces and in turbulence.
-//! * [`replay`] — one self-contained HTML page of a flight: 3-D replay,
-//!   interactive plots, the table.
-//! * [`cosim_cmd`] — any scenario through the co-simulation master;
-//!   [`sweep`] grids and Monte Carlo sweeps of a scenario on all cores;
-//!   [`ssp`] an SSP 1.0 archive of a scenario, its inputs played by
-//!   Manoeuvre.fmu ([`manoeuvre`]).
-//! * [`linearize`] — trim, linearization and modes of the plant.
-//! * [`loadmap`] — the default load map and the rotor model's report
-//!   against the measurements; [`fit_rotor`] the autopilot's thrust model
-//!   fitted to a map.
-//! * [`scenarios`] — the example scenarios, built into the binary.
-//! * [`figures`] — PNG figures of recorded flights.
-//! * [`fmu_package`] — writing an `.fmu` archive (model description,
-//!   binary, resources, documentation).
-//! * [`closed_loop`] and [`confined`] — the plant and its autopilot flown
-//!   in-process (the models through their variable tables, no C ABI), and
-//!   the list of confined flights: what the tests of the pair use.
+//! The command modules are namespaces (the binary, `cargo xtask` and the
+//! tests call them), each showing its command and its arguments and
+//! keeping its helpers to the crate; the rest is the crate's own:
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`demo`] | the paper's evaluation through Quadrotor.fmu and Autopilot.fmu: CSVs, the Figs. 15–20, the ISE table, the replay page |
+//! | [`demo_confined`] | the flights near surfaces and in turbulence |
+//! | [`replay`] | one self-contained HTML page of a flight: 3-D replay, interactive plots, the table |
+//! | [`cosim_cmd`] | any scenario through the co-simulation master |
+//! | [`sweep`] | grids and Monte Carlo sweeps of a scenario on all cores |
+//! | [`ssp`] | an SSP 1.0 archive of a scenario, its inputs played by Manoeuvre.fmu |
+//! | [`linearize`] | trim, linearization and modes of the plant |
+//! | [`loadmap`] | the default load map and the rotor model's report against the measurements |
+//! | [`fit_rotor`] | the autopilot's thrust model fitted to a map |
+//! | [`fmu_package`] | writing an `.fmu` archive (model description, binary, resources, documentation) |
+//! | [`closed_loop`] | the plant and its autopilot flown in-process (the models through their variable tables, no C ABI) |
+//! | [`confined`] | the list of confined flights and their altitude error |
+//! | `manoeuvre` | a scenario's input series as Manoeuvre.fmu instances (for `ssp`) |
+//! | `scenarios` | the example scenarios, built into the binary |
+//! | `figures` | PNG figures of recorded flights |
 #![warn(missing_docs)]
+#![warn(unreachable_pub)]
 
 pub mod closed_loop;
 pub mod confined;
 pub mod cosim_cmd;
 pub mod demo;
 pub mod demo_confined;
-pub mod figures;
+mod figures;
 pub mod fit_rotor;
 pub mod fmu_package;
 pub mod linearize;
 pub mod loadmap;
-pub mod manoeuvre;
+mod manoeuvre;
 pub mod replay;
-pub mod scenarios;
+mod scenarios;
 pub mod ssp;
 pub mod sweep;
 
@@ -52,7 +54,7 @@ pub const DEFAULT_FMU_DIR: &str = "target/fmu";
 
 /// `dir`, checked to hold `<model>.fmu` for each of `models`: the message
 /// says where the FMUs come from when one is missing.
-pub fn fmu_dir_with(dir: &Path, models: &[&str]) -> Result<PathBuf, String> {
+pub(crate) fn fmu_dir_with(dir: &Path, models: &[&str]) -> Result<PathBuf, String> {
     for m in models {
         let f = dir.join(format!("{m}.fmu"));
         if !f.is_file() {

@@ -198,8 +198,7 @@ fn compare(
     fmu_dir: &Path,
     dir: &Path,
 ) -> Result<(), String> {
-    use cosim::metrics::{parting_table, partings, FLIGHT_SIGNALS};
-    use cosim::{FmuArchive, Simulation};
+    use cosim::{parting_table, partings, FmuArchive, Simulation, FLIGHT_SIGNALS};
     let fmu_dir = crate::fmu_dir_with(fmu_dir, &["Quadrotor", "QuadrotorLinear", "Autopilot"])?;
     let mut base = crate::scenarios::load(scenario)?;
     base.set_start("plant", "rotor_model", rotor_model as i64)

@@ -16,7 +16,7 @@ pub const DEFAULT_CACHE_DIR: &str = "target/loadmap";
 
 /// The load map packaged in `<fmu_dir>/Quadrotor.fmu` (its default
 /// `loadmap_file`), parsed: the map the FMU flies.
-pub fn packaged(fmu_dir: &Path) -> Result<LoadMapFile, String> {
+pub(crate) fn packaged(fmu_dir: &Path) -> Result<LoadMapFile, String> {
     let fmu = crate::fmu_dir_with(fmu_dir, &["Quadrotor"])?.join("Quadrotor.fmu");
     let archive = cosim::FmuArchive::open(&fmu).map_err(|e| e.to_string())?;
     LoadMapFile::read(&archive.dir().join("resources").join(rotor_aero::DEFAULT_LOADMAP_BINARY))
@@ -24,7 +24,7 @@ pub fn packaged(fmu_dir: &Path) -> Result<LoadMapFile, String> {
 
 /// The map of `--map FILE` when given, else the one packaged in
 /// `<fmu_dir>/Quadrotor.fmu`.
-pub fn given_or_packaged(map: Option<&Path>, fmu_dir: &Path) -> Result<LoadMapFile, String> {
+pub(crate) fn given_or_packaged(map: Option<&Path>, fmu_dir: &Path) -> Result<LoadMapFile, String> {
     match map {
         Some(p) => LoadMapFile::read(p),
         None => packaged(fmu_dir),
@@ -66,7 +66,7 @@ pub fn loadmap_cached(dir: &Path) -> Result<PathBuf, String> {
 }
 
 /// Generate `<dir>/loadmap_15x4.json` and return its path.
-pub fn loadmap(dir: &Path) -> Result<PathBuf, String> {
+pub(crate) fn loadmap(dir: &Path) -> Result<PathBuf, String> {
     let bar = ProgressBar::new(0);
     bar.set_style(
         ProgressStyle::with_template("load map {bar:40} {pos}/{len} rotor speeds ({elapsed})")
@@ -95,6 +95,6 @@ pub fn loadmap(dir: &Path) -> Result<PathBuf, String> {
 
 /// Print the validation report.
 pub fn rotor_report() -> Result<(), String> {
-    print!("{}", rotor_aero::validation::report());
+    print!("{}", rotor_aero::report());
     Ok(())
 }

@@ -13,29 +13,28 @@
 //! schedule with the master's own series function (`conventions::series`),
 //! so the system flies the same references at every communication point.
 
-use cosim::scenario::ConnectionEntry;
-use cosim::Scenario;
+use cosim::{ConnectionEntry, Scenario};
 use manoeuvre::signals::{index, Kind, SIGNALS};
 use manoeuvre::Schedule;
 
 /// The file name of the packaged Manoeuvre.fmu.
-pub const MANOEUVRE_FMU: &str = "Manoeuvre.fmu";
+pub(crate) const MANOEUVRE_FMU: &str = "Manoeuvre.fmu";
 
 /// One Manoeuvre.fmu instance of a self-contained scenario.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ManoeuvreInstance {
+pub(crate) struct ManoeuvreInstance {
     /// Its instance (component) name.
-    pub instance: String,
+    pub(crate) instance: String,
     /// The instance it drives.
-    pub target: String,
+    pub(crate) target: String,
     /// Its schedule.
-    pub schedule: Schedule,
+    pub(crate) schedule: Schedule,
 }
 
 /// `scenario` with its input series moved into Manoeuvre.fmu instances, and
 /// those instances' schedules (none when the scenario has no series: then
 /// the scenario comes back unchanged).
-pub fn self_contained(scenario: &Scenario) -> Result<(Scenario, Vec<ManoeuvreInstance>), String> {
+pub(crate) fn self_contained(scenario: &Scenario) -> Result<(Scenario, Vec<ManoeuvreInstance>), String> {
     let mut s = scenario.clone();
     let mut targets: Vec<String> = Vec::new();
     for i in &scenario.inputs {
@@ -114,7 +113,7 @@ pub fn self_contained(scenario: &Scenario) -> Result<(Scenario, Vec<ManoeuvreIns
                 });
             }
         }
-        s.fmus.push(cosim::scenario::FmuEntry {
+        s.fmus.push(cosim::FmuEntry {
             instance: instance.clone(),
             file: MANOEUVRE_FMU.into(),
             start: Default::default(),
@@ -133,12 +132,16 @@ pub fn self_contained(scenario: &Scenario) -> Result<(Scenario, Vec<ManoeuvreIns
 /// default schedule (`resources/schedule.csv`) is `schedule`, with
 /// `comment` at its top. Every other entry is copied as it is (the
 /// modelDescription and so the GUID are the package's).
-pub fn fmu_with_schedule(packaged: &std::path::Path, schedule: &Schedule, comment: &str) -> Result<Vec<u8>, String> {
+pub(crate) fn fmu_with_schedule(
+    packaged: &std::path::Path,
+    schedule: &Schedule,
+    comment: &str,
+) -> Result<Vec<u8>, String> {
     use std::io::Write;
     let err = |e: &dyn std::fmt::Display| format!("{}: {e}", packaged.display());
     let file = std::fs::File::open(packaged).map_err(|e| err(&e))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| err(&e))?;
-    let target = format!("resources/{}", manoeuvre::model::DEFAULT_SCHEDULE_FILE);
+    let target = format!("resources/{}", manoeuvre::DEFAULT_SCHEDULE_FILE);
     let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let mut replaced = false;
     for k in 0..archive.len() {
@@ -206,7 +209,7 @@ mod tests {
         // and the values at every millisecond are the master's series'
         for k in 0..40_000 {
             let t = k as f64 * 1e-3;
-            let master = cosim::scenario::evaluate(&base.inputs[1].points, t, true);
+            let master = conventions::series::evaluate(&base.inputs[1].points, t, true);
             assert_eq!(
                 sched.value(index("theta_ref").unwrap(), t).to_bits(),
                 master.to_bits(),

@@ -12,7 +12,7 @@
 //! (`replay/replay.css`) and the template (`replay/replay.html`) are
 //! compiled in with `include_str!`, the recordings are embedded as JSON in
 //! `<script type="application/json" id="replay-data">`, decimated to one
-//! row per [`SPACING`] (20 ms). The page loads nothing: it opens from
+//! row per `SPACING` (20 ms). The page loads nothing: it opens from
 //! `file://` with no network. The same recordings give a byte-identical page
 //! (no time stamps, no paths, fixed decimals).
 //!
@@ -28,7 +28,7 @@
 //!                  "columns": { "t": [...], "x": [...], ... } }, ... ] }
 //! ```
 //!
-//! Columns: see [`COLUMNS`]. Frames: NED world (x north, y east, altitude
+//! Columns: see `COLUMNS`. Frames: NED world (x north, y east, altitude
 //! h = −z up), ZYX Euler angles of the FRD body frame (docs/ARCHITECTURE.md
 //! §1.2).
 
@@ -40,11 +40,11 @@ use cosim::Recording;
 use crate::demo::{Metrics, Variant};
 
 /// Time between the rows embedded in the page \[s\].
-pub const SPACING: f64 = 0.02;
+pub(crate) const SPACING: f64 = 0.02;
 
 /// Tip radius of the rotor disks drawn \[m\]: the 15-inch propellers of the
-/// plant (`rotor_aero::propellers`, R = 0.1905 m).
-pub const ROTOR_RADIUS: f64 = 0.1905;
+/// plant (`rotor_aero::paper_15x4`, R = 0.1905 m).
+pub(crate) const ROTOR_RADIUS: f64 = 0.1905;
 
 const TEMPLATE: &str = include_str!("replay/replay.html");
 const SCRIPT: &str = include_str!("replay/replay.js");
@@ -53,13 +53,13 @@ const STYLE: &str = include_str!("replay/replay.css");
 /// One embedded column: its key in the page's JSON, the recording's column
 /// and the decimals kept.
 #[derive(Debug, Clone, Copy)]
-pub struct Column {
+pub(crate) struct Column {
     /// Key in `flights[i].columns`.
-    pub key: &'static str,
+    pub(crate) key: &'static str,
     /// The recording's column (`instance.variable`); `time` for the time.
-    pub source: &'static str,
+    pub(crate) source: &'static str,
     /// Decimal places written (0.001 m, 10⁻⁵ rad ≈ 0.0006°, 0.001 m/s, 0.1 rad/s).
-    pub decimals: usize,
+    pub(crate) decimals: usize,
 }
 
 const fn col(key: &'static str, source: &'static str, decimals: usize) -> Column {
@@ -71,7 +71,7 @@ const fn col(key: &'static str, source: &'static str, decimals: usize) -> Column
 /// velocity v_n, v_e, v_d (NED) \[m/s\]; rotor speeds w1…w4 \[rad/s\]
 /// (docs/ARCHITECTURE.md §1.3 numbering); the autopilot's references φ_ref,
 /// θ_ref, ψ_ref \[rad\] and its altitude hold h_hold \[m\].
-pub const COLUMNS: [Column; 19] = [
+pub(crate) const COLUMNS: [Column; 19] = [
     col("t", "time", 3),
     col("x", "plant.x", 3),
     col("y", "plant.y", 3),
@@ -94,21 +94,21 @@ pub const COLUMNS: [Column; 19] = [
 ];
 
 /// One flight shown on the page.
-pub struct Flight<'a> {
+pub(crate) struct Flight<'a> {
     /// Short name ("basic", "enhanced"): `window.replay.vehicles[i].name`.
-    pub name: &'a str,
+    pub(crate) name: &'a str,
     /// Label of its view and legend entries.
-    pub label: &'a str,
+    pub(crate) label: &'a str,
     /// Where the data came from, shown on the page (a file name, no path).
-    pub source: &'a str,
+    pub(crate) source: &'a str,
     /// The recording: at least the columns of [`COLUMNS`].
-    pub recording: &'a Recording,
+    pub(crate) recording: &'a Recording,
 }
 
 /// The indices of the rows kept at one per `spacing` \[s\]: the first row,
 /// then each row at least `spacing` after the last one kept, and the last
 /// row always (so the page ends where the flight ends).
-pub fn decimate(time: &[f64], spacing: f64) -> Vec<usize> {
+pub(crate) fn decimate(time: &[f64], spacing: f64) -> Vec<usize> {
     let mut kept: Vec<usize> = Vec::new();
     for (k, &t) in time.iter().enumerate() {
         // 1e-6 relative: two 0.01 s rows may be 0.019999999999999997 s apart
@@ -152,7 +152,7 @@ fn json_string(s: &str) -> String {
 
 /// The page's data (JSON, see the module docs): every flight's [`COLUMNS`]
 /// at the rows [`decimate`] keeps.
-pub fn data_json(flights: &[Flight], spacing: f64) -> Result<String, String> {
+pub(crate) fn data_json(flights: &[Flight], spacing: f64) -> Result<String, String> {
     let params = quadrotor_plant::RotorLoadInputs::default();
     let mut out = String::new();
     out.push_str("{\"spacing\":");
@@ -214,7 +214,7 @@ pub(crate) type TableRow = (&'static str, &'static str, fn(&Metrics) -> f64, f64
 /// The table of figures of merit (HTML): one row per metric, a column per
 /// flight, and enhanced / basic for each rotor model flown with both.
 /// `source` says where the metrics came from.
-pub fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
+pub(crate) fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
     let deg = 1f64.to_degrees();
     let rows: [TableRow; 5] = [
         ("peak horizontal speed", "m/s", |m| m.peak_speed, 1.0),
@@ -269,7 +269,7 @@ pub fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
 
 /// The whole page: the template with the style, the data, the table and
 /// the script in place.
-pub fn page(flights: &[Flight], table: &str) -> Result<String, String> {
+pub(crate) fn page(flights: &[Flight], table: &str) -> Result<String, String> {
     // "</" inside a <script> would end it: JSON allows "\/" for "/"
     let data = data_json(flights, SPACING)?.replace("</", "<\\/");
     let sources: Vec<String> = flights.iter().map(|f| escape_html(f.source)).collect();
@@ -291,7 +291,7 @@ pub fn page(flights: &[Flight], table: &str) -> Result<String, String> {
 
 /// Write the page for the basic and the enhanced flight (load-map rotors)
 /// to `out`; returns its size in bytes.
-pub fn write_page(out: &Path, basic: &Recording, enhanced: &Recording, table: &str) -> Result<usize, String> {
+pub(crate) fn write_page(out: &Path, basic: &Recording, enhanced: &Recording, table: &str) -> Result<usize, String> {
     let flights = [
         Flight {
             name: "basic",
@@ -353,7 +353,7 @@ fn read_table_json(path: &Path) -> Result<Vec<(Variant, Metrics)>, String> {
 }
 
 /// The note under the table when the demo's own metrics are shown.
-pub const DEMO_METRICS_NOTE: &str = "Figures of merit as cargo xtask demo computed them (table.json): \
+pub(crate) const DEMO_METRICS_NOTE: &str = "Figures of merit as cargo xtask demo computed them (table.json): \
      trapezoid rule over every 1 ms communication point.";
 
 /// The arguments of `quadrotor-fmu replay`.

@@ -8,7 +8,7 @@ use cosim::Scenario;
 
 /// (name, text) of every built-in scenario: the files of
 /// `examples/scenarios/`, the one source of both.
-pub const BUILTIN: [(&str, &str); 9] = [
+pub(crate) const BUILTIN: [(&str, &str); 9] = [
     (
         "evaluation",
         include_str!("../../../examples/scenarios/evaluation.toml"),
@@ -46,7 +46,7 @@ pub const BUILTIN: [(&str, &str); 9] = [
 
 /// The built-in scenario `name` (with or without `.toml`), parsed; its
 /// source reads `examples/scenarios/<name>.toml` in messages.
-pub fn builtin(name: &str) -> Option<Result<Scenario, String>> {
+pub(crate) fn builtin(name: &str) -> Option<Result<Scenario, String>> {
     let stem = name.strip_suffix(".toml").unwrap_or(name);
     BUILTIN.iter().find(|(n, _)| *n == stem).map(|(n, text)| {
         Scenario::parse(text, Path::new(&format!("examples/scenarios/{n}.toml"))).map_err(|e| e.to_string())
@@ -55,7 +55,7 @@ pub fn builtin(name: &str) -> Option<Result<Scenario, String>> {
 
 /// The scenario `arg` names: a file when one exists at that path, else a
 /// built-in scenario by name; the message lists the built-in names.
-pub fn load(arg: &Path) -> Result<Scenario, String> {
+pub(crate) fn load(arg: &Path) -> Result<Scenario, String> {
     if arg.is_file() {
         return Scenario::load(arg).map_err(|e| e.to_string());
     }

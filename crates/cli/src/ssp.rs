@@ -12,7 +12,7 @@
 //!
 //! SSP 1.0 has no time series. So the scenario's input series (the
 //! evaluation manoeuvre's φ/θ ramps) go into Manoeuvre.fmu instances
-//! (docs/ARCHITECTURE.md §13, [`crate::manoeuvre`]): one copy of the
+//! (docs/ARCHITECTURE.md §13, the crate's `manoeuvre` module): one copy of the
 //! packaged Manoeuvre.fmu per driven instance, `resources/manoeuvre.fmu`,
 //! whose default schedule is that instance's series, connected to the
 //! inputs it drives. The archive is then the whole flight, and a tool runs
@@ -36,9 +36,8 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use cosim::fmu_archive::{Causality, FmuArchive, VarType};
-use cosim::scenario::{evaluate, FmuEntry};
-use cosim::{Endpoint, Scenario};
+use conventions::series::evaluate;
+use cosim::{Causality, Endpoint, FmuArchive, FmuEntry, Scenario, VarType};
 
 use fmi_export::fmi2::model_description::escape as xml_escape;
 
@@ -63,7 +62,7 @@ fn archive_name(f: &FmuEntry, renamed: &[(String, String)]) -> Result<String, St
 /// `initial_inputs` are start values of connected inputs (the system's
 /// consistent initial point, [`cosim::Simulation::initial_inputs`]), written
 /// with the `[fmu.start]` values.
-pub fn system_structure(
+pub(crate) fn system_structure(
     scenario: &Scenario,
     fmu_dir: &Path,
     renamed: &[(String, String)],
@@ -296,7 +295,7 @@ pub fn system_structure(
 /// input series played by Manoeuvre.fmu instances, see
 /// [`crate::manoeuvre`]) unless `series_outside`, which leaves the series
 /// to the tool that runs the archive, as SSP 1.0 alone must.
-pub fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path, series_outside: bool) -> Result<(), String> {
+pub(crate) fn write_ssp(scenario: &Scenario, fmu_dir: &Path, out: &Path, series_outside: bool) -> Result<(), String> {
     let (system, made) = if series_outside {
         (scenario.clone(), Vec::new())
     } else {

@@ -2,7 +2,7 @@
 //! scenario through the packaged FMUs on all cores (`cosim::sweep`).
 //!
 //! Writes into `--out` (default `target/sweep/`):
-//! * `<name>.csv`: one row per run (`cosim::sweep::table`), in run order;
+//! * `<name>.csv`: one row per run (`cosim::sweep::csv`), in run order;
 //!   with `--runs a..b` only those runs, as `<name>.runs_a_b.csv` (the data
 //!   lines of slices concatenated in order are those of the whole sweep);
 //!   `--csv FILE` names the file instead, `--csv -` writes the CSV to
@@ -24,7 +24,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cosim::scenario::load_fmus;
+use cosim::load_fmus;
 use cosim::sweep::{self, Summary, Sweep, SweepFile, METRICS};
 use cosim::Scenario;
 
@@ -32,38 +32,38 @@ use cosim::Scenario;
 #[derive(clap::Args, Debug, Clone)]
 pub struct SweepArgs {
     /// The sweep file (TOML), e.g. examples/sweeps/monte_carlo_mass_gains.toml.
-    pub file: PathBuf,
+    pub(crate) file: PathBuf,
     /// Where the scenario's FMUs are.
     #[arg(long, default_value = crate::DEFAULT_FMU_DIR)]
-    pub fmu_dir: PathBuf,
+    pub(crate) fmu_dir: PathBuf,
     /// Threads [default: the number of cores].
     #[arg(long)]
-    pub jobs: Option<usize>,
+    pub(crate) jobs: Option<usize>,
     /// Fly only runs a..b (0-based, b excluded), e.g. for one worker of a cluster.
     #[arg(long)]
-    pub runs: Option<String>,
+    pub(crate) runs: Option<String>,
     /// Override the scenario's duration, in seconds (e.g. short test sweeps).
     #[arg(long)]
-    pub duration: Option<f64>,
+    pub(crate) duration: Option<f64>,
     /// Output directory.
     #[arg(long, default_value = "target/sweep")]
-    pub out: PathBuf,
+    pub(crate) out: PathBuf,
     /// The CSV file [default: OUT/NAME.csv, NAME the sweep's]; `-` writes it to stdout.
     #[arg(long)]
-    pub csv: Option<PathBuf>,
+    pub(crate) csv: Option<PathBuf>,
     /// The metric of the histogram figure (a CSV column: ise_h, ise_psi, ise_v, ...).
     #[arg(long, default_value = "ise_h")]
-    pub histogram: String,
+    pub(crate) histogram: String,
     /// No progress bar and no summary table.
     #[arg(long)]
-    pub quiet: bool,
+    pub(crate) quiet: bool,
     /// Print the number of runs of the whole sweep and exit (for a distributed driver).
     #[arg(long)]
-    pub count: bool,
+    pub(crate) count: bool,
 }
 
 /// Parse `a..b` into a range within 0..total.
-pub fn parse_runs(text: &str, total: u64) -> Result<Range<u64>, String> {
+pub(crate) fn parse_runs(text: &str, total: u64) -> Result<Range<u64>, String> {
     let bad = || format!("--runs {text}: expected a..b with 0 ≤ a ≤ b ≤ {total} (the sweep's runs)");
     let (a, b) = text.split_once("..").ok_or_else(bad)?;
     let a: u64 = if a.is_empty() {
@@ -98,7 +98,7 @@ pub fn sweep(args: SweepArgs) -> Result<(), String> {
     let file = SweepFile::load(absolute(&args.file)).map_err(|e| e.to_string())?;
     let base = Scenario::load(file.scenario_path()).map_err(|e| e.to_string())?;
     for entry in &base.fmus {
-        let f = cosim::scenario::fmu_file(entry, &fmu_dir);
+        let f = cosim::fmu_file(entry, &fmu_dir);
         if !f.is_file() {
             return Err(format!(
                 "{} is missing: give the directory of the packaged FMUs with --fmu-dir (in a clone, `cargo xtask package` writes them to target/fmu)",
@@ -192,7 +192,7 @@ pub fn sweep(args: SweepArgs) -> Result<(), String> {
 
 /// The summary as JSON (NaN as null): a function of the rows alone (no
 /// times), so the same seed gives the same file.
-pub fn summary_json(plan: &Sweep, runs: &Range<u64>, s: &Summary) -> String {
+pub(crate) fn summary_json(plan: &Sweep, runs: &Range<u64>, s: &Summary) -> String {
     let num = |x: f64| {
         if x.is_finite() {
             serde_json::json!(x)
@@ -236,7 +236,7 @@ pub fn summary_json(plan: &Sweep, runs: &Range<u64>, s: &Summary) -> String {
 }
 
 /// A histogram (PNG, 1000 × 560) of `metric` over the runs that flew.
-pub fn histogram(path: &Path, plan: &Sweep, rows: &[sweep::RunRow], metric: &str) -> Result<(), String> {
+pub(crate) fn histogram(path: &Path, plan: &Sweep, rows: &[sweep::RunRow], metric: &str) -> Result<(), String> {
     use plotters::prelude::*;
     let (_, unit, get) = METRICS.iter().find(|(n, _, _)| *n == metric).ok_or_else(|| {
         format!(
@@ -311,8 +311,8 @@ pub fn histogram(path: &Path, plan: &Sweep, rows: &[sweep::RunRow], metric: &str
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cosim::metrics::FlightMetrics;
     use cosim::sweep::{Design, Law, Parameter, RunRow};
+    use cosim::FlightMetrics;
 
     fn rows_and_plan() -> (Sweep, Vec<RunRow>) {
         let base = Scenario::parse(

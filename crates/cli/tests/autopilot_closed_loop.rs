@@ -11,7 +11,7 @@
 //! the specifications the default autopilot meets (issue #10, "no
 //! regression elsewhere").
 
-use cosim::metrics::wrap_angle as wrap_pi;
+use conventions::wrap_angle as wrap_pi;
 use quadrotor_autopilot::Autopilot;
 use quadrotor_fmu::closed_loop::{
     get_real, report, run_manoeuvre, set_by_name, set_real, ClosedLoop, QuadrotorLoop, Value,
@@ -60,7 +60,7 @@ fn closed_loop(config: Config, plant: impl FnOnce(&mut Quadrotor)) -> QuadrotorL
 /// Run until `t_end`, calling `each` after every step.
 fn run_until(cl: &mut QuadrotorLoop, t_end: f64, mut each: impl FnMut(&QuadrotorLoop)) {
     let n = (t_end / H).round() as u64;
-    while cl.steps < n {
+    while cl.steps() < n {
         cl.step().unwrap();
         each(cl);
     }
@@ -126,7 +126,7 @@ fn rotor_speed_disturbance_is_rejected() {
     for config in CONFIGS {
         let mut cl = closed_loop(config, |_| {});
         run_until(&mut cl, 1.0, |_| {});
-        cl.command_offset = vec![("omega_cmd_1".into(), 40.0)];
+        cl.set_command_offsets(vec![("omega_cmd_1".into(), 40.0)]);
         let (mut dh, mut dpsi, mut dv) = (0.0f64, 0.0f64, 0.0f64);
         run_until(&mut cl, 11.0, |cl| {
             dh = dh.max((cl.altitude() - 50.0).abs());

@@ -2,7 +2,7 @@
 //! default gains and the default plant: a change of either that breaks
 //! the bandwidth separation or the margins fails here.
 use nalgebra::Complex;
-use quadrotor_autopilot::params::*;
+use quadrotor_autopilot::AutopilotParams;
 use quadrotor_plant::Parameters;
 
 type C = Complex<f64>;

@@ -10,8 +10,8 @@ mod cosim_support;
 
 use std::sync::Arc;
 
-use cosim::metrics::{ise_trapezoid, peak_norm, wrap_angle};
-use cosim::{Algorithm, FmuArchive, Recording, Scenario, Simulation};
+use conventions::wrap_angle;
+use cosim::{ise_trapezoid, peak_norm, Algorithm, FmuArchive, Recording, Scenario, Simulation};
 use cosim_support::{autopilot_fmu, fmu_dir, quadrotor_fmu, repo};
 use quadrotor_autopilot::Autopilot;
 use quadrotor_fmu::closed_loop::run_manoeuvre;

@@ -8,8 +8,7 @@ mod cosim_support;
 
 use std::path::PathBuf;
 
-use cosim::metrics::{parting_table, partings, Parting, FLIGHT_SIGNALS};
-use cosim::{FmuArchive, Recording, Scenario, Simulation};
+use cosim::{parting_table, partings, FmuArchive, Parting, Recording, Scenario, Simulation, FLIGHT_SIGNALS};
 use cosim_support::{fmu_dir, repo};
 use fmi_export::FmuModel;
 use quadrotor_linear::QuadrotorLinear;

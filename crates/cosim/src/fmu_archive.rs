@@ -305,7 +305,7 @@ fn platform() -> (&'static str, &'static str) {
 }
 
 /// `file:///…` for an absolute path, percent-encoded.
-pub fn file_uri(path: &Path) -> String {
+pub(crate) fn file_uri(path: &Path) -> String {
     let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
     let text = absolute.to_string_lossy();
     let mut uri = String::from("file://");

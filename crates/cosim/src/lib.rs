@@ -6,17 +6,20 @@
 //! FMU, any scenario (`cargo xtask check` forbids an edge from this crate
 //! to a model crate).
 //!
-//! * [`fmu_archive`] — extraction and the model description.
-//! * [`library`] — the shared library, the `fmi2*` functions, the logger.
-//! * [`slave`] — one instance: typed set/get by name, the life cycle, every
-//!   non-OK status an [`Error`].
-//! * [`system`] — instances and connections, Jacobi stepping (the call order
-//!   is documented there).
-//! * [`scenario`] — scenario files (TOML) and running them.
-//! * [`recorder`] — recording and CSV.
-//! * [`metrics`] — integral square errors and peaks.
-//! * [`sweep`] — grids and seeded Monte Carlo sweeps of a scenario on many
-//!   threads (`quadrotor-fmu sweep`).
+//! The crate shows its API, re-exported here; the C API and the sweeps
+//! are namespaces of their own:
+//!
+//! | module | holds |
+//! |---|---|
+//! | `fmu_archive` | extraction and the model description ([`FmuArchive`], [`ModelDescription`], [`ScalarVariable`]) |
+//! | [`library`] | the shared library, the `fmi2*` function types, the logger |
+//! | `slave` | one instance ([`Slave`] of an [`Fmu`]): typed set/get by name, the life cycle ([`Phase`]), every non-OK status an [`Error`] |
+//! | `system` | instances and connections, Jacobi or Gauss–Seidel stepping ([`System`]; the call order is documented there) |
+//! | `scenario` | scenario files (TOML, [`Scenario`]) and running them ([`Simulation`]) |
+//! | `recorder` | recording and CSV ([`Recorder`], [`Recording`]) |
+//! | `metrics` | integral square errors, peaks and partings ([`ise_trapezoid`], [`FlightMetrics`], [`partings`]) |
+//! | [`sweep`] | grids and seeded Monte Carlo sweeps of a scenario on many threads (`quadrotor-fmu sweep`) |
+//! | `error` | [`Error`], [`Result`] |
 //!
 //! ```no_run
 //! use cosim::{Scenario, Simulation};
@@ -27,20 +30,29 @@
 //! ```
 
 #![warn(missing_docs)]
+#![warn(unreachable_pub)]
 
-pub mod error;
-pub mod fmu_archive;
+mod error;
+mod fmu_archive;
 pub mod library;
-pub mod metrics;
-pub mod recorder;
-pub mod scenario;
-pub mod slave;
+mod metrics;
+mod recorder;
+mod scenario;
+mod slave;
 pub mod sweep;
-pub mod system;
+mod system;
 
 pub use error::{Error, Result};
-pub use fmu_archive::{Causality, FmuArchive, ModelDescription, ScalarVariable, VarType, Variability};
+pub use fmu_archive::{
+    Causality, DefaultExperiment, FmuArchive, ModelDescription, ScalarVariable, VarType, Variability,
+};
+pub use metrics::{
+    ise_trapezoid, parting, parting_table, partings, peak_abs, peak_norm, FlightMetrics, Parting, FLIGHT_SIGNALS,
+};
 pub use recorder::{Recorder, Recording};
-pub use scenario::{Scenario, Simulation};
-pub use slave::{Fmu, InstantiateOptions, LogRecord, Slave, Value};
+pub use scenario::{
+    fmu_file, load_fmus, ConnectionEntry, Connections, FmuEntry, InputSeries, LoadedFmus, OutputEntry, Scenario,
+    Simulation,
+};
+pub use slave::{Fmu, InstantiateOptions, LogRecord, Phase, Slave, Value};
 pub use system::{Algorithm, Connection, Endpoint, System};

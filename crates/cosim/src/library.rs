@@ -15,7 +15,7 @@
 //! always passes — and forwards the text to a fixed-arity Rust function
 //! through the component environment ([`LogEnvironment`]). The FMI 2.0
 //! variable references in messages (`#r12#`, `#i3#`, `#b0#`, `#s1#`; `##`
-//! for `#`) are then replaced by the variable names ([`expand_references`]).
+//! for `#`) are then replaced by the variable names (`expand_references`).
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr};
 use std::path::{Path, PathBuf};
@@ -72,7 +72,7 @@ pub struct LogEnvironment {
 
 extern "C" {
     /// The variadic logger of `logger.c`.
-    pub fn quadrotor_cosim_logger(
+    pub(crate) fn quadrotor_cosim_logger(
         env: *mut c_void,
         instance: *const c_char,
         status: c_int,
@@ -336,7 +336,7 @@ pub fn status_name(status: c_int) -> String {
 /// with t one of `r i b s` (Real, Integer, Boolean, String), by the variable
 /// names; `##` becomes `#`. A reference to no variable, or anything else
 /// between `#`s, is left as written.
-pub fn expand_references(message: &str, model: &ModelDescription) -> String {
+pub(crate) fn expand_references(message: &str, model: &ModelDescription) -> String {
     let mut out = String::with_capacity(message.len());
     let mut rest = message;
     while let Some(start) = rest.find('#') {

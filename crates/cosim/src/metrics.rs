@@ -6,6 +6,8 @@
 //! rule is (e(T)² − e(t0)²)·h/2, far below the differences between the
 //! autopilots that the table shows.
 
+use conventions::wrap_angle;
+
 /// ∫ e(t)² dt by the trapezoid rule over the samples (t_i, e_i).
 pub fn ise_trapezoid(t: &[f64], e: &[f64]) -> f64 {
     assert_eq!(t.len(), e.len(), "one error sample per time");
@@ -25,8 +27,6 @@ pub fn peak_norm(x: &[f64], y: &[f64]) -> f64 {
     assert_eq!(x.len(), y.len(), "as many x as y samples");
     x.iter().zip(y).fold(0.0, |m: f64, (a, b)| m.max(a.hypot(*b)))
 }
-
-pub use conventions::wrap_angle;
 
 /// The figures of merit of one flight of a plant instance `plant` and an
 /// autopilot instance `autopilot` (docs/ARCHITECTURE.md §6.2), from its

@@ -335,15 +335,13 @@ struct Driver {
 }
 
 impl Driver {
+    /// The series at `t` (see the module docs): the one function of
+    /// `conventions::series`, which Manoeuvre.fmu evaluates its schedules
+    /// with.
     fn at(&self, t: f64) -> f64 {
-        evaluate(&self.points, t, self.kind == VarType::Real)
+        conventions::series::evaluate(&self.points, t, self.kind == VarType::Real)
     }
 }
-
-/// A piecewise series at `t`: linear if `linear`, else the last point at or
-/// before t (see the module docs). The one function of
-/// `conventions::series`, which Manoeuvre.fmu evaluates its schedules with.
-pub use conventions::series::evaluate;
 
 /// A scenario made ready to run: FMUs loaded, instances created, connected.
 #[derive(Debug)]

@@ -309,7 +309,7 @@ fn typed_values_round_trip_and_logging_on_reaches_the_log() {
         s.set(name, &value).unwrap();
         assert_eq!(s.get(name).unwrap(), value, "{name}");
     }
-    assert_eq!(s.phase(), cosim::slave::Phase::Initializing);
+    assert_eq!(s.phase(), cosim::Phase::Initializing);
 }
 
 /// Gauss-Seidel goes slave by slave in the file's order: with `a` first, `b`

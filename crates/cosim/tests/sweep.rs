@@ -11,12 +11,12 @@ mod cosim_support;
 
 use std::path::Path;
 
-use cosim::scenario::load_fmus;
+use cosim::load_fmus;
 use cosim::sweep::{csv, summarize, Sweep, SweepFile};
 use cosim::Scenario;
 use cosim_support::{autopilot_fmu, fmu_dir, repo};
 
-fn plan(text: &str) -> (Sweep, cosim::scenario::LoadedFmus, std::path::PathBuf) {
+fn plan(text: &str) -> (Sweep, cosim::LoadedFmus, std::path::PathBuf) {
     autopilot_fmu(); // checked to be of this source tree
     let dir = fmu_dir();
     let file = SweepFile::parse(text, &repo().join("examples/sweeps/test.toml")).unwrap();

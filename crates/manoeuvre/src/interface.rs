@@ -8,7 +8,7 @@ use fmi_export::fmi2::model_description::{DefaultExperiment, UnitDefinition};
 use fmi_export::variables::{row, Access, Causality, Dependencies, Initial, Variability, Variable, VariableTable};
 use fmi_export::Interface;
 
-use crate::model::{check_schedule_file, Manoeuvre};
+use crate::model::Manoeuvre;
 use crate::signals::{Kind, MODE, SIGNALS};
 
 type M = Manoeuvre;
@@ -79,11 +79,7 @@ fn variables() -> Vec<Variable<M>> {
             description: "Schedule CSV (signal,time,value; see the documentation): relative to the FMU's resources directory, or an absolute path",
             access: Access::String {
                 get: |m| m.schedule_file.as_str(),
-                set: Some(|m, x| {
-                    check_schedule_file(x)?;
-                    m.schedule_file = x.to_owned();
-                    Ok(())
-                }),
+                set: Some(|m, x| m.set_schedule_file(x)),
             },
             initial_dependencies: Dependencies::NONE,
         },
@@ -92,12 +88,12 @@ fn variables() -> Vec<Variable<M>> {
 
 /// The units of the outputs (SI base-unit exponents kg, m, s, A, K, mol,
 /// cd, rad).
-pub fn units() -> Vec<UnitDefinition> {
+pub(crate) fn units() -> Vec<UnitDefinition> {
     fmi_export::units::named(&["m/s", "rad", "rad/s"])
 }
 
 /// The model's interface, built once per process (immutable afterwards).
-pub fn interface() -> &'static Interface<Manoeuvre> {
+pub(crate) fn interface() -> &'static Interface<Manoeuvre> {
     static CELL: OnceLock<Interface<Manoeuvre>> = OnceLock::new();
     Interface::cached(&CELL, || {
         Interface::build(

@@ -7,18 +7,20 @@
 //! connection by name wires it, and a system of plant, autopilot and
 //! manoeuvre is complete in one SSP file: SSP 1.0 has no time series.
 //!
-//! * [`signals`] — the outputs: names, units, ranges, unscheduled values.
-//! * [`schedule`] — the schedule file (CSV, one point per line) and its
-//!   evaluation, the master's own (`conventions::series`).
-//! * [`model`] — the FMU model: read the schedule at initialization, the
-//!   outputs at each communication point.
-//! * [`mod@interface`] — the variable table.
+//! | module | holds |
+//! |---|---|
+//! | [`signals`] | the outputs: names, units, ranges, unscheduled values (a namespace: [`signals::SIGNALS`], [`signals::index`]) |
+//! | `schedule` | the schedule file (CSV, one point per line) and its evaluation, the master's own (`conventions::series`): [`Schedule`] |
+//! | `model` | the FMU model [`Manoeuvre`]: read the schedule ([`DEFAULT_SCHEDULE_FILE`] by default) at initialization, the outputs at each communication point |
+//! | `interface` | its FMI variable table and the model's part of the documentation ([`DOCUMENTATION_HTML`]) |
 #![warn(missing_docs)]
+#![warn(unreachable_pub)]
 
-pub mod interface;
-pub mod model;
-pub mod schedule;
+mod interface;
+mod model;
+mod schedule;
 pub mod signals;
 
-pub use model::Manoeuvre;
+pub use interface::DOCUMENTATION_HTML;
+pub use model::{Manoeuvre, DEFAULT_SCHEDULE_FILE};
 pub use schedule::Schedule;

@@ -22,16 +22,16 @@ pub const DEFAULT_SCHEDULE_FILE: &str = "schedule.csv";
 pub struct Manoeuvre {
     /// The schedule file: relative to the FMU's resources directory, or an
     /// absolute path.
-    pub schedule_file: String,
+    pub(crate) schedule_file: String,
     /// The unpacked resources directory (what fmi2Instantiate was given).
     #[serde(skip)]
     resources: Option<PathBuf>,
     /// The schedule read at initialization.
-    pub schedule: Schedule,
+    pub(crate) schedule: Schedule,
     /// The communication point the outputs are for \[s\].
-    pub time: f64,
+    pub(crate) time: f64,
     /// The outputs at `time`, in [`SIGNALS`] order.
-    pub values: [f64; SIGNALS.len()],
+    pub(crate) values: [f64; SIGNALS.len()],
 }
 
 impl Default for Manoeuvre {
@@ -50,7 +50,7 @@ impl Default for Manoeuvre {
 /// inside the FMU's resources or at an absolute path (users keep their
 /// schedules beside their models), a regular file of at most 8 MiB (about
 /// 300,000 points).
-pub const SCHEDULE_FILE: FileParameter = FileParameter {
+pub(crate) const SCHEDULE_FILE: FileParameter = FileParameter {
     parameter: "schedule_file",
     what: "schedule",
     reach: Reach::ResourcesOrAbsolute,
@@ -59,15 +59,46 @@ pub const SCHEDULE_FILE: FileParameter = FileParameter {
 
 /// Is `file` a valid `schedule_file`: a non-empty path, absolute, or
 /// relative inside the resources (without `..`)?
-pub fn check_schedule_file(file: &str) -> Result<(), String> {
+pub(crate) fn check_schedule_file(file: &str) -> Result<(), String> {
     SCHEDULE_FILE.check_value(file)
 }
 
 impl Manoeuvre {
+    /// The parameter `schedule_file`.
+    pub fn schedule_file(&self) -> &str {
+        &self.schedule_file
+    }
+
+    /// Set the parameter `schedule_file` (before initialization, which
+    /// reads it), or why it is not one: an empty path, or a relative one
+    /// that leaves the resources (`..`).
+    pub fn set_schedule_file(&mut self, file: &str) -> Result<(), String> {
+        check_schedule_file(file)?;
+        self.schedule_file = file.to_owned();
+        Ok(())
+    }
+
+    /// The schedule read at initialization (empty before).
+    pub fn schedule(&self) -> &Schedule {
+        &self.schedule
+    }
+
+    /// The communication point the outputs are for \[s\].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The outputs at [`Manoeuvre::time`], in the order of
+    /// [`SIGNALS`](crate::signals::SIGNALS) (the Integer `mode` as a whole
+    /// number).
+    pub fn outputs(&self) -> &[f64; SIGNALS.len()] {
+        &self.values
+    }
+
     /// Read and parse the schedule file, by the policy of
     /// [`SCHEDULE_FILE`]; messages name the parameter, the file and the
     /// line, and quote nothing of a file before its header matched.
-    pub fn read_schedule(&self) -> Result<Schedule, String> {
+    fn read_schedule(&self) -> Result<Schedule, String> {
         let file = SCHEDULE_FILE.open(&self.schedule_file, self.resources.as_deref())?;
         let origin = SCHEDULE_FILE.named(&self.schedule_file);
         // the file's read errors carry their own words (the bound, the size)
@@ -167,13 +198,14 @@ mod tests {
         let mut log = MemoryLog::default();
         m.exit_initialization(1.0, &mut log).unwrap();
         let phi = index("phi_ref").unwrap();
-        assert_eq!(m.time, 1.0);
-        assert_eq!(m.values[phi], 0.0);
-        assert_eq!(m.values[MODE], 1.0);
+        assert_eq!(m.time(), 1.0);
+        assert_eq!(m.outputs()[phi], 0.0);
+        assert_eq!(m.outputs()[MODE], 1.0);
+        assert_eq!(m.schedule().scheduled().collect::<Vec<_>>(), ["phi_ref", "mode"]);
         m.do_step(1.0, 1.5, &mut log).unwrap();
-        assert_eq!((m.time, m.values[phi], m.values[MODE]), (2.5, 0.5, 0.0));
+        assert_eq!((m.time(), m.outputs()[phi], m.outputs()[MODE]), (2.5, 0.5, 0.0));
         assert_eq!(
-            m.values[index("omega_cmd_1").unwrap()],
+            m.outputs()[index("omega_cmd_1").unwrap()],
             600.0,
             "unscheduled: the plant's start"
         );
@@ -189,7 +221,10 @@ mod tests {
             e.contains("schedule_file 'schedule.csv' line 3") && e.contains("must not decrease"),
             "{e}"
         );
-        m.schedule_file = "missing.csv".into();
+        m.set_schedule_file("missing.csv").unwrap();
+        assert_eq!(m.schedule_file(), "missing.csv");
+        assert!(m.set_schedule_file("../x.csv").is_err());
+        assert_eq!(m.schedule_file(), "missing.csv", "a refused name changes nothing");
         let e = m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap_err();
         assert!(e.contains("cannot be read") && e.contains("missing.csv"), "{e}");
         let mut bare = Manoeuvre::default();

@@ -36,10 +36,10 @@ use crate::signals::{index, Kind, SIGNALS};
 
 /// The longest line of a schedule file \[bytes\]: far more than any
 /// `signal,time,value` line needs.
-pub const MAX_LINE_BYTES: usize = 1024;
+pub(crate) const MAX_LINE_BYTES: usize = 1024;
 
 /// The header line of a schedule file.
-pub const HEADER: &str = "signal,time,value";
+pub(crate) const HEADER: &str = "signal,time,value";
 
 /// The points of every signal (index = position in [`SIGNALS`]); an empty
 /// list for an unscheduled signal.
@@ -64,7 +64,7 @@ impl Schedule {
 
     /// Parse a schedule as it is read, line by line, so that a file that is
     /// not a schedule is refused after its first line and no line longer
-    /// than [`MAX_LINE_BYTES`] is held; `origin` names the source in
+    /// than `MAX_LINE_BYTES` (1024) is held; `origin` names the source in
     /// messages, `io_fault` words a read error. Nothing of a line is quoted
     /// before the header matched (docs/ARCHITECTURE.md §5.6), and after it
     /// only short excerpts.

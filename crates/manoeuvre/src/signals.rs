@@ -180,7 +180,7 @@ pub fn index(name: &str) -> Option<usize> {
 }
 
 /// The index of the `mode` signal (the one Integer).
-pub const MODE: usize = 6;
+pub(crate) const MODE: usize = 6;
 
 #[cfg(test)]
 mod tests {

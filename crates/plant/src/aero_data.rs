@@ -7,8 +7,8 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 use fmi_export::parameter_file::{FileParameter, Reach};
-use rotor_aero::bem::BladeElementRotor;
 use rotor_aero::loadmap::{LoadMap, LoadMapFile, RotorRecord};
+use rotor_aero::BladeElementRotor;
 
 /// The aerodynamic data of the map-based rotor models: the validated load
 /// map and the blade-element model it was computed from (rebuilt from the

@@ -391,7 +391,7 @@ mod tests {
     #[test]
     fn a_blade_element_failure_is_an_err_of_the_derivative() {
         let params = VehicleParams::default();
-        let bem = rotor_aero::propellers::paper_15x4();
+        let bem = rotor_aero::paper_15x4();
         let (mut x, u) = hover(600.0);
         // A diverged RK4 stage: the blade-element model refuses it.
         x.body.velocity.x = f64::NAN;

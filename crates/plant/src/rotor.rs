@@ -6,7 +6,7 @@
 //! mirrors them for a counter-clockwise rotor.
 
 use nalgebra::Vector3;
-pub use rotor_aero::loads::RotorLoads;
+pub use rotor_aero::RotorLoads;
 
 use super::geometry::Spin;
 use super::inflow::RotorInflow;

@@ -17,8 +17,8 @@
 //! `Err`, and a lookup clamped to a map's envelope says so in
 //! [`RotorSample::clamped`].
 
-use rotor_aero::bem::{BladeElementRotor, RotorCondition};
 use rotor_aero::loadmap::LoadMap;
+use rotor_aero::{BladeElementRotor, RotorCondition};
 
 use super::inflow::RotorInflow;
 use super::rotor::RotorLoads;

@@ -2,11 +2,10 @@
 //! physics (issue #3), and the load map against the model it tabulates.
 
 use quadrotor_plant::{DEFAULT_HOVER_TORQUE, DEFAULT_MASS, DESIGN_HOVER_OMEGA, STANDARD_GRAVITY};
-use rotor_aero::bem::{Discretization, RotorCondition};
 use rotor_aero::loadmap::{Axes, LoadMap};
-use rotor_aero::propellers::paper_15x4;
-use rotor_aero::validation::{hover_figures, validate_apc};
-use rotor_aero::{DEFAULT_LOADMAP_FILE, REFERENCE_DENSITY};
+use rotor_aero::{
+    hover_figures, paper_15x4, validate_apc, Discretization, RotorCondition, DEFAULT_LOADMAP_FILE, REFERENCE_DENSITY,
+};
 
 mod common;
 
@@ -158,7 +157,7 @@ fn descent_through_the_vortex_ring_state_is_finite_and_continuous() {
 #[test]
 fn twenty_by_thirty_six_stations_are_converged() {
     let coarse = paper_15x4();
-    let fine = rotor_aero::bem::BladeElementRotor::new(
+    let fine = rotor_aero::BladeElementRotor::new(
         coarse.geometry.clone(),
         coarse.airfoils.clone(),
         coarse.calibration.clone(),

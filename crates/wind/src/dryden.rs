@@ -36,11 +36,11 @@ use crate::random::Gaussian;
 pub const FT: f64 = 0.3048;
 /// The lowest altitude at which the scales are evaluated \[m\]: 10 ft
 /// (L_w = h vanishes at the ground; below this the 10 ft values hold).
-pub const H_MIN: f64 = 10.0 * FT;
+pub(crate) const H_MIN: f64 = 10.0 * FT;
 /// The top of the low-altitude model \[m\]: 1000 ft (MIL-F-8785C
 /// §3.7.3.4); above it the 1000 ft values hold (the medium/high-altitude
 /// model is not implemented).
-pub const H_MAX: f64 = 1000.0 * FT;
+pub(crate) const H_MAX: f64 = 1000.0 * FT;
 
 /// The low-altitude scales and intensities at one altitude (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,7 +58,7 @@ pub struct Scales {
 impl Scales {
     /// The scales at altitude `h` \[m\] for the wind speed `w20` \[m/s\] at
     /// 20 ft (the intensity: 15 kt light, 30 kt moderate, 45 kt severe).
-    /// `h` is clamped to [[`H_MIN`], [`H_MAX`]].
+    /// `h` is clamped to [10 ft, 1000 ft].
     pub fn at(h: f64, w20: f64) -> Scales {
         let h_ft = h.clamp(H_MIN, H_MAX) / FT;
         let d = 0.177 + 0.000823 * h_ft;
@@ -87,25 +87,25 @@ pub fn spectrum_v(omega: f64, sigma: f64, l: f64, v: f64) -> f64 {
 /// The longitudinal filter H_u = K/(1 + τ s) in its normalized state `a`
 /// (stationary variance 1; the output is σ_u a).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct FirstOrder {
+pub(crate) struct FirstOrder {
     /// The normalized state.
     pub a: f64,
 }
 
 impl FirstOrder {
     /// A state drawn from the stationary distribution.
-    pub fn stationary(g: &mut Gaussian) -> Self {
+    pub(crate) fn stationary(g: &mut Gaussian) -> Self {
         FirstOrder { a: g.normal() }
     }
 
     /// Advance by `r` = T/τ = V T / L: a ← e^(−r) a + √(1 − e^(−2r)) n.
-    pub fn step(&mut self, r: f64, g: &mut Gaussian) {
+    pub(crate) fn step(&mut self, r: f64, g: &mut Gaussian) {
         let e = (-r).exp();
         self.a = e * self.a + (-(-2.0 * r).exp_m1()).sqrt() * g.normal();
     }
 
     /// The output per unit σ.
-    pub fn output(&self) -> f64 {
+    pub(crate) fn output(&self) -> f64 {
         self.a
     }
 }
@@ -115,7 +115,7 @@ impl FirstOrder {
 /// noise; output per unit σ: √3 a1 + (1 − √3) a2. Stationary covariance
 /// P = [[1/2, 1/4], [1/4, 1/4]], for which that output has variance 1.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct SecondOrder {
+pub(crate) struct SecondOrder {
     /// The normalized states (a1, a2).
     pub a: [f64; 2],
 }
@@ -153,7 +153,7 @@ fn noise_moments(r: f64) -> [f64; 3] {
 impl SecondOrder {
     /// A state drawn from the stationary distribution (Cholesky factor of
     /// P: [[1/√2, 0], [√2/4, 1/(2√2)]]).
-    pub fn stationary(g: &mut Gaussian) -> Self {
+    pub(crate) fn stationary(g: &mut Gaussian) -> Self {
         let (n1, n2) = (g.normal(), g.normal());
         let s = std::f64::consts::FRAC_1_SQRT_2;
         SecondOrder {
@@ -164,7 +164,7 @@ impl SecondOrder {
     /// Advance by `r` = T/τ: a ← e^(−r) [[1, 0], [r, 1]] a + L n, with L the
     /// Cholesky factor of the exact noise covariance
     /// Q = ∫₀^r e^(−2u) [[1, u], [u, u²]] du.
-    pub fn step(&mut self, r: f64, g: &mut Gaussian) {
+    pub(crate) fn step(&mut self, r: f64, g: &mut Gaussian) {
         let e = (-r).exp();
         let [q11, q12, q22] = noise_moments(r);
         let l11 = q11.sqrt();
@@ -176,7 +176,7 @@ impl SecondOrder {
     }
 
     /// The output per unit σ.
-    pub fn output(&self) -> f64 {
+    pub(crate) fn output(&self) -> f64 {
         3f64.sqrt() * self.a[0] + (1.0 - 3f64.sqrt()) * self.a[1]
     }
 }
@@ -185,13 +185,13 @@ impl SecondOrder {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Turbulence {
     /// The noise generator.
-    pub noise: Gaussian,
+    pub(crate) noise: Gaussian,
     /// Along the mean wind.
-    pub u: FirstOrder,
+    pub(crate) u: FirstOrder,
     /// Horizontal, across the mean wind.
-    pub v: SecondOrder,
+    pub(crate) v: SecondOrder,
     /// Vertical (down).
-    pub w: SecondOrder,
+    pub(crate) w: SecondOrder,
 }
 
 impl Turbulence {
@@ -226,7 +226,7 @@ impl Turbulence {
 
     /// Are the states usable (finite, the generator valid)? What a restored
     /// FMU state is checked for.
-    pub fn check(&self) -> Result<(), String> {
+    pub(crate) fn check(&self) -> Result<(), String> {
         self.noise.check()?;
         let all = [self.u.a, self.v.a[0], self.v.a[1], self.w.a[0], self.w.a[1]];
         if all.iter().any(|x| !x.is_finite()) {

@@ -13,7 +13,7 @@
 
 /// The gust's speed at time `t` \[m/s\]: amplitude `v_m` \[m/s\], length
 /// `d_m` \[m\] (> 0), start `t0` \[s\], crossed at `v_air` \[m/s\] (> 0).
-pub fn one_minus_cosine(v_m: f64, d_m: f64, t0: f64, v_air: f64, t: f64) -> f64 {
+pub(crate) fn one_minus_cosine(v_m: f64, d_m: f64, t0: f64, v_air: f64, t: f64) -> f64 {
     let x = v_air * (t - t0);
     if !(0.0..=2.0 * d_m).contains(&x) {
         return 0.0;
@@ -24,7 +24,7 @@ pub fn one_minus_cosine(v_m: f64, d_m: f64, t0: f64, v_air: f64, t: f64) -> f64 
 /// The unit vector (NED) the gust blows to: from azimuth `from` (as the
 /// steady wind, meteorological), tilted `down` below the horizontal
 /// (π/2: a downdraft, −π/2: an updraft).
-pub fn direction(from: f64, down: f64) -> [f64; 3] {
+pub(crate) fn direction(from: f64, down: f64) -> [f64; 3] {
     let (sd, cd) = down.sin_cos();
     let (sf, cf) = from.sin_cos();
     [-cd * cf, -cd * sf, sd]

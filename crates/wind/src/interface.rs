@@ -106,9 +106,9 @@ fn variables() -> Vec<Variable<W>> {
                 $unit,
                 ($min, $max),
                 $desc,
-                |m| m.$field,
+                |m| m.parameters.$field,
                 |m, x| {
-                    m.$field = within(x, $min, $max)?;
+                    m.parameters.$field = within(x, $min, $max)?;
                     Ok(())
                 },
             ))
@@ -120,9 +120,9 @@ fn variables() -> Vec<Variable<W>> {
                 $name,
                 $vr,
                 $desc,
-                |m| m.$field,
+                |m| m.parameters.$field,
                 |m, x| {
-                    m.$field = x;
+                    m.parameters.$field = x;
                     Ok(())
                 },
             ))
@@ -306,9 +306,9 @@ fn variables() -> Vec<Variable<W>> {
         Variability::Fixed,
         (None, None),
         "Seed of the turbulence's white noise (xoshiro256** seeded by splitmix64): the same seed gives the same turbulence in every importer",
-        |m| m.seed,
+        |m| m.parameters.seed,
         |m, x| {
-            m.seed = x;
+            m.parameters.seed = x;
             Ok(())
         },
     ));
@@ -317,12 +317,12 @@ fn variables() -> Vec<Variable<W>> {
 }
 
 /// The units (SI base-unit exponents kg, m, s, A, K, mol, cd, rad).
-pub fn units() -> Vec<UnitDefinition> {
+pub(crate) fn units() -> Vec<UnitDefinition> {
     fmi_export::units::named(&["m", "m/s", "s", "rad"])
 }
 
 /// The model's interface, built once per process (immutable afterwards).
-pub fn interface() -> &'static Interface<Wind> {
+pub(crate) fn interface() -> &'static Interface<Wind> {
     static CELL: OnceLock<Interface<Wind>> = OnceLock::new();
     Interface::cached(&CELL, || {
         Interface::build(

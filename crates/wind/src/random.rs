@@ -21,7 +21,7 @@ fn splitmix64(x: &mut u64) -> u64 {
 
 /// A Gaussian white-noise source: xoshiro256** and Box–Muller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Gaussian {
+pub(crate) struct Gaussian {
     /// The xoshiro256** state (never all zero).
     pub s: [u64; 4],
     /// The second normal of the last Box–Muller pair, not yet used.
@@ -30,7 +30,7 @@ pub struct Gaussian {
 
 impl Gaussian {
     /// The generator of `seed`: its state is four splitmix64 outputs.
-    pub fn new(seed: u64) -> Self {
+    pub(crate) fn new(seed: u64) -> Self {
         let mut x = seed;
         let s = [
             splitmix64(&mut x),
@@ -45,7 +45,7 @@ impl Gaussian {
 
     /// Is this a usable state (xoshiro's all-zero state is a fixed point)?
     /// What a restored FMU state is checked for.
-    pub fn check(&self) -> Result<(), String> {
+    pub(crate) fn check(&self) -> Result<(), String> {
         if self.s == [0; 4] {
             return Err("the noise generator's state is all zero (not a xoshiro256** state)".into());
         }
@@ -58,7 +58,7 @@ impl Gaussian {
     }
 
     /// The next 64 random bits (xoshiro256**).
-    pub fn next_u64(&mut self) -> u64 {
+    pub(crate) fn next_u64(&mut self) -> u64 {
         let s = &mut self.s;
         let result = s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
         let t = s[1] << 17;
@@ -84,7 +84,7 @@ impl Gaussian {
 
     /// A standard normal number (mean 0, variance 1): the two of a
     /// Box–Muller pair are returned in turn.
-    pub fn normal(&mut self) -> f64 {
+    pub(crate) fn normal(&mut self) -> f64 {
         if let Some(z) = self.spare.take() {
             return z;
         }

@@ -13,14 +13,14 @@
 //! extrapolation: ln(h/z_0) changes sign at z_0).
 
 /// Lowest height of the law \[m\]: 3 ft.
-pub const H_MIN: f64 = 3.0 * crate::dryden::FT;
+pub(crate) const H_MIN: f64 = 3.0 * crate::dryden::FT;
 /// Highest height of the law \[m\]: 1000 ft.
-pub const H_MAX: f64 = 1000.0 * crate::dryden::FT;
+pub(crate) const H_MAX: f64 = 1000.0 * crate::dryden::FT;
 
 /// The mean wind speed at height `h` \[m\] for `u_ref` \[m/s\] at `h_ref`
 /// \[m\] over roughness `z0` \[m\] (0 < z0 < H_MIN ≤ h_ref; the parameter
 /// ranges ensure it). `h` is clamped to [[`H_MIN`], [`H_MAX`]].
-pub fn log_law(u_ref: f64, h_ref: f64, z0: f64, h: f64) -> f64 {
+pub(crate) fn log_law(u_ref: f64, h_ref: f64, z0: f64, h: f64) -> f64 {
     let h = h.clamp(H_MIN, H_MAX);
     u_ref * (h / z0).ln() / (h_ref / z0).ln()
 }

@@ -8,13 +8,13 @@
 //! ```
 
 /// The horizontal unit vector (north, east) the wind blows to.
-pub fn to_direction(from: f64) -> [f64; 2] {
+pub(crate) fn to_direction(from: f64) -> [f64; 2] {
     let (s, c) = from.sin_cos();
     [-c, -s]
 }
 
 /// The steady wind velocity (NED) of speed `speed` from azimuth `from`.
-pub fn velocity(speed: f64, from: f64) -> [f64; 3] {
+pub(crate) fn velocity(speed: f64, from: f64) -> [f64; 3] {
     let [n, e] = to_direction(from);
     [speed * n, speed * e, 0.0]
 }

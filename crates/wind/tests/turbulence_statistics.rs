@@ -23,7 +23,7 @@
 //! highest band 0.53 Hz). The run is seeded: the figures are those of seed
 //! 12 exactly, printed with --nocapture.
 
-use wind::dryden::{spectrum_u, spectrum_v, Scales, Turbulence};
+use wind::{spectrum_u, spectrum_v, Scales, Turbulence};
 
 const DT: f64 = 0.05;
 const N_STEPS: usize = 4_000_000;

@@ -6,11 +6,23 @@
 use fmi_export::fmu_state::{decode, encode, Envelope};
 use fmi_export::logging::MemoryLog;
 use fmi_export::FmuModel;
-use wind::dryden::{Scales, FT};
-use wind::{shear, Wind};
+use wind::{Wind, WindParameters, FT};
 
-fn all_on() -> Wind {
-    Wind {
+/// The model of `parameters` with the altitude input `altitude` [m].
+fn model(parameters: WindParameters, altitude: f64) -> Wind {
+    let mut m = Wind::new(parameters);
+    m.set_altitude(altitude);
+    m
+}
+
+/// `m` with its parameters changed by `change`.
+fn with(mut m: Wind, change: impl FnOnce(&mut WindParameters)) -> Wind {
+    change(m.parameters_mut());
+    m
+}
+
+fn all_on_parameters() -> WindParameters {
+    WindParameters {
         steady_wind: true,
         wind_speed: 6.0,
         wind_direction: 0.7,
@@ -24,20 +36,23 @@ fn all_on() -> Wind {
         turbulence: true,
         airspeed: 8.0,
         seed: 2026,
-        altitude: 20.0,
-        ..Wind::default()
+        ..WindParameters::default()
     }
+}
+
+fn all_on() -> Wind {
+    model(all_on_parameters(), 20.0)
 }
 
 /// Every component off (the defaults are light turbulence with its mean
 /// wind).
-fn calm() -> Wind {
-    Wind {
+fn calm() -> WindParameters {
+    WindParameters {
         steady_wind: false,
         wind_shear: false,
         gust: false,
         turbulence: false,
-        ..Wind::default()
+        ..WindParameters::default()
     }
 }
 
@@ -54,7 +69,7 @@ fn fly(mut m: Wind, h: f64, n: usize) -> Vec<[u64; 3]> {
     for k in 0..n {
         m.do_step(t, h, &mut log).unwrap();
         t = (k + 1) as f64 * h;
-        out.push(m.out.wind.map(f64::to_bits));
+        out.push(m.outputs().wind.map(f64::to_bits));
     }
     out
 }
@@ -64,7 +79,7 @@ fn the_same_seed_gives_bit_identical_wind_and_another_seed_another() {
     let a = fly(init(all_on()), 1e-3, 2000);
     let b = fly(init(all_on()), 1e-3, 2000);
     assert_eq!(a, b);
-    let c = fly(init(Wind { seed: 2027, ..all_on() }), 1e-3, 2000);
+    let c = fly(init(with(all_on(), |p| p.seed = 2027)), 1e-3, 2000);
     assert_ne!(a, c);
 }
 
@@ -79,10 +94,7 @@ fn every_multiple_of_the_internal_step_samples_the_same_wind() {
         assert_eq!(*c, fine[10 * k + 9], "at t = {} s", (k + 1) as f64 * 1e-2);
     }
     // and 5 ms, with a 0.5 ms internal step against 0.5 ms
-    let half = Wind {
-        internal_step: 5e-4,
-        ..all_on()
-    };
+    let half = with(all_on(), |p| p.internal_step = 5e-4);
     let a = fly(init(half.clone()), 5e-4, 400);
     let b = fly(init(half), 5e-3, 40);
     for (k, x) in b.iter().enumerate() {
@@ -162,7 +174,7 @@ fn fly_grid(mut m: Wind, grid: &Grid) -> Vec<(f64, [u64; 3], u64)> {
     grid.iter()
         .map(|&(t, h)| {
             m.do_step(t, h, &mut log).unwrap();
-            (t + h, m.out.wind.map(f64::to_bits), m.steps)
+            (t + h, m.outputs().wind.map(f64::to_bits), m.steps())
         })
         .collect()
 }
@@ -181,7 +193,7 @@ fn the_outputs_at_a_time_do_not_depend_on_how_the_host_chopped_the_time_before_i
     let clean = fly(init(all_on()), 1e-3, 2100);
     let at = |k: u64| {
         if k == 0 {
-            init(all_on()).out.wind.map(f64::to_bits)
+            init(all_on()).outputs().wind.map(f64::to_bits)
         } else {
             clean[k as usize - 1]
         }
@@ -197,11 +209,7 @@ fn the_outputs_at_a_time_do_not_depend_on_how_the_host_chopped_the_time_before_i
         let mut moved = 0;
         let mut last = None;
         for (t, bits, k) in fly_grid(init(all_on()), grid) {
-            assert_eq!(
-                k as f64,
-                (t / 1e-3 + wind::model::GRID_SLACK).floor(),
-                "{name}: t = {t} s"
-            );
+            assert_eq!(k as f64, (t / 1e-3 + wind::GRID_SLACK).floor(), "{name}: t = {t} s");
             if *name != "irregular" {
                 // a grid meant to hit whole milliseconds hits them: its
                 // error (ulps; 1e-10 s for the short steps) is inside the slack
@@ -225,21 +233,25 @@ fn the_outputs_at_a_time_do_not_depend_on_how_the_host_chopped_the_time_before_i
 fn a_step_shorter_than_the_internal_step_holds_the_outputs_and_carries_the_remainder() {
     let mut m = init(all_on());
     let mut log = MemoryLog::default();
-    let at_start = m.out;
+    let at_start = *m.outputs();
     // 0.4 ms + 0.4 ms: no grid point crossed, the outputs hold, also for
     // another altitude (sampled only at grid points)
     m.do_step(0.0, 4e-4, &mut log).unwrap();
-    m.altitude = 35.0;
+    m.set_altitude(35.0);
     m.do_step(4e-4, 4e-4, &mut log).unwrap();
-    assert_eq!((m.steps, m.out), (0, at_start));
+    assert_eq!((m.steps(), *m.outputs()), (0, at_start));
     // the third 0.4 ms crosses 1 ms: one internal step, with the altitude
     // held over the step
     m.do_step(8e-4, 4e-4, &mut log).unwrap();
-    assert_eq!(m.steps, 1);
+    assert_eq!(m.steps(), 1);
     let mut reference = init(all_on());
-    reference.altitude = 35.0;
+    reference.set_altitude(35.0);
     reference.do_step(0.0, 1e-3, &mut log).unwrap();
-    assert_eq!(m.out, reference.out, "the same as one 1 ms step at that altitude");
+    assert_eq!(
+        m.outputs(),
+        reference.outputs(),
+        "the same as one 1 ms step at that altitude"
+    );
 }
 
 #[test]
@@ -254,13 +266,10 @@ fn only_a_step_that_would_hang_the_host_is_refused_and_it_changes_nothing() {
     );
     assert_eq!(m, before, "a refused step leaves the model as it was");
     // the largest step taken: 1e7 internal steps (10⁴ s at 1 ms)
-    let coarse = Wind {
-        internal_step: 1.0,
-        ..all_on()
-    };
+    let coarse = with(all_on(), |p| p.internal_step = 1.0);
     let mut m = init(coarse);
     m.do_step(0.0, 1e7, &mut log).unwrap();
-    assert_eq!(m.steps, 10_000_000);
+    assert_eq!(m.steps(), 10_000_000);
     // a host time a hair behind the FMU's never steps the grid back
     let mut m = init(all_on());
     m.do_step(0.0, 3e-3, &mut log).unwrap();
@@ -277,7 +286,7 @@ fn an_fmu_state_saved_between_grid_points_continues_on_the_grid() {
     let mut log = MemoryLog::default();
     let mut m = init(all_on());
     m.do_step(0.0, 0.0105, &mut log).unwrap();
-    assert_eq!(m.steps, 10);
+    assert_eq!(m.steps(), 10);
     let mut restored = Wind::instantiate(None, &mut log).unwrap();
     restored.restore_state(m.save_state()).unwrap();
     let a = fly_grid(m, &vec![(0.0105, 0.0045), (0.015, 0.005)]);
@@ -291,38 +300,36 @@ fn an_fmu_state_saved_between_grid_points_continues_on_the_grid() {
 #[test]
 fn the_steady_wind_and_the_shear_are_the_analytic_forms() {
     let psi: f64 = 2.0; // from 114.6°: blowing to 294.6°
-    let m = init(Wind {
+    let steady = WindParameters {
         steady_wind: true,
         wind_speed: 7.0,
         wind_direction: psi,
-        altitude: 40.0,
         ..calm()
-    });
+    };
+    let m = init(model(steady, 40.0));
     let want = [-7.0 * psi.cos(), -7.0 * psi.sin(), 0.0];
-    for (got, want) in m.out.wind.iter().zip(want) {
-        assert!((got - want).abs() < 1e-14, "{:?}", m.out.wind);
+    for (got, want) in m.outputs().wind.iter().zip(want) {
+        assert!((got - want).abs() < 1e-14, "{:?}", m.outputs().wind);
     }
     let z0 = 0.15 * FT;
-    let sheared = init(Wind {
-        wind_shear: true,
-        ..m.clone()
-    });
+    let sheared = init(with(m.clone(), |p| p.wind_shear = true));
     let u = 7.0 * (40.0 / z0).ln() / ((20.0 * FT) / z0).ln();
-    assert!((sheared.out.mean_speed - u).abs() < 1e-12);
-    assert!((sheared.out.wind[0] + u * psi.cos()).abs() < 1e-12);
-    // below 3 ft the 3 ft speed, not a negative logarithm
-    let low = init(Wind {
-        altitude: 0.1,
-        ..sheared.clone()
-    });
-    assert_eq!(low.out.mean_speed, shear::log_law(7.0, 20.0 * FT, z0, shear::H_MIN));
-    assert!(low.out.mean_speed > 0.0);
+    assert!((sheared.outputs().mean_speed - u).abs() < 1e-12);
+    assert!((sheared.outputs().wind[0] + u * psi.cos()).abs() < 1e-12);
+    // below 3 ft (0.9144 m) the 3 ft speed, not a negative logarithm
+    // (round-off only: the same formula at the bound)
+    let mut low = sheared.clone();
+    low.set_altitude(0.1);
+    let low = init(low);
+    let at_3_ft = 7.0 * ((3.0 * FT) / z0).ln() / ((20.0 * FT) / z0).ln();
+    assert!((low.outputs().mean_speed - at_3_ft).abs() < 1e-12);
+    assert!(low.outputs().mean_speed > 0.0);
 }
 
 #[test]
 fn the_gust_at_the_outputs_is_the_one_minus_cosine() {
     // v_m 3 m/s, d_m 10 m, V 10 m/s, start 0.2 s: peak at 1.2 s, over at 2.2 s
-    let mut m = init(Wind {
+    let gust = WindParameters {
         gust: true,
         gust_amplitude: 3.0,
         gust_length: 10.0,
@@ -331,7 +338,8 @@ fn the_gust_at_the_outputs_is_the_one_minus_cosine() {
         gust_elevation: std::f64::consts::FRAC_PI_2, // a downdraft
         airspeed: 10.0,
         ..calm()
-    });
+    };
+    let mut m = init(model(gust, 50.0));
     let mut log = MemoryLog::default();
     for k in 0..250 {
         let t = k as f64 * 0.01;
@@ -345,29 +353,42 @@ fn the_gust_at_the_outputs_is_the_one_minus_cosine() {
         };
         // the grid time t_0 + k·dt differs from t by rounding only
         assert!(
-            (m.out.wind[2] - want).abs() < 1e-12,
+            (m.outputs().wind[2] - want).abs() < 1e-12,
             "t {t}: {} vs {want}",
-            m.out.wind[2]
+            m.outputs().wind[2]
         );
-        assert!(m.out.wind[0].abs() < 1e-15 && m.out.wind[1].abs() < 1e-15);
+        assert!(m.outputs().wind[0].abs() < 1e-15 && m.outputs().wind[1].abs() < 1e-15);
     }
 }
 
 #[test]
 fn the_turbulence_intensities_are_the_low_altitude_scales_and_along_the_mean_wind() {
-    let m = init(Wind {
+    let turbulence = WindParameters {
         turbulence: true,
         wind_direction: 0.0, // u along south
-        altitude: 25.0,
         ..calm()
-    });
-    let s = Scales::at(25.0, m.turbulence_w20);
-    assert_eq!((m.out.sigma_u, m.out.sigma_w), (s.sigma_u, s.sigma_w));
-    assert_eq!((m.out.length_u, m.out.length_w), (s.l_u, s.l_w));
+    };
+    let m = init(model(turbulence, 25.0));
+    // MIL-F-8785C §3.7.3.4 at h = 25 m = 82.02 ft: L_w = h,
+    // L_u = h/(0.177 + 0.000823 h)^1.2, σ_w = 0.1 W20,
+    // σ_u = σ_w/(0.177 + 0.000823 h)^0.4 (h in ft); round-off only
+    let h_ft = 25.0 / FT;
+    let d = 0.177 + 0.000823 * h_ft;
+    let sigma_w = 0.1 * m.parameters().turbulence_w20;
+    let o = m.outputs();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    assert!(
+        close(o.sigma_w, sigma_w) && close(o.sigma_u, sigma_w / d.powf(0.4)),
+        "{o:?}"
+    );
+    assert!(
+        close(o.length_w, 25.0) && close(o.length_u, h_ft / d.powf(1.2) * FT),
+        "{o:?}"
+    );
     // from north: u points south (−n), v to its right: west (−e)
-    let [u, v, w] = m.out.turbulence;
-    assert!((m.out.wind[0] + u).abs() < 1e-15 && (m.out.wind[1] + v).abs() < 1e-15);
-    assert_eq!(m.out.wind[2], w);
+    let [u, v, w] = o.turbulence;
+    assert!((o.wind[0] + u).abs() < 1e-15 && (o.wind[1] + v).abs() < 1e-15);
+    assert_eq!(o.wind[2], w);
     assert!(
         u != 0.0 && v != 0.0 && w != 0.0,
         "drawn from the stationary distribution"
@@ -392,82 +413,39 @@ fn an_fmu_state_restores_the_generator_and_the_filters_exactly() {
         model: m.save_state(),
     })
     .unwrap();
-    let mut saved: Wind = decode::<Wind>(&bytes).unwrap().model;
-    saved.out.wind = [0.0; 3]; // the outputs are recomputed, not trusted
+    let saved: Wind = decode::<Wind>(&bytes).unwrap().model;
     let mut restored = Wind::instantiate(None, &mut log).unwrap();
     restored.restore_state(saved).unwrap();
     assert_eq!(restored, m);
     let a = fly(m, 1e-3, 500);
     let b = fly(restored, 1e-3, 500);
     assert_eq!(a, b, "the same future, bit for bit");
-    // a corrupt state is refused, naming what is wrong
-    let mut bad = init(all_on());
-    bad.turb.noise.s = [0; 4];
-    let e = Wind::default().restore_state(bad).unwrap_err();
-    assert!(e.contains("all zero"), "{e}");
-    let bad = Wind {
-        turbulence_w20: -1.0,
-        ..init(all_on())
-    };
+    // a state whose parameters are out of range is refused, naming the
+    // variable (the corrupt generator and filter states: the model's unit
+    // tests)
+    let bad = with(init(all_on()), |p| p.turbulence_w20 = -1.0);
     let e = Wind::default().restore_state(bad).unwrap_err();
     assert!(e.contains("turbulence_w20"), "{e}");
-    let mut bad = init(all_on());
-    bad.turb.w.a[1] = f64::NAN;
-    assert!(Wind::default().restore_state(bad).unwrap_err().contains("not finite"));
 }
 
 #[test]
 fn bad_parameters_fail_initialization_naming_the_variable() {
+    let default = |change: fn(&mut WindParameters)| with(Wind::default(), change);
+    let mut no_altitude = Wind::default();
+    no_altitude.set_altitude(f64::NAN);
     for (m, name) in [
+        (default(|p| p.turbulence_w20 = -2.0), "turbulence_w20"),
+        (default(|p| p.internal_step = 0.0), "internal_step"),
+        (default(|p| p.internal_step = -1e-3), "internal_step"),
+        (default(|p| p.wind_speed = f64::NAN), "wind_speed"),
+        (no_altitude, "altitude"),
+        (default(|p| p.roughness_length = 0.95), "roughness_length"),
         (
-            Wind {
-                turbulence_w20: -2.0,
-                ..Wind::default()
-            },
-            "turbulence_w20",
-        ),
-        (
-            Wind {
-                internal_step: 0.0,
-                ..Wind::default()
-            },
-            "internal_step",
-        ),
-        (
-            Wind {
-                internal_step: -1e-3,
-                ..Wind::default()
-            },
-            "internal_step",
-        ),
-        (
-            Wind {
-                wind_speed: f64::NAN,
-                ..Wind::default()
-            },
-            "wind_speed",
-        ),
-        (
-            Wind {
-                altitude: f64::NAN,
-                ..Wind::default()
-            },
-            "altitude",
-        ),
-        (
-            Wind {
-                roughness_length: 0.95,
-                ..Wind::default()
-            },
-            "roughness_length",
-        ),
-        (
-            // a legal z0 just under a legal h_ref: the profile explodes
-            Wind {
-                roughness_length: 0.9,
-                reference_height: shear::H_MIN,
-                ..Wind::default()
-            },
+            // a legal z0 just under a legal h_ref (3 ft): the profile explodes
+            default(|p| {
+                p.roughness_length = 0.9;
+                p.reference_height = 3.0 * FT;
+            }),
             "roughness_length",
         ),
     ] {
@@ -479,21 +457,24 @@ fn bad_parameters_fail_initialization_naming_the_variable() {
 
 #[test]
 fn an_altitude_outside_the_low_altitude_model_is_warned_once() {
-    let mut m = init(Wind {
-        turbulence: true,
-        altitude: 500.0,
-        ..Wind::default()
-    });
+    let high = || {
+        let turbulence = WindParameters {
+            turbulence: true,
+            ..WindParameters::default()
+        };
+        model(turbulence, 500.0)
+    };
+    let mut m = init(high());
     let mut log = MemoryLog::default();
     m.do_step(0.0, 1e-3, &mut log).unwrap();
     m.do_step(1e-3, 1e-3, &mut log).unwrap();
-    assert_eq!(m.out.length_w, 1000.0 * FT, "the 1000 ft scales hold");
-    assert!(m.warned_altitude);
-    let mut fresh = Wind {
-        turbulence: true,
-        altitude: 500.0,
-        ..Wind::default()
-    };
+    assert_eq!(m.outputs().length_w, 1000.0 * FT, "the 1000 ft scales hold");
+    assert!(
+        log.warnings.is_empty(),
+        "warned at initialization already: {:?}",
+        log.warnings
+    );
+    let mut fresh = high();
     let mut log = MemoryLog::default();
     fresh.exit_initialization(0.0, &mut log).unwrap();
     fresh.do_step(0.0, 1e-3, &mut log).unwrap();

@@ -427,7 +427,7 @@ pub struct RotorRecord {
 
 impl RotorRecord {
     /// The checks of the model's parts that need no parsed polar
-    /// ([`crate::bem::check_parts`]: geometry, calibration, sections,
+    /// (`check_parts` of the blade-element model: geometry, calibration, sections,
     /// discretization bounds) and equal polar column lengths: what a reader
     /// that builds the model only on demand checks at once.
     pub fn validate(&self) -> Result<(), String> {

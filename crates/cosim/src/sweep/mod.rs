@@ -3,15 +3,16 @@
 //! loaded copy of each FMU, one row of metrics per run (`cargo xtask
 //! sweep`, docs/ARCHITECTURE.md §6.5).
 //!
-//! * [`plan`] — sweep files and the values of each run.
-//! * [`rng`] — the generator of each run, from (seed, run index).
-//! * [`runner`] — the runs on many threads, a failed run an error row.
-//! * [`table`] — the rows as CSV and their summary statistics.
+//! | module | holds |
+//! |---|---|
+//! | `plan` | sweep files ([`SweepFile`]) and the values of each run ([`Sweep`], [`Design`], [`Parameter`], [`Law`]) |
+//! | `rng` | the generator of each run, from (seed, run index) ([`RunRng`]) |
+//! | `runner` | the runs on many threads, a failed run an error row ([`RunRow`]) |
+//! | `table` | the rows as CSV ([`csv`]) and their summary statistics ([`summarize`], [`Summary`], [`Stats`]) |
 //!
 //! ```no_run
-//! use cosim::scenario::load_fmus;
 //! use cosim::sweep::{Sweep, SweepFile, csv};
-//! use cosim::Scenario;
+//! use cosim::{load_fmus, Scenario};
 //! let file = SweepFile::load("examples/sweeps/monte_carlo_mass_gains.toml")?;
 //! let base = Scenario::load(file.scenario_path())?;
 //! let fmu_dir = std::path::Path::new("target/fmu");
@@ -22,10 +23,10 @@
 //! # Ok::<(), cosim::Error>(())
 //! ```
 
-pub mod plan;
-pub mod rng;
-pub mod runner;
-pub mod table;
+mod plan;
+mod rng;
+mod runner;
+mod table;
 
 pub use plan::{Design, Law, Parameter, ParameterEntry, Sweep, SweepFile};
 pub use rng::RunRng;

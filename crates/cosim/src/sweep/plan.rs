@@ -211,7 +211,7 @@ impl Sweep {
             let at = Endpoint::parse(c).expect("a metric column is instance.variable");
             if !instances.contains(&at.instance.as_str()) {
                 return Err(fault(format!(
-                    "the scenario {} has no instance '{}': a sweep's metrics (cosim::metrics::FlightMetrics) read {c}",
+                    "the scenario {} has no instance '{}': a sweep's metrics (cosim::FlightMetrics) read {c}",
                     base.source.display(),
                     at.instance
                 )));

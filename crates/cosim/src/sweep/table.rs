@@ -15,7 +15,7 @@ use super::runner::RunRow;
 use crate::metrics::FlightMetrics;
 
 /// A metric column: (CSV name, unit, its value in a run's figures).
-pub type Metric = (&'static str, &'static str, fn(&FlightMetrics) -> f64);
+pub(super) type Metric = (&'static str, &'static str, fn(&FlightMetrics) -> f64);
 
 /// The metric columns.
 pub const METRICS: [Metric; 7] = [
@@ -50,7 +50,7 @@ fn quoted(text: &str) -> String {
 }
 
 /// A parameter value as a CSV field.
-pub fn field(v: &toml::Value) -> String {
+pub(super) fn field(v: &toml::Value) -> String {
     match v {
         toml::Value::Float(x) => float(*x),
         toml::Value::Integer(i) => i.to_string(),
@@ -142,7 +142,7 @@ pub struct Summary {
 
 /// The p-quantile (0 ≤ p ≤ 1) of sorted values by linear interpolation
 /// (type 7); NaN for no values.
-pub fn quantile(sorted: &[f64], p: f64) -> f64 {
+pub(super) fn quantile(sorted: &[f64], p: f64) -> f64 {
     if sorted.is_empty() {
         return f64::NAN;
     }
