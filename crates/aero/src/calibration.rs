@@ -22,13 +22,13 @@ use super::measurements::{StaticPoint, SweepPoint};
 
 /// Density used for the non-dimensional comparisons [kg/m³] (the UIUC
 /// coefficients are density-free; ρ only enters the Reynolds number).
-pub const TEST_DENSITY: f64 = 1.225;
+pub(crate) const TEST_DENSITY: f64 = 1.225;
 
 /// Number of fitted parameters: ln k_L, ln k_D.
 const N: usize = 2;
 
 /// Model C_T and C_P at rotor speed `rpm` and advance ratio `j`.
-pub fn coefficients(rotor: &BladeElementRotor, rpm: f64, j: f64) -> Result<(f64, f64), String> {
+pub(crate) fn coefficients(rotor: &BladeElementRotor, rpm: f64, j: f64) -> Result<(f64, f64), String> {
     let n = rpm / 60.0;
     let d = 2.0 * rotor.geometry.radius;
     let rho = TEST_DENSITY;

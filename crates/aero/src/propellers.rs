@@ -93,7 +93,7 @@ fn uiuc_geometry(name: &str, file: &str, text: &str, diameter_in: f64) -> Propel
 }
 
 /// Measured geometry of the APC 11×3.8SF.
-pub fn apc_11x3_8sf_geometry() -> PropellerGeometry {
+pub(crate) fn apc_11x3_8sf_geometry() -> PropellerGeometry {
     uiuc_geometry(
         "APC 11x3.8SF",
         "apcsf_11x3.8_geom.txt",
@@ -103,7 +103,7 @@ pub fn apc_11x3_8sf_geometry() -> PropellerGeometry {
 }
 
 /// Measured geometry of the APC 11×4.7SF.
-pub fn apc_11x4_7sf_geometry() -> PropellerGeometry {
+pub(crate) fn apc_11x4_7sf_geometry() -> PropellerGeometry {
     uiuc_geometry(
         "APC 11x4.7SF",
         "apcsf_11x4.7_geom.txt",
@@ -114,7 +114,7 @@ pub fn apc_11x4_7sf_geometry() -> PropellerGeometry {
 
 /// The paper's 15×4″ two-blade propeller, derived from the APC 11×3.8SF
 /// (see the module documentation).
-pub fn paper_15x4_geometry() -> PropellerGeometry {
+pub(crate) fn paper_15x4_geometry() -> PropellerGeometry {
     let base = apc_11x3_8sf_geometry();
     base.rescaled(
         "15x4 (derived from APC 11x3.8SF)",
@@ -126,7 +126,7 @@ pub fn paper_15x4_geometry() -> PropellerGeometry {
 
 /// Reynolds-number band of the zero-lift correction: where the 11″ blades
 /// and the 15×4″ work (0.75 R at 4000–6500 rpm, and the 15×4″ in hover).
-pub const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
+pub(crate) const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
 
 /// Zero-lift angle correction Δα₀ \[deg\] of each section, from its airfoil's
 /// polars alone ([`Airfoil::zero_lift_shift_deg`] over
@@ -152,7 +152,7 @@ pub const CALIBRATION_MIN_RPM: f64 = 4000.0;
 
 /// Calibrate a geometry on the static points (at or above
 /// [`CALIBRATION_MIN_RPM`]) of a measured propeller.
-pub fn calibrated(
+pub(crate) fn calibrated(
     geometry: PropellerGeometry,
     measured: &MeasuredPropeller,
 ) -> Result<(BladeElementRotor, CalibrationResult), String> {
@@ -185,7 +185,7 @@ pub fn paper_15x4() -> BladeElementRotor {
 }
 
 /// A blade-element rotor for a geometry with a calibration.
-pub fn rotor(geometry: PropellerGeometry, calibration: Calibration) -> BladeElementRotor {
+pub(crate) fn rotor(geometry: PropellerGeometry, calibration: Calibration) -> BladeElementRotor {
     BladeElementRotor::new(geometry, apc_airfoils(), calibration, Discretization::default())
         .expect("built-in propeller is consistent")
 }

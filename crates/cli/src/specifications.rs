@@ -85,7 +85,7 @@ impl Pair<'_> {
 /// Run until `t_end`, calling `each` after every step.
 pub fn run_until(cl: &mut QuadrotorLoop, t_end: f64, mut each: impl FnMut(&QuadrotorLoop)) -> Result<(), String> {
     let n = (t_end / H).round() as u64;
-    while cl.steps < n {
+    while cl.steps() < n {
         cl.step()?;
         each(cl);
     }
@@ -94,7 +94,7 @@ pub fn run_until(cl: &mut QuadrotorLoop, t_end: f64, mut each: impl FnMut(&Quadr
 
 /// The wrapped azimuth error.
 fn psi(cl: &QuadrotorLoop) -> Result<f64, String> {
-    Ok(cosim::metrics::wrap_angle(cl.plant_output("psi")?))
+    Ok(conventions::wrap_angle(cl.plant_output("psi")?))
 }
 
 /// Hover with a plant 3 % heavier than the autopilot's trim and a tilted
@@ -136,7 +136,7 @@ pub fn rotor_disturbance(p: &Pair) -> Result<Outcome, String> {
     let offset = 40.0 * omega_hover / 600.0;
     let mut cl = p.closed_loop(|_| {})?;
     run_until(&mut cl, 1.0, |_| {})?;
-    cl.command_offset = vec![("omega_cmd_1".into(), offset)];
+    cl.set_command_offsets(vec![("omega_cmd_1".into(), offset)]);
     run_until(&mut cl, 11.0, |_| {})?;
     let (dh, dpsi, v) = ((cl.altitude() - ALTITUDE).abs(), psi(&cl)?.abs(), cl.horizontal_speed());
     Ok(Outcome {

@@ -330,7 +330,7 @@ pub fn build(args: &BuildArgs) -> Result<Built, String> {
         let (ap_spec, _) = variant_spec(
             &ap_variant,
             &ap,
-            quadrotor_autopilot::interface::DOCUMENTATION_HTML,
+            quadrotor_autopilot::DOCUMENTATION_HTML,
             vec![(
                 "README.txt".to_owned(),
                 format!("Resources of {name}Autopilot.fmu: {VARIANT_FILE_NAME} gives the autopilot the gains tuned for {name} as its start values.\n").into_bytes(),

@@ -16,7 +16,7 @@
 use std::fmt::Write as _;
 
 use quadrotor_linear::{linearize, mode_table, modes, trim, FlightCondition};
-use rotor_aero::bem::RotorCondition;
+use rotor_aero::RotorCondition;
 use vehicle::CalibrationOutcome;
 
 use crate::autopilot_tuning::Tuning;

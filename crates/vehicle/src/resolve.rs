@@ -5,13 +5,13 @@
 
 use std::path::{Path, PathBuf};
 
-use rotor_aero::bem::{BladeElementRotor, Calibration, Discretization};
-use rotor_aero::calibration::{calibrate, predict_sweeps, CalibrationResult, SweepComparison};
-use rotor_aero::geometry::PropellerGeometry;
 use rotor_aero::loadmap::Axes;
-use rotor_aero::measurements::{MeasuredPropeller, StaticPoint, Sweep};
-use rotor_aero::polar::{Airfoil, PolarTable};
 use rotor_aero::sources::{self, StandColumn, StandPoint};
+use rotor_aero::PropellerGeometry;
+use rotor_aero::{calibrate, predict_sweeps, CalibrationResult, SweepComparison};
+use rotor_aero::{Airfoil, PolarTable};
+use rotor_aero::{BladeElementRotor, Calibration, Discretization};
+use rotor_aero::{MeasuredPropeller, StaticPoint, Sweep};
 use toml::Spanned;
 
 use crate::error::VehicleError;
@@ -281,7 +281,7 @@ const RHO: f64 = 1.225;
 fn hover_check(c: &Ctx, v: &file::VehicleFile, rotor: &BladeElementRotor, a: &Airframe, m: &Motors) -> R<HoverFigures> {
     let solve = |omega: f64| {
         rotor
-            .solve(&rotor_aero::bem::RotorCondition {
+            .solve(&rotor_aero::RotorCondition {
                 omega,
                 v_inplane: 0.0,
                 v_axial: 0.0,
@@ -541,8 +541,8 @@ fn gear(c: &Ctx, g: &Spanned<file::LandingGear>) -> R<Gear> {
 /// The built-in airfoils by name.
 fn builtin_airfoil(name: &str) -> Option<Airfoil> {
     match name {
-        "eppler_e63" => Some(rotor_aero::propellers::eppler_e63()),
-        "clark_y" => Some(rotor_aero::propellers::clark_y()),
+        "eppler_e63" => Some(rotor_aero::eppler_e63()),
+        "clark_y" => Some(rotor_aero::clark_y()),
         _ => None,
     }
 }
@@ -706,7 +706,7 @@ fn propeller(c: &Ctx, p: &Spanned<file::Propeller>) -> R<(PropellerGeometry, Vec
         pr.name.as_deref(),
     )?;
     let airfoils = match &pr.airfoils {
-        None => vec![rotor_aero::propellers::eppler_e63(), rotor_aero::propellers::clark_y()],
+        None => vec![rotor_aero::eppler_e63(), rotor_aero::clark_y()],
         Some(list) => {
             let mut out = Vec::new();
             for (k, a) in list.get_ref().iter().enumerate() {
@@ -767,8 +767,8 @@ fn propeller(c: &Ctx, p: &Spanned<file::Propeller>) -> R<(PropellerGeometry, Vec
 }
 
 /// The lowest rotor speed of the UIUC static points fitted, as the built-in
-/// calibration uses (`rotor_aero::propellers::CALIBRATION_MIN_RPM`).
-const UIUC_MIN_RPM: f64 = rotor_aero::propellers::CALIBRATION_MIN_RPM;
+/// calibration uses (`rotor_aero::CALIBRATION_MIN_RPM`).
+const UIUC_MIN_RPM: f64 = rotor_aero::CALIBRATION_MIN_RPM;
 
 fn calibrated(
     c: &Ctx,
@@ -900,7 +900,7 @@ fn calibrated(
         Calibration::identity(measured_geometry.sections.len()),
     )
     .or_else(|e| c.err(cal.span(), "calibration", e))?;
-    let shifts = rotor_aero::propellers::zero_lift_shifts(&measured_geometry, &raw.airfoils);
+    let shifts = rotor_aero::zero_lift_shifts(&measured_geometry, &raw.airfoils);
     let fitted_to = format!(
         "{} static thrust and power, {} points at {:.0}-{:.0} rpm ({}); zero-lift shifts from the polars",
         cf.name,

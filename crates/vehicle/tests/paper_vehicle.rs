@@ -14,11 +14,11 @@ fn examples() -> PathBuf {
 #[test]
 fn the_paper_vehicle_file_gives_the_default_rotor_and_envelope() {
     let v = Vehicle::load(&examples().join("paper.toml")).unwrap_or_else(|e| panic!("{e}"));
-    let default = rotor_aero::propellers::paper_15x4();
+    let default = rotor_aero::paper_15x4();
     assert_eq!(v.rotor.geometry, default.geometry);
     assert_eq!(v.rotor.calibration, default.calibration);
     assert_eq!(v.rotor.discretization, default.discretization);
-    let names = |r: &rotor_aero::bem::BladeElementRotor| r.airfoils.iter().map(|a| a.name.clone()).collect::<Vec<_>>();
+    let names = |r: &rotor_aero::BladeElementRotor| r.airfoils.iter().map(|a| a.name.clone()).collect::<Vec<_>>();
     assert_eq!(names(&v.rotor), names(&default));
     assert_eq!(v.envelope, rotor_aero::loadmap::Axes::default_envelope());
     assert_eq!(v.airframe.mass, 7.711171);
