@@ -130,7 +130,7 @@ pub(crate) const ZERO_LIFT_RE_BAND: (f64, f64) = (80e3, 200e3);
 
 /// Zero-lift angle correction Δα₀ \[deg\] of each section, from its airfoil's
 /// polars alone ([`Airfoil::zero_lift_shift_deg`] over
-/// [`ZERO_LIFT_RE_BAND`]): ≈ 3.0° for the E63, ≈ 1.3° for the Clark Y. A
+/// `ZERO_LIFT_RE_BAND`): ≈ 3.0° for the E63, ≈ 1.3° for the Clark Y. A
 /// modelling correction, not a fit to any propeller measurement.
 pub fn zero_lift_shifts(geometry: &PropellerGeometry, airfoils: &[Airfoil]) -> Vec<f64> {
     geometry

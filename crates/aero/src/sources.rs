@@ -124,7 +124,7 @@ pub fn generic_planform(diameter: f64, pitch: f64) -> Stations {
 
 /// The four span-wise sections of APC's blades on two airfoils (E63 inboard
 /// to r/R 0.55, Clark Y outboard): the default layout of
-/// [`crate::propellers`].
+/// `propellers`.
 pub fn apc_sections(hub: f64) -> Vec<Section> {
     sections_from(hub, &[(0.35, 0), (0.55, 0), (0.75, 1), (1.0, 1)])
 }

@@ -13,7 +13,7 @@
 //! line and the column.
 //!
 //! * [`units`] — quantities with units.
-//! * [`file`] — the file's form (what the TOML parser reads).
+//! * [`mod@file`] — the file's form (what the TOML parser reads).
 //! * [`resolve`] — the checks and the resolved [`Vehicle`].
 //! * [`error`] — [`VehicleError`].
 #![warn(missing_docs)]
