@@ -74,23 +74,37 @@ def test_threads_from_one_loaded_binary_are_bit_identical_to_sequential_runs(lif
     assert "0 flights differ" in proc.stdout and proc.stdout.rstrip().endswith("LIFECYCLE PASS")
 
 
-def rss(stdout):
-    return [int(line.rsplit(":", 1)[1]) for line in stdout.splitlines() if line.startswith("rss_kib after")]
+def probes(stdout, what):
+    return [int(line.rsplit(":", 1)[1]) for line in stdout.splitlines() if line.startswith(f"{what} after")]
 
 
-def test_resident_memory_stays_flat_over_many_life_cycles(lifecycle_binary, model):
+def test_memory_stays_flat_over_many_life_cycles(lifecycle_binary, model):
+    """Instantiate, initialize, step, free, many times in one loaded binary:
+    the bytes the allocator has handed out and not had back (glibc's
+    mallinfo2 uordblks, in the host's process: the FMU's allocations
+    included) do not grow. That is the leak measure; the resident size is
+    printed too but not judged: it moves with the allocator's retained pages
+    and with transparent huge pages collapsed by the kernel at its own time
+    (measured on a loaded machine: +3.4 MiB between two probes, the heap in
+    use unchanged)."""
     name, (unzip, md, input_name) = model
     # the plants parse their 4 MB map per instance
     cycles = 2000 if name in ("Autopilot", "Manoeuvre") else 200
+    # glibc's per-thread cache holds freed chunks that mallinfo2 counts as
+    # in use: off, so that what is counted is what the FMU and host hold
+    env = dict(os.environ, GLIBC_TUNABLES="glibc.malloc.tcache_count=0")
     proc = subprocess.run(args_for(lifecycle_binary, "cycles", cycles, 20, unzip, md, input_name),
-                          capture_output=True, text=True, timeout=600)
+                          capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 0, f"{name}: exit {proc.returncode}\n{proc.stdout}{proc.stderr}"
-    early, late = rss(proc.stdout)
-    print(f"{name}: resident {early} KiB after {cycles // 10} cycles, {late} KiB after {cycles}")
-    # the allocator keeps some pages, and a map instance is ~12 MB while it
-    # parses: 2 MiB of growth over 90 % of the cycles would be a leak of
-    # more than 10 KiB per cycle for the plant, 1 KiB for the autopilot
-    assert late - early < 2048, f"{name}: resident memory grew from {early} to {late} KiB"
+    early, late = probes(proc.stdout, "rss_kib")
+    heap_early, heap_late = probes(proc.stdout, "heap_bytes")
+    print(f"{name}: resident {early} -> {late} KiB, heap in use {heap_early} -> {heap_late} B "
+          f"after {cycles // 10} and {cycles} cycles")
+    # measured: no byte of growth for any FMU. 90 % of the cycles lie between
+    # the probes, so a bound of 1 KiB fails a leak of 8 bytes per cycle
+    # (180 cycles of the plants: 1440 bytes)
+    grown = heap_late - heap_early
+    assert grown < 1024, f"{name}: heap in use grew by {grown} bytes over {cycles - cycles // 10} cycles"
 
 
 def leak_summary(stderr):

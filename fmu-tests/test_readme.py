@@ -21,7 +21,7 @@ The blocks run as the README's setup leaves a user:
   with ``QUADROTOR_FMU_DIR`` naming a directory of this session's FMUs: "from
   any directory, after the setup";
 * sh blocks run in ``bash -e`` in a temporary copy of the clone's layout
-  (``examples/`` copied, ``target/fmu/`` holding this session's FMUs), as
+  (``examples/`` and ``data/`` copied, ``target/fmu/`` holding this session's FMUs), as
   "from the clone's root", with ``quadrotor-fmu`` on the PATH (the binary of
   ``$QUADROTOR_FMU_CLI``, as after ``cargo install``) and this environment's
   Python first on the PATH (as with the venv activated).
@@ -120,9 +120,11 @@ def path_env(tmp_path_factory) -> dict:
 
 @pytest.fixture
 def clone(fmu_dir, tmp_path) -> Path:
-    """A clone's layout: examples/ and target/fmu/."""
+    """A clone's layout: examples/, data/ (the vehicle files name it) and
+    target/fmu/."""
     root = tmp_path / "clone"
     shutil.copytree(REPO / "examples", root / "examples")
+    shutil.copytree(REPO / "data", root / "data")
     shutil.copytree(fmu_dir, root / "target" / "fmu")
     return root
 
@@ -288,12 +290,49 @@ def check_cli(block, fmu_dir, path_env, clone, tmp_path):
     assert "hover 0.5 m above the ground" in (confined / "table.md").read_text()
 
 
+def check_vehicle(block, fmu_dir, path_env, clone, tmp_path):
+    ran = run_sh(block, clone, path_env)
+    out = ran.stdout + ran.stderr
+    built = clone / "target" / "vehicles" / "Quad500"
+    for name in ("Quad500.fmu", "Quad500Autopilot.fmu", "Quad500_autopilot.ssv", "Quad500_autopilot.toml",
+                 "Quad500_hover.toml", "Quad500_report.html", "Quad500_report.json"):
+        assert (built / name).is_file(), name
+    import json
+    report = json.loads((built / "Quad500_report.json").read_text())
+    # the README's figures: the report's, as printed there
+    assert report["mass"] == pytest.approx(1.4)
+    assert round(report["hover"]["omega"], 1) == 391.7 and round(report["hover"]["power"]) == 96
+    assert round(report["hover"]["thrust_to_weight"], 1) == 8.3
+    assert round(100 * report["calibration"]["sweeps_ct_rms_j_le_0_4"], 1) == 9.9
+    assert round(100 * report["load_map"]["thrust_rms"], 2) == 0.23
+    assert round(100 * report["load_map"]["torque_rms"], 2) == 0.27
+    assert all(s["met"] for s in report["specifications"]), report["specifications"]
+    # the hover scenario: 20 m held through its 2 m/s step (13 mm measured;
+    # bounded by 5 cm, as the vehicle tests bound every example's)
+    h = read_csv(clone / "quad500_hover.csv")
+    assert h["time"][-1] == pytest.approx(20.0) and np.max(np.abs(h["plant.altitude"] - 20.0)) < 0.05
+    # velocity_flight on the vehicle, with the bounds of the default vehicle's
+    # (check_cli): east at 10 m/s after the turn (10.007 measured), stopped
+    # (2e-5 m/s), the altitude held within 0.2 m (0.184 m measured at worst;
+    # the default vehicle's 0.12 m)
+    f = read_csv(clone / "quad500_velocity.csv")
+    t = f["time"]
+    at = lambda s: np.searchsorted(t, s - 1e-9)
+    assert f["plant.v_e"][at(26.0)] == pytest.approx(10.0, rel=0.01)
+    assert math.hypot(f["plant.v_n"][-1], f["plant.v_e"][-1]) < 0.01
+    assert np.max(np.abs(f["plant.altitude"] - 50.0)) < 0.2
+    # linearize: the vehicle's trim and modes
+    assert "Modes:" in out
+    assert any((clone / "target" / "linear" / "quad500").glob("*_A.csv"))
+
+
 CHECKS = {
     "hover": check_hover,
     "loop": check_loop,
     "ssp": check_ssp,
     "c-host": check_c_host,
     "cli": check_cli,
+    "vehicle": check_vehicle,
 }
 
 

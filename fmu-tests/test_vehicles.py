@@ -16,6 +16,7 @@ step, which it reaches within 5 % (the specifications the Rust tests check
 in-process, here through the C ABI)."""
 from __future__ import annotations
 
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +25,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 from conftest import VEHICLE_STEMS, vehicle_fmu
-from cosim_helpers import REPO, cli, fmu_dir_with, read_csv
+from cosim_helpers import REPO, cli, cli_binary, fmu_dir_with, read_csv
 
 VEHICLES = REPO / "target" / "vehicles"
 
@@ -122,14 +123,78 @@ def test_the_pair_flies_a_velocity_step_through_fmpy(vehicle, tmp_path):
 
 
 def test_the_generated_hover_scenario_flies_through_our_master(vehicle, tmp_path):
+    """The scenario the build writes, flown as its first line says: from the
+    build's directory, on the vehicle's FMU and its tuned autopilot's FMU."""
     stem, plant, autopilot = vehicle
-    from conftest import DEFAULT_AUTOPILOT_FMU
-    fmus = fmu_dir_with(tmp_path / "fmus", plant, DEFAULT_AUTOPILOT_FMU)
     scenario = next((VEHICLES / stem).glob("*_hover.toml"))
     csv = tmp_path / "hover.csv"
-    cli("cosim", str(scenario), "--fmu-dir", str(fmus), "--csv", str(csv))
+    cli("cosim", str(scenario), "--fmu-dir", str(VEHICLES / stem), "--csv", str(csv))
     names, t, rows = read_csv(csv)
     alt = rows[:, names.index("plant.altitude")]
     vn = rows[:, names.index("plant.v_n")]
     assert np.max(np.abs(alt - 20.0)) < 0.05, np.max(np.abs(alt - 20.0))
     assert abs(vn[-1] - 2.0) < 0.1, vn[-1]
+
+
+def test_a_built_in_scenario_flies_any_vehicle_with_the_vehicle_option(vehicle, tmp_path):
+    """`cosim --vehicle DIR`: the built-in hover scenario (20 s at 50 m) on the
+    vehicle's FMU and its tuned autopilot, with a --set on top. Bound: 1 cm,
+    the hover specification (measured below 1 mm for every example)."""
+    stem, _, _ = vehicle
+    csv = tmp_path / "hover.csv"
+    cli("cosim", "hover", "--vehicle", str(VEHICLES / stem), "--set", "plant.x0=3.0", "--csv", str(csv))
+    names, t, rows = read_csv(csv)
+    alt = rows[:, names.index("plant.altitude")]
+    assert t[-1] == pytest.approx(20.0)
+    assert np.max(np.abs(alt - 50.0)) < 0.01, np.max(np.abs(alt - 50.0))
+
+
+def test_the_paper_vehicle_flies_the_evaluation_bit_for_bit_as_the_default_fmus(tmp_path):
+    """The paper's vehicle file reproduces the default pair: the evaluation
+    manoeuvre (40 s, every enhancement off, as the scenario is) through the
+    master on PaperQuadrotor.fmu and PaperQuadrotorAutopilot.fmu writes the
+    same CSV, byte for byte, as on Quadrotor.fmu and Autopilot.fmu; so do the
+    demo's figures, which are computed from these recordings."""
+    default, paper = tmp_path / "default.csv", tmp_path / "paper.csv"
+    cli("cosim", "evaluation", "--csv", str(default))
+    cli("cosim", "evaluation", "--vehicle", str(VEHICLES / "paper"), "--csv", str(paper))
+    assert default.read_bytes() == paper.read_bytes()
+    enhanced = ["--set", "autopilot.enhanced_altitude=true", "--set", "autopilot.enhanced_azimuth=true",
+                "--set", "autopilot.enhanced_velocity=true"]
+    cli("cosim", "evaluation", *enhanced, "--csv", str(default))
+    cli("cosim", "evaluation", "--vehicle", str(VEHICLES / "paper"), *enhanced, "--csv", str(paper))
+    assert default.read_bytes() == paper.read_bytes()
+
+
+def ise(t, x):
+    return float(np.trapezoid(x ** 2, t))
+
+
+def test_every_enhancement_cuts_the_disturbances_of_the_evaluation_manoeuvre_within_the_tilt_limit(vehicle, tmp_path):
+    """The build's `<name>_evaluation.toml`: the paper's manoeuvre with the
+    tilt held to the autopilot's limit (30° of inclination), through the
+    master on the vehicle's FMU and its tuned autopilot's FMU, with every
+    enhancement on and with none. Each vehicle flies it without a warning
+    (no rotor at its limit, no excursion from its map), and the enhancements
+    cut the altitude and azimuth disturbances at least 3-fold, the factor
+    this project's azimuth target asks of the paper's vehicle (measured: ISE_h
+    6.4-94x, ISE_psi 3.1-4.9x across the five)."""
+    stem, _, _ = vehicle
+    d = VEHICLES / stem
+    scenario = next(d.glob("*_evaluation.toml"))
+    basic = ["--set", "autopilot.enhanced_altitude=false", "--set", "autopilot.enhanced_azimuth=false",
+             "--set", "autopilot.enhanced_velocity=false"]
+    figures = {}
+    for name, extra in (("enhanced", []), ("basic", basic)):
+        csv = tmp_path / f"{name}.csv"
+        proc = subprocess.run([str(cli_binary()), "cosim", str(scenario), "--fmu-dir", str(d), "--csv", str(csv),
+                               "--csv-interval", "0.001", *extra], capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, proc.stderr
+        assert "Warning" not in proc.stderr, proc.stderr
+        names, t, rows = read_csv(csv)
+        h = rows[:, names.index("plant.altitude")] - 50.0
+        psi = rows[:, names.index("plant.psi")]
+        figures[name] = (ise(t, h), ise(t, psi))
+    (hb, pb), (he, pe) = figures["basic"], figures["enhanced"]
+    print(f"{stem}: ISE_h {hb:.4g} -> {he:.4g} ({hb / he:.1f}x), ISE_psi {pb:.3g} -> {pe:.3g} ({pb / pe:.1f}x)")
+    assert hb / he >= 3.0 and pb / pe >= 3.0

@@ -33,6 +33,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <dlfcn.h>
+#include <malloc.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdarg.h>
@@ -242,9 +243,13 @@ int main(int argc, char **argv) {
         int probe = count / 10 > 0 ? count / 10 : 1;
         for (int i = 1; i <= count; i++) {
             one_cycle(i);
-            if (i == probe) printf("rss_kib after %d cycles: %ld\n", i, rss_kib());
+            if (i == probe) {
+                printf("rss_kib after %d cycles: %ld\n", i, rss_kib());
+                printf("heap_bytes after %d cycles: %zu\n", i, mallinfo2().uordblks);
+            }
         }
         printf("rss_kib after %d cycles: %ld\n", count, rss_kib());
+        printf("heap_bytes after %d cycles: %zu\n", count, mallinfo2().uordblks);
     } else if (strcmp(mode, "threads") == 0) {
         Flight *parallel = calloc((size_t)count, sizeof *parallel);
         Flight *serial = calloc((size_t)count, sizeof *serial);

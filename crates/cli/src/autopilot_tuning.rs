@@ -216,6 +216,11 @@ impl Tuning {
         Ok(a)
     }
 
+    /// The tuned autopilot's tilt limit `max_tilt` \[rad\].
+    pub fn max_tilt(&self) -> Result<f64, String> {
+        get_real(&self.autopilot()?, "max_tilt")
+    }
+
     /// The values as an SSP 1.0 parameter set (`.ssv`).
     pub fn ssv(&self, vehicle: &str) -> String {
         let mut s = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -245,15 +250,78 @@ impl Tuning {
         s
     }
 
+    /// The evaluation manoeuvre of docs/ARCHITECTURE.md §6 made to fit the
+    /// vehicle, with every enhancement on: φ_ref and θ_ref ramp together to
+    /// the angle whose combined inclination, acos(cos φ cos θ), is the
+    /// autopilot's tilt limit `max_tilt` (30°: 21.47° each, where the paper
+    /// flies 45° each), hold 10 s and ramp back; 40 s at 50 m, altitude and
+    /// azimuth held, the load-map rotors. The level speed it reaches is the
+    /// report's speed at the tilt limit, inside the map's envelope.
+    pub fn evaluation_scenario(&self, vehicle: &str, autopilot_fmu: bool, max_tilt: f64) -> String {
+        let angle = max_tilt.cos().sqrt().acos();
+        let autopilot = if autopilot_fmu {
+            format!("{vehicle}Autopilot.fmu")
+        } else {
+            "Autopilot.fmu".to_owned()
+        };
+        let mut s = format!(
+            "# The evaluation manoeuvre (docs/ARCHITECTURE.md §6) within {vehicle}'s tilt limit, every enhancement on:\n\
+             # phi_ref and theta_ref ramp to {deg:.2} deg each (inclination {tilt:.1} deg, the autopilot's max_tilt)\n\
+             # from 2 s to 3 s, hold to 13 s, ramp back by 14 s; 40 s at 50 m, altitude and azimuth held.\n\
+             # quadrotor-fmu cosim {vehicle}_evaluation.toml --fmu-dir {dir}\n\
+             # (the basic autopilot: --set autopilot.enhanced_altitude=false --set autopilot.enhanced_azimuth=false\n\
+             #  --set autopilot.enhanced_velocity=false)\n\
+             name = \"{vehicle}_evaluation\"\nduration = 40.0\nstep = 0.001\n\n\
+             [[fmu]]\ninstance = \"plant\"\nfile = \"{vehicle}.fmu\"\n[fmu.start]\nz0 = -50.0\npsi0 = 0.0\nrotor_model = 2\n\n\
+             [[fmu]]\ninstance = \"autopilot\"\nfile = \"{autopilot}\"\n[fmu.start]\nmode = 1\npsi_ref = 0.0\nclimb_rate_ref = 0.0\n\
+             enhanced_altitude = true\nenhanced_azimuth = true\nenhanced_velocity = true\n",
+            deg = angle.to_degrees(),
+            tilt = max_tilt.to_degrees(),
+            dir = if autopilot_fmu { "DIR (the directory of this file)" } else { "DIR (holding the vehicle's FMU and Autopilot.fmu)" },
+        );
+        if !autopilot_fmu {
+            for (n, x) in &self.values {
+                let _ = writeln!(s, "{n} = {x:?}");
+            }
+        }
+        let _ = write!(
+            s,
+            "\n[connections]\nby_name = [[\"plant\", \"autopilot\"], [\"autopilot\", \"plant\"]]\n"
+        );
+        for axis in ["phi_ref", "theta_ref"] {
+            let _ = write!(
+                s,
+                "\n[[input]]\nvariable = \"autopilot.{axis}\"\npoints = [[0.0, 0.0], [2.0, 0.0], [3.0, {angle:?}], [13.0, {angle:?}], [14.0, 0.0]]\n"
+            );
+        }
+        s.push_str(
+            "\n[output]\nvariables = [\"plant.phi\", \"plant.theta\", \"plant.psi\", \"plant.inclination\", \"plant.altitude\", \
+             \"plant.v_n\", \"plant.v_e\", \"plant.omega_1\", \"plant.omega_2\", \"plant.omega_3\", \"plant.omega_4\", \
+             \"autopilot.altitude_hold\"]\ncsv_interval = 0.01\n",
+        );
+        s
+    }
+
     /// A scenario flying the vehicle's FMU with the tuned autopilot: hover
     /// at 20 m for 10 s, then a 2 m/s forward step.
-    pub fn hover_scenario(&self, vehicle: &str) -> String {
+    pub fn hover_scenario(&self, vehicle: &str, autopilot_fmu: bool) -> String {
+        let (autopilot, dir) = if autopilot_fmu {
+            (
+                format!("{vehicle}Autopilot.fmu"),
+                "DIR (the directory of this file)".to_owned(),
+            )
+        } else {
+            (
+                "Autopilot.fmu".to_owned(),
+                format!("DIR (DIR holding {vehicle}.fmu and Autopilot.fmu)"),
+            )
+        };
         let mut s = format!(
-            "# {vehicle} and Autopilot.fmu with the gains tuned for it: a hover at 20 m, then 2 m/s forward.\n\
-             # quadrotor-fmu cosim {vehicle}_hover.toml --fmu-dir DIR (DIR holding {vehicle}.fmu and Autopilot.fmu)\n\
+            "# {vehicle} and {autopilot} with the gains tuned for it: a hover at 20 m, then 2 m/s forward from 10 s.\n\
+             # quadrotor-fmu cosim {vehicle}_hover.toml --fmu-dir {dir}\n\
              name = \"{vehicle}_hover\"\nduration = 20.0\nstep = 0.001\n\n\
              [[fmu]]\ninstance = \"plant\"\nfile = \"{vehicle}.fmu\"\n[fmu.start]\nz0 = -20.0\n\n\
-             [[fmu]]\ninstance = \"autopilot\"\nfile = \"Autopilot.fmu\"\n[fmu.start]\nmode = 0\n"
+             [[fmu]]\ninstance = \"autopilot\"\nfile = \"{autopilot}\"\n[fmu.start]\nmode = 0\n"
         );
         for (n, x) in &self.values {
             let _ = writeln!(s, "{n} = {x:?}");

@@ -45,9 +45,13 @@ pub struct CosimArgs {
     /// Also step the same FMUs bare and print the master's cost per step.
     #[arg(long)]
     overhead: bool,
+    /// Fly a vehicle of `vehicle build` in place of Quadrotor.fmu (and its tuned autopilot in
+    /// place of Autopilot.fmu): its vehicle file, its FMU or the directory the build wrote.
+    #[arg(long)]
+    vehicle: Option<PathBuf>,
 }
 
-/// `quadrotor-fmu cosim SCENARIO [--fmu-dir DIR] [--csv FILE] [--set instance.var=value]… [--csv-interval S] [--overhead]`:
+/// `quadrotor-fmu cosim SCENARIO [--fmu-dir DIR] [--vehicle V] [--csv FILE] [--set instance.var=value]… [--csv-interval S] [--overhead]`:
 /// run one scenario through the master and write its recording. With
 /// `--overhead`, the same FMUs are then stepped bare (doStep only: no
 /// transfer, no inputs, no recording) for as many steps, and the master's
@@ -61,8 +65,12 @@ pub fn cosim(args: CosimArgs) -> Result<(), String> {
         set: sets,
         csv_interval,
         overhead,
+        vehicle,
     } = args;
     let mut scenario = crate::scenarios::load(&scenario_path)?;
+    if let Some(v) = vehicle {
+        crate::vehicle_use::apply(&mut scenario, &crate::vehicle_use::locate(&v, &fmu_dir)?)?;
+    }
     apply_sets(&mut scenario, &sets)?;
     if csv_interval.is_some() {
         scenario.output.csv_interval = csv_interval;

@@ -152,10 +152,20 @@ pub(crate) fn evaluation() -> Result<Scenario, String> {
 /// `quadrotor-fmu demo`: fly the five variants through the FMUs in
 /// `fmu_dir` and write the CSVs, figures, table and page into `out`.
 pub fn run(fmu_dir: &Path, out: &Path) -> Result<(), String> {
+    run_vehicle(fmu_dir, out, None)
+}
+
+/// [`run`] with a vehicle of `vehicle build` (its file, FMU or build
+/// directory) in place of Quadrotor.fmu and its tuned autopilot in place of
+/// Autopilot.fmu's defaults (`--vehicle`).
+pub fn run_vehicle(fmu_dir: &Path, out: &Path, vehicle: Option<&Path>) -> Result<(), String> {
     let started = Instant::now();
     let fmu_dir = crate::fmu_dir_with(fmu_dir, &["Quadrotor", "Autopilot"])?;
     crate::create_dir(out)?;
-    let base = evaluation()?;
+    let mut base = evaluation()?;
+    if let Some(v) = vehicle {
+        crate::vehicle_use::apply(&mut base, &crate::vehicle_use::locate(v, &fmu_dir)?)?;
+    }
     let steps = base.steps().map_err(|e| e.to_string())?;
     let bar = indicatif::ProgressBar::new(steps * Variant::ALL.len() as u64);
     bar.set_style(

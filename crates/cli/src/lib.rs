@@ -23,6 +23,7 @@
 //! | [`fit_rotor`] | the autopilot's thrust model fitted to a map |
 //! | [`vehicle_build`] | a vehicle file made into its own FMU, an autopilot tuned for it ([`autopilot_tuning`]) and a report ([`vehicle_report`]) |
 //! | [`specifications`] | the autopilot's step specifications, flown in-process |
+//! | `vehicle_use` | `--vehicle`: a built vehicle in place of Quadrotor.fmu in `cosim`, `sweep`, `demo`, `linearize` |
 //! | [`fmu_package`] | writing an `.fmu` archive (model description, binary, resources, documentation) |
 //! | [`closed_loop`] | the plant and its autopilot flown in-process (the models through their variable tables, no C ABI) |
 //! | [`confined`] | the list of confined flights and their altitude error |
@@ -51,6 +52,7 @@ pub mod ssp;
 pub mod sweep;
 pub mod vehicle_build;
 pub mod vehicle_report;
+mod vehicle_use;
 
 use std::path::{Path, PathBuf};
 

@@ -48,6 +48,11 @@ pub struct LinearizeArgs {
     /// trimmed for the condition, and report where the two flights part.
     #[arg(long)]
     compare: Option<PathBuf>,
+    /// Trim and linearize a vehicle of `vehicle build` (its vehicle file, its FMU or the
+    /// directory the build wrote) instead of the default plant (not with --compare: the
+    /// comparison flies QuadrotorLinear.fmu, which is the default vehicle's).
+    #[arg(long, conflicts_with_all = ["map", "compare"])]
+    vehicle: Option<PathBuf>,
 }
 
 impl LinearizeArgs {
@@ -63,6 +68,7 @@ impl LinearizeArgs {
             map: None,
             fmu_dir: fmu_dir.to_path_buf(),
             compare: None,
+            vehicle: None,
         }
     }
 }
@@ -101,9 +107,18 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
         .with_track(args.track.to_radians())
         .with_wind(wind);
     let kind = RotorModelKind::from_code(args.rotor_model).map_err(|e| format!("--rotor-model: {e}"))?;
-    let file = crate::loadmap::given_or_packaged(args.map.as_deref(), &args.fmu_dir)?;
-    let aero = RotorAero::from_file(&file, rotor_aero::DEFAULT_LOADMAP_FILE)?;
-    let mut plant = Quadrotor::with_aero(Arc::new(aero));
+    let vehicle = args
+        .vehicle
+        .as_deref()
+        .map(|v| crate::vehicle_use::locate(v, &args.fmu_dir))
+        .transpose()?;
+    let mut plant = match &vehicle {
+        Some(v) => crate::vehicle_use::plant(v)?,
+        None => {
+            let file = crate::loadmap::given_or_packaged(args.map.as_deref(), &args.fmu_dir)?;
+            Quadrotor::with_aero(Arc::new(RotorAero::from_file(&file, rotor_aero::DEFAULT_LOADMAP_FILE)?))
+        }
+    };
     plant.parameters_mut().rotors.rotor_model = kind;
     let t = trim(&plant, &condition)?;
     let l = linearize(&plant, &t)?;

@@ -36,6 +36,10 @@ enum Command {
         /// Output directory [default: target/demo, or target/demo/confined with --confined].
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Fly a vehicle of `vehicle build` in place of Quadrotor.fmu (and its tuned autopilot):
+        /// its vehicle file, its FMU or the directory the build wrote.
+        #[arg(long, conflicts_with = "confined")]
+        vehicle: Option<PathBuf>,
     },
     /// Your vehicle from one file (docs/VEHICLE.md): `vehicle build FILE.toml` writes its FMU, an
     /// autopilot parameter set tuned for it and a report.
@@ -76,11 +80,17 @@ fn main() -> ExitCode {
             confined: false,
             fmu_dir,
             out,
-        } => demo::run(&fmu_dir, &out.unwrap_or_else(|| "target/demo".into())),
+            vehicle,
+        } => demo::run_vehicle(
+            &fmu_dir,
+            &out.unwrap_or_else(|| "target/demo".into()),
+            vehicle.as_deref(),
+        ),
         Command::Demo {
             confined: true,
             fmu_dir,
             out,
+            ..
         } => demo_confined::run(&fmu_dir, &out.unwrap_or_else(|| "target/demo/confined".into())),
         Command::Vehicle(c) => vehicle_build::run(c),
         Command::Replay(args) => replay::replay(args),

@@ -60,6 +60,10 @@ pub struct SweepArgs {
     /// Print the number of runs of the whole sweep and exit (for a distributed driver).
     #[arg(long)]
     pub(crate) count: bool,
+    /// Fly a vehicle of `vehicle build` in place of Quadrotor.fmu (and its tuned autopilot in
+    /// place of Autopilot.fmu): its vehicle file, its FMU or the directory the build wrote.
+    #[arg(long)]
+    pub(crate) vehicle: Option<PathBuf>,
 }
 
 /// Parse `a..b` into a range within 0..total.
@@ -96,7 +100,10 @@ fn absolute(p: &Path) -> PathBuf {
 pub fn sweep(args: SweepArgs) -> Result<(), String> {
     let fmu_dir = absolute(&args.fmu_dir);
     let file = SweepFile::load(absolute(&args.file)).map_err(|e| e.to_string())?;
-    let base = Scenario::load(file.scenario_path()).map_err(|e| e.to_string())?;
+    let mut base = Scenario::load(file.scenario_path()).map_err(|e| e.to_string())?;
+    if let Some(v) = &args.vehicle {
+        crate::vehicle_use::apply(&mut base, &crate::vehicle_use::locate(v, &fmu_dir)?)?;
+    }
     for entry in &base.fmus {
         let f = cosim::fmu_file(entry, &fmu_dir);
         if !f.is_file() {

@@ -12,7 +12,11 @@
 //!   tuned for the vehicle ([`crate::autopilot_tuning`]) as an SSP parameter
 //!   set and as the `[fmu.start]` table of a scenario, and with
 //!   `--autopilot-fmu` an `<name>Autopilot.fmu` with them as defaults;
-//! * `<name>_hover.toml` — a scenario flying the pair: hover at 20 m;
+//! * `<name>_hover.toml` — a scenario flying the pair: hover at 20 m, then
+//!   2 m/s forward (with `--autopilot-fmu` on `<name>Autopilot.fmu`, so
+//!   `quadrotor-fmu cosim <name>_hover.toml --fmu-dir <out>` flies it);
+//! * `<name>_evaluation.toml` — the paper's evaluation manoeuvre within the
+//!   vehicle's tilt limit, every enhancement on;
 //! * `<name>_report.json` and `<name>_report.html` — the calibration, the
 //!   hover, the map's accuracy, the linear model, the tuned autopilot's
 //!   steps ([`crate::vehicle_report`]).
@@ -311,7 +315,14 @@ pub fn build(args: &BuildArgs) -> Result<Built, String> {
     for (file, text) in [
         (format!("{name}_autopilot.ssv"), tuning.ssv(&name)),
         (format!("{name}_autopilot.toml"), tuning.start_table()),
-        (format!("{name}_hover.toml"), tuning.hover_scenario(&name)),
+        (
+            format!("{name}_hover.toml"),
+            tuning.hover_scenario(&name, args.autopilot_fmu),
+        ),
+        (
+            format!("{name}_evaluation.toml"),
+            tuning.evaluation_scenario(&name, args.autopilot_fmu, tuning.max_tilt()?),
+        ),
         (format!("{name}_report.json"), report.json.clone()),
         (format!("{name}_report.html"), report.html.clone()),
     ] {

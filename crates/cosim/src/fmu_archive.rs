@@ -150,6 +150,8 @@ pub struct ModelDescription {
     pub co_simulation: std::collections::BTreeMap<String, String>,
     /// The scalar variables in document order.
     pub variables: Vec<ScalarVariable>,
+    /// The names of `<LogCategories>`, in document order.
+    pub log_categories: Vec<String>,
     by_name: HashMap<String, usize>,
 }
 
@@ -355,6 +357,7 @@ fn parse_model_description(xml: &str, origin: &Path) -> Result<ModelDescription>
     let mut cs: Option<HashMap<String, String>> = None;
     let mut default_experiment = None;
     let mut variables: Vec<ScalarVariable> = Vec::new();
+    let mut log_categories: Vec<String> = Vec::new();
     // attributes of the <ScalarVariable> being read, until its type element
     let mut open_variable: Option<HashMap<String, String>> = None;
     loop {
@@ -383,6 +386,11 @@ fn parse_model_description(xml: &str, origin: &Path) -> Result<ModelDescription>
         match e.name().as_ref() {
             b"fmiModelDescription" => root = Some(attributes(e, origin)?),
             b"CoSimulation" => cs = Some(attributes(e, origin)?),
+            b"Category" => {
+                if let Some(name) = attributes(e, origin)?.remove("name") {
+                    log_categories.push(name);
+                }
+            }
             b"DefaultExperiment" => {
                 let a = attributes(e, origin)?;
                 default_experiment = Some(DefaultExperiment {
@@ -448,6 +456,7 @@ fn parse_model_description(xml: &str, origin: &Path) -> Result<ModelDescription>
         default_experiment,
         co_simulation: cs.into_iter().collect(),
         variables,
+        log_categories,
         by_name,
     })
 }

@@ -382,7 +382,14 @@ impl Simulation {
                     f
                 }
             };
-            let slave = Slave::instantiate(&fmu, &entry.instance, InstantiateOptions::default())?;
+            let slave = Slave::instantiate(
+                &fmu,
+                &entry.instance,
+                InstantiateOptions {
+                    warnings: true,
+                    ..InstantiateOptions::default()
+                },
+            )?;
             let mut values = Vec::new();
             for (name, x) in &entry.start {
                 let v = slave

@@ -73,6 +73,10 @@ impl Value {
     }
 }
 
+/// The log category FMUs commonly declare for warnings (the FMI 2.0
+/// standard's suggested name).
+const WARNING_CATEGORY: &str = "logStatusWarning";
+
 /// One message the FMU logged.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LogRecord {
@@ -138,6 +142,12 @@ pub struct InstantiateOptions {
     /// `loggingOn`: the FMU logs its debug categories too, and the master
     /// prints every message (without it, only status ≥ fmi2Warning ones).
     pub logging_on: bool,
+    /// Without `logging_on`: switch on the FMU's warning category alone
+    /// (`logStatusWarning`, when its modelDescription declares it, with
+    /// fmi2SetDebugLogging), so that its warnings — a rotor at its limit, a
+    /// load map's envelope left — reach the master's log and its stderr.
+    /// FMI 2.0 otherwise has an FMU deliver no warning while logging is off.
+    pub warnings: bool,
 }
 
 /// Where an instance is in the FMI 2.0 life cycle (as far as the master
@@ -221,7 +231,7 @@ impl Slave {
                 messages,
             });
         }
-        Ok(Slave {
+        let slave = Slave {
             name: name.to_string(),
             fmu: fmu.clone(),
             component,
@@ -230,7 +240,16 @@ impl Slave {
             _env: env,
             log,
             _c_name: c_name,
-        })
+        };
+        if options.warnings && !options.logging_on && fmu.model().log_categories.iter().any(|c| c == WARNING_CATEGORY) {
+            let category = cstring(WARNING_CATEGORY, "log category")?;
+            let categories = [category.as_ptr()];
+            let before = slave.log_len();
+            // SAFETY: a live instance; one valid C string for the call.
+            let status = unsafe { (fmu.library.functions.set_debug_logging)(component, 1, 1, categories.as_ptr()) };
+            slave.check("fmi2SetDebugLogging", status, before)?;
+        }
+        Ok(slave)
     }
 
     /// The instance name.

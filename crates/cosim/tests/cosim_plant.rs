@@ -284,13 +284,57 @@ fn system_connections_check_causality_and_drive_each_input_once() {
     assert!(err.unwrap_err().to_string().contains("two instances"));
 }
 
+/// With `warnings` (what the master's scenarios use) the FMU's warnings
+/// reach the log with loggingOn off, and nothing else does: a rotor
+/// commanded past the motor limit is said once; without it, FMI 2.0 has the
+/// FMU keep it to itself.
+#[test]
+fn warnings_reach_the_master_without_debug_logging() {
+    let fmu = Fmu::load(quadrotor_fmu()).unwrap();
+    for warnings in [true, false] {
+        let mut s = Slave::instantiate(
+            &fmu,
+            "saturated",
+            InstantiateOptions {
+                warnings,
+                ..InstantiateOptions::default()
+            },
+        )
+        .unwrap();
+        s.initialize(0.0, None, &[("z0".into(), Value::Real(-50.0))]).unwrap();
+        s.set_real("omega_cmd_2", 1300.0).unwrap();
+        for k in 0..20 {
+            s.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let log = s.log();
+        let said: Vec<_> = log.iter().filter(|m| m.message.contains("motor limit")).collect();
+        if warnings {
+            assert_eq!(said.len(), 1, "{log:?}");
+            assert!(
+                said[0].status == 1 && said[0].category == "logStatusWarning" && said[0].message.contains("rotor 2")
+            );
+            assert!(log.iter().all(|m| m.status >= 1), "only warnings, no events: {log:?}");
+        } else {
+            assert!(log.is_empty(), "{log:?}");
+        }
+    }
+}
+
 /// Integer, Boolean and String variables go through their own FMI calls
 /// and come back as set; with loggingOn the FMU's event messages reach the
 /// master's log, formatted.
 #[test]
 fn typed_values_round_trip_and_logging_on_reaches_the_log() {
     let fmu = Fmu::load(quadrotor_fmu()).unwrap();
-    let mut s = Slave::instantiate(&fmu, "typed", InstantiateOptions { logging_on: true }).unwrap();
+    let mut s = Slave::instantiate(
+        &fmu,
+        "typed",
+        InstantiateOptions {
+            logging_on: true,
+            ..InstantiateOptions::default()
+        },
+    )
+    .unwrap();
     let events = s.log();
     assert!(
         events

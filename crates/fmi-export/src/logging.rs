@@ -84,8 +84,10 @@ pub struct Logger {
 unsafe impl Send for Logger {}
 
 impl Logger {
-    /// A logger for `instance_name`; debug logging starts as `logging_on` with
-    /// every category enabled.
+    /// A logger for `instance_name`; debug logging starts as `logging_on`, and
+    /// so does every category: an importer that instantiates with logging off
+    /// and then enables one category (fmi2SetDebugLogging with its name) gets
+    /// that category alone, as in the standard's reference FMUs.
     pub fn new(
         callback: Option<fmi2CallbackLogger>,
         environment: fmi2ComponentEnvironment,
@@ -97,7 +99,7 @@ impl Logger {
             environment,
             instance_name: to_c_string(instance_name),
             logging_on,
-            enabled: [true; 4],
+            enabled: [logging_on; 4],
         }
     }
 
@@ -218,6 +220,17 @@ mod tests {
         l.set_debug_logging(false, &[]);
         assert!(!l.is_enabled(Category::Warning));
         assert!(l.is_enabled(Category::Error));
+    }
+
+    #[test]
+    fn one_category_enabled_after_an_instantiation_with_logging_off_is_that_category_alone() {
+        let mut l = Logger::new(None, std::ptr::null_mut(), "i", false);
+        assert!(l.set_debug_logging(true, &["logStatusWarning".into()]).is_empty());
+        assert!(l.is_enabled(Category::Warning));
+        assert!(!l.is_enabled(Category::Events), "events were not asked for");
+        // instantiated with logging on, every category starts enabled
+        let l = Logger::new(None, std::ptr::null_mut(), "i", true);
+        assert!(l.is_enabled(Category::Warning) && l.is_enabled(Category::Events));
     }
 
     #[test]

@@ -95,6 +95,9 @@ pub struct Quadrotor {
     envelope_warned: bool,
     /// Has the surface-model clamp warning been logged (once per instance)?
     surface_warned: bool,
+    /// Has the warning of a rotor command clipped at `omega_max` been logged
+    /// (once per instance)?
+    limit_warned: bool,
     /// The last rotor-load evaluation of `fmi2DoStep`, for the next step's
     /// first RK4 stage, keyed to the rotor-load inputs and the map it was
     /// computed with ([`RotorMemo`]): a cache, not state.
@@ -119,6 +122,7 @@ impl Default for Quadrotor {
             aero: None,
             envelope_warned: false,
             surface_warned: false,
+            limit_warned: false,
             memo: RotorMemo::default(),
         }
     }
@@ -435,6 +439,18 @@ impl FmuModel for Quadrotor {
                 "a communication step of {h} s needs {n:e} RK4 sub-steps of at most {step:e} s (max_step = {} s, motor_time_constant = {} s), more than the {MAX_SUBSTEPS} one fmi2DoStep may take; use a shorter communication step or a larger max_step",
                 self.params.max_step, self.params.vehicle.motor_time_constant
             ));
+        }
+        if !self.limit_warned {
+            let limit = self.params.vehicle.omega_max;
+            if let Some(i) = self.inputs.omega_cmd.iter().position(|&c| c >= limit) {
+                self.limit_warned = true;
+                log.warning(&format!(
+                    "at t = {time} s the command of rotor {} (omega_cmd_{} = {:.2} rad/s) reaches the motor limit omega_max = {limit:.2} rad/s: the rotor saturates (a command above the limit is clipped to it) and the vehicle is short of thrust or control authority (this warning is given once per instance)",
+                    i + 1,
+                    i + 1,
+                    self.inputs.omega_cmd[i]
+                ));
+            }
         }
         let refused = |t: f64, e: Fault| format!("at t = {t} s: {e}; the step was not taken");
         // The first RK4 stage is evaluated where the last step's outputs

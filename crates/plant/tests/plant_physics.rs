@@ -377,3 +377,32 @@ fn an_envelope_excursion_is_warned_once_and_the_warning_is_part_of_the_state() {
     fresh.do_step(0.2, 1e-3, &mut log2).unwrap();
     assert_eq!(warnings(&log2), 0, "warned once per instance, restored state included");
 }
+
+#[test]
+fn a_rotor_command_at_the_motor_limit_is_warned_once_per_instance() {
+    let mut m = initialized(|m| m.parameters_mut().initial.position[2] = -50.0);
+    let limit = m.parameters().vehicle.omega_max;
+    let saturated = |log: &MemoryLog| log.warnings.iter().filter(|w| w.contains("motor limit")).count();
+    let mut log = MemoryLog::default();
+    // Below the limit: nothing said.
+    m.inputs_mut().omega_cmd = [limit - 1.0; 4];
+    for k in 0..10 {
+        m.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+    }
+    assert_eq!(saturated(&log), 0, "{:?}", log.warnings);
+    // Rotor 3 commanded past the limit (the autopilot would clip at it):
+    // one warning naming the rotor, its command and the limit, however long
+    // it stays there.
+    m.inputs_mut().omega_cmd[2] = limit + 300.0;
+    for k in 10..200 {
+        m.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
+    }
+    assert_eq!(saturated(&log), 1, "{:?}", log.warnings);
+    let w = log.warnings.iter().find(|w| w.contains("motor limit")).unwrap();
+    assert!(
+        w.contains("rotor 3") && w.contains("omega_cmd_3 = 1500.00") && w.contains(&format!("omega_max = {limit:.2}")),
+        "{w}"
+    );
+    // The rotor runs at the limit, not above (the clip the warning names).
+    assert!(m.state().omega[2] <= limit, "{}", m.state().omega[2]);
+}
