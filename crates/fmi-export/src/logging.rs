@@ -139,9 +139,20 @@ impl Logger {
 
     /// Send `message` in `category`.
     pub fn log(&self, category: Category, message: &str) {
-        if !self.is_enabled(category) {
-            return;
+        if self.is_enabled(category) {
+            self.send(category, message);
         }
+    }
+
+    /// Send `message` in `category` whatever the switches: the explanation
+    /// of a status other than fmi2OK that a call returns (a warning the
+    /// importer did not ask to see is still the reason for the status it
+    /// got).
+    pub fn log_for_status(&self, category: Category, message: &str) {
+        self.send(category, message);
+    }
+
+    fn send(&self, category: Category, message: &str) {
         if let Some(callback) = self.callback {
             let text = to_c_string(message);
             let cat = to_c_string(category.name());

@@ -277,7 +277,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
         if unknown.is_empty() {
             Ok(fmi2OK)
         } else {
-            inst.logger.log(
+            inst.logger.log_for_status(
                 Category::Warning,
                 &format!(
                     "fmi2SetDebugLogging: unknown log categories ignored: {}",
