@@ -6,7 +6,7 @@ crates/cosim/tests/autopilot_closed_loop.rs.
 
 Every run uses the default gains of the basic autopilot unless it says
 otherwise; the enhanced runs differ only by the two switches, the coupled
-run (issue #10) by the third, enhanced_velocity, as well.
+run by the third, enhanced_velocity, as well.
 """
 import math
 
@@ -313,15 +313,15 @@ def test_the_enhanced_autopilot_reduces_ise_of_altitude_at_least_5_fold(basic, e
 
 
 def test_the_enhanced_autopilot_reduces_ise_of_altitude_3_fold(basic, enhanced):
-    """The bound the design honestly reaches with the load-map plant (measured 3.5; the 5-fold target of
-    issue #4 is the strict xfail above)."""
+    """The bound the design honestly reaches with the load-map plant (measured 3.5; the 5-fold target
+    is the strict xfail above)."""
     assert basic["ise_h"] / enhanced["ise_h"] >= 3.0
 
 
-# ------------------------------- the flight-velocity coupling (issue #10) ----
+# ------------------------------- the flight-velocity coupling ----
 
 def test_the_coupling_reduces_ise_of_altitude_at_least_10_fold(basic, coupled):
-    """Issue #10's target, through the packaged FMUs (measured 413 in-process,
+    """The target, through the packaged FMUs (measured 413 in-process,
     crates/cosim/tests/autopilot_velocity_coupling.rs)."""
     ratio = basic["ise_h"] / coupled["ise_h"]
     print(f"ISE_h basic {basic['ise_h']:.4g}, enhanced + coupling {coupled['ise_h']:.4g}, ratio {ratio:.1f}")
@@ -329,7 +329,7 @@ def test_the_coupling_reduces_ise_of_altitude_at_least_10_fold(basic, coupled):
 
 
 def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, enhanced, coupled):
-    """Issue #10's azimuth target (measured 4.49 in-process): the exact yaw-rate
+    """The azimuth target (measured 4.49 in-process): the exact yaw-rate
     target r* = -q tan(phi) (docs/ARCHITECTURE.md §4.7) in place of the
     washout's small-angle one (2.30)."""
     ratio = basic["ise_psi"] / coupled["ise_psi"]
@@ -340,7 +340,7 @@ def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, enhanced, co
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    "issue #10's ordering target is not met: with the coupling the largest |h - h_hold| is 0.032 m "
+    "the ordering target is not met: with the coupling the largest |h - h_hold| is 0.032 m "
     "accelerating and 0.048 m decelerating (eq. 14 alone 0.38 / 0.61 m): the vertical-speed integral "
     "re-trims the thrust model's error between cruise and low speed (docs/ARCHITECTURE.md §6.4)"))
 def test_with_the_coupling_deceleration_disturbs_altitude_no_more_than_acceleration(coupled):

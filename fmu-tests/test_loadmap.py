@@ -1,4 +1,4 @@
-"""The load map inside Quadrotor.fmu (issues #3, #13) through fmpy: a missing
+"""The load map inside Quadrotor.fmu through fmpy: a missing
 or corrupt map makes fmi2Instantiate fail (NULL) with a message that names
 the file and the fault; a map named by `loadmap_file` that is bad fails
 fmi2ExitInitializationMode the same way; the binary map the plant reads by

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{5a579651-a060-5955-a6c5-e147e1da6a98}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{eb226a64-2f28-5294-810a-aafddf257ae4}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -306,7 +306,7 @@
       <Real unit="m" min="0.0" start="0.1905"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="thrust_model_c_ax" valueReference="234" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax &gt; 0: air enters the disk from above); fitted by cargo xtask fit-autopilot-rotor">
+    <ScalarVariable name="thrust_model_c_ax" valueReference="234" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax &gt; 0: air enters the disk from above); fitted by quadrotor-fmu fit-autopilot-rotor">
       <Real unit="1" start="-4.62509"/>
     </ScalarVariable>
     <!-- index 65 -->

@@ -1,4 +1,4 @@
-//! `cargo xtask bench [--quick] [--repeats N]`: the speed figures of issue #13 in one
+//! `cargo xtask bench [--quick] [--repeats N]`: the speed figures in one
 //! table from one run (README "Speed").
 //!
 //! Every communication-step figure is what a master pays per 1 ms step
@@ -452,7 +452,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             Some(5e6),
         ),
     ];
-    // Issue #12: the load-map step with every effect on, against row 2: the
+    // The load-map step with every effect on, against row 2: the
     // multirotor ground effect (surface_effects = 2, docs/ARCHITECTURE.md §2.6)
     // and the landing gear (ground_contact, §2.7; at the default 50 m its feet
     // are in the air, so what it costs is their distance checks).
@@ -697,7 +697,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         gen_one.median().unwrap_or(f64::NAN) / gen_all.median().unwrap_or(f64::NAN),
     );
     println!(
-        "every effect on / off (load-map step): {:+.1} % (issue #12 target: at most +20 %)",
+        "every effect on / off (load-map step): {:+.1} % (target: at most +20 %)",
         (med(surfaces_row) / med(2) - 1.0) * 100.0
     );
     if args.instructions {

@@ -1,6 +1,6 @@
 //! The validation of the rotor model against measurements and momentum
 //! theory, as figures (asserted by tests) and as the printed report of
-//! `cargo xtask rotor-report`.
+//! `quadrotor-fmu rotor-report`.
 
 use std::fmt::Write;
 

@@ -1,4 +1,4 @@
-//! The binary form of the load map (docs/ARCHITECTURE.md §3.5, issue #13):
+//! The binary form of the load map (docs/ARCHITECTURE.md §3.5):
 //! JSON → binary → the same map bit for bit; every damaged file refused
 //! with a message naming the file and the fault; and the parallel
 //! generation the same, bit for bit, on any number of threads.

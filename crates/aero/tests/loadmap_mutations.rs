@@ -1,4 +1,4 @@
-//! A structure-aware fuzzer of the load-map reader (issue #15): a valid map
+//! A structure-aware fuzzer of the load-map reader: a valid map
 //! file is mutated field by field — numbers replaced by hostile values,
 //! arrays emptied, truncated or grown, counts made huge, types changed —
 //! and every mutant goes through what fmi2Instantiate does with a map file:

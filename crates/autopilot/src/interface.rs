@@ -596,7 +596,7 @@ fn variables() -> Vec<Variable<A>> {
     coefficient!(
         "thrust_model_c_ax",
         234,
-        "Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax > 0: air enters the disk from above); fitted by cargo xtask fit-autopilot-rotor",
+        "Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax > 0: air enters the disk from above); fitted by quadrotor-fmu fit-autopilot-rotor",
         c_ax
     );
     coefficient!(

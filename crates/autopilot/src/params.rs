@@ -140,14 +140,14 @@ pub struct AutopilotParams {
     pub enhanced_velocity: bool,
     /// The autopilot's thrust model (VC-1): rotor radius R \[m\] and five
     /// dimensionless coefficients. Defaults: R = 0.1905 m (the default 15″
-    /// rotor) and the least-squares fit of `cargo xtask fit-autopilot-rotor`
+    /// rotor) and the least-squares fit of `quadrotor-fmu fit-autopilot-rotor`
     /// to the default load map (a test in xtask checks that they equal the
     /// command's output to its printed precision).
     pub thrust_model: ThrustModel,
 }
 
 /// The default thrust-model coefficients: the output of
-/// `cargo xtask fit-autopilot-rotor` for the default load map.
+/// `quadrotor-fmu fit-autopilot-rotor` for the default load map.
 pub(crate) const DEFAULT_THRUST_MODEL: ThrustModel = ThrustModel {
     radius: 0.1905,
     c_ax: FIT_C_AX,
@@ -294,7 +294,7 @@ impl AutopilotParams {
     }
 }
 
-// The fit's coefficients (printed by `cargo xtask fit-autopilot-rotor`).
+// The fit's coefficients (printed by `quadrotor-fmu fit-autopilot-rotor`).
 const FIT_C_AX: f64 = -4.62509;
 const FIT_C_IP: f64 = 1.93054;
 const FIT_C_AX2: f64 = -19.20049;

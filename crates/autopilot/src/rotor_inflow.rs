@@ -1,5 +1,5 @@
 //! The autopilot's own model of rotor thrust against inflow, and the
-//! flight-velocity coupling built on it (issue #10, docs/ARCHITECTURE.md
+//! flight-velocity coupling built on it (docs/ARCHITECTURE.md
 //! §4.7).
 //!
 //! # Thrust model
@@ -16,7 +16,7 @@
 //!   above (climb; docs/ARCHITECTURE.md §1.4), V_ip ≥ 0 [m/s] the in-plane
 //!   (edgewise) inflow, both in the body frame FRD with the disk normal −z;
 //! * c_ax, c_ip, c_ax2, c_ip2, c_axip dimensionless, fitted to the default
-//!   rotor's load map by `cargo xtask fit-autopilot-rotor` (the defaults in
+//!   rotor's load map by `quadrotor-fmu fit-autopilot-rotor` (the defaults in
 //!   [`super::params`]).
 //!
 //! f is a second-order polynomial of the two inflow ratios, the blade-element

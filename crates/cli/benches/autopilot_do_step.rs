@@ -1,7 +1,7 @@
 //! Cost of one fmi2DoStep of Autopilot.fmu through the C ABI: the release
 //! `libAutopilot.so` is loaded with dlopen and called through its exported
 //! symbols, as an importer does. Run with `cargo xtask package` and `cargo bench -p cosim --bench autopilot_do_step` (which builds
-//! the library first); the target of issue #4 is ≤ 0.3 µs per step.
+//! the library first); the target is ≤ 0.3 µs per step.
 //!
 //! The inputs are those of a tilted, moving vehicle in velocity mode with
 //! both enhancements on, so every law does its work (no shortcut through a

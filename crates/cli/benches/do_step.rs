@@ -1,12 +1,12 @@
 //! Cost of one 1 ms fmi2DoStep of Quadrotor.fmu through the C ABI: the
 //! release `libQuadrotor.so` is loaded with dlopen and called through its
-//! exported symbols, as an importer does. Run with `cargo xtask package && cargo bench -p cosim --bench do_step` (`cargo xtask bench` prints the issue #13 table instead)
+//! exported symbols, as an importer does. Run with `cargo xtask package && cargo bench -p cosim --bench do_step` (`cargo xtask bench` prints the speed table instead)
 //! (which builds the library and the load map first). Targets: ≤ 1 µs per
-//! step with the quadratic rotors (issue #2), ≤ 1.5 µs with the load-map
-//! rotors (issue #3); the direct blade-element rotors are measured to show
+//! step with the quadratic rotors, ≤ 1.5 µs with the load-map
+//! rotors; the direct blade-element rotors are measured to show
 //! the ratio that is the paper's reason for the maps. QuadrotorLinear.fmu's
 //! step (`libQuadrotorLinear.so`, trimmed for hover on the same map) is
-//! timed in the same run: the target of issue #11 is at least 3× faster
+//! timed in the same run: the target is at least 3× faster
 //! than the plant's with the load-map rotors.
 
 use std::ffi::CString;

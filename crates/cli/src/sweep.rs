@@ -179,7 +179,7 @@ pub fn sweep(args: SweepArgs) -> Result<(), String> {
         }
         if !args.quiet {
             for w in &written {
-                eprintln!("xtask: wrote {}", w.display());
+                eprintln!("sweep: wrote {}", w.display());
             }
         }
     }

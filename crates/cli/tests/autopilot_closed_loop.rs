@@ -8,7 +8,7 @@
 //! enhancement off) and with all three enhancements on (inclination
 //! compensation, washout azimuth coupling and the flight-velocity coupling
 //! of §4.7, the demo's third column), the same gains: the coupling must meet
-//! the specifications the default autopilot meets (issue #10, "no
+//! the specifications the default autopilot meets ("no
 //! regression elsewhere").
 
 use conventions::wrap_angle as wrap_pi;

@@ -1,4 +1,4 @@
-//! The flight-velocity coupling (issue #10, docs/ARCHITECTURE.md §4.7) on
+//! The flight-velocity coupling (docs/ARCHITECTURE.md §4.7) on
 //! the evaluation manoeuvre (§6: load-map rotors, 1 ms, in-process
 //! Gauss–Seidel): basic against enhanced + coupling, and the altitude
 //! excursions while accelerating (tilted, 2–14 s) and decelerating (level,
@@ -110,7 +110,7 @@ fn velocity_coupling_on_the_evaluation_manoeuvre() {
 // ------------------------------------------------------------ robustness ----
 
 /// A difference between the plant and what the autopilot was tuned for
-/// (issue #10's robustness cases). The autopilot keeps every default: its
+/// (the robustness cases). The autopilot keeps every default: its
 /// hover trim `omega_hover` and its thrust model (VC-1) are those of the
 /// default vehicle at ρ = 1.225 kg/m³ in still air.
 #[derive(Debug, Clone, Copy)]

@@ -1,4 +1,4 @@
-//! Flying near surfaces (issue #12, docs/ARCHITECTURE.md §2.6–2.7):
+//! Flying near surfaces (docs/ARCHITECTURE.md §2.6–2.7):
 //! Quadrotor.fmu and Autopilot.fmu through the master with the ground
 //! effect and the landing gear on. Each scenario must end without an error
 //! (an envelope error of the plant fails the step and the run); the

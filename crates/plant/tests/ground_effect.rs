@@ -1,4 +1,4 @@
-//! Surfaces near the rotors (docs/ARCHITECTURE.md §2.6, issue #12): the
+//! Surfaces near the rotors (docs/ARCHITECTURE.md §2.6): the
 //! plant's per-rotor thrust against the published models, written out here
 //! independently of `quadrotor_plant::surfaces`.
 

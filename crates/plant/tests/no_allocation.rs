@@ -1,5 +1,5 @@
 //! A master's communication step through the export layer allocates
-//! nothing (issue #13: no allocation per step): fmi2SetReal of the seven
+//! nothing (no allocation per step): fmi2SetReal of the seven
 //! inputs, fmi2DoStep and fmi2GetReal of ten outputs, counted by a global
 //! allocator that counts this thread's allocations, for each rotor model
 //! that flies without a per-call model solution (quadratic and load map).

@@ -1,4 +1,4 @@
-//! The plant against physics: analytic solutions and invariants (issue #2).
+//! The plant against physics: analytic solutions and invariants.
 
 use fmi_export::logging::MemoryLog;
 use fmi_export::FmuModel;

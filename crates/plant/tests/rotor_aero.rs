@@ -1,5 +1,5 @@
 //! The rotor aerodynamics against measurements, momentum theory and
-//! physics (issue #3), and the load map against the model it tabulates.
+//! physics, and the load map against the model it tabulates.
 
 use quadrotor_plant::{DEFAULT_HOVER_TORQUE, DEFAULT_MASS, DESIGN_HOVER_OMEGA, STANDARD_GRAVITY};
 use rotor_aero::loadmap::{Axes, LoadMap};
@@ -342,7 +342,7 @@ fn the_load_map_cache_regenerates_when_stale_and_reads_back_bit_for_bit() {
 /// and is reported, naming the file and the fault, at
 /// fmi2ExitInitializationMode of a plant that selects the blade-element
 /// model. (Faults in sizes and shapes are refused when the file is read:
-/// `issue_15_hostile_host.rs`.)
+/// `hostile_host.rs`.)
 #[test]
 fn the_blade_element_model_is_built_when_selected_and_its_faults_reported() {
     use fmi_export::logging::ModelLog;

@@ -1,5 +1,5 @@
 //! The turbulence generator against the Dryden forms (docs/ARCHITECTURE.md
-//! §14.4, issue #12's targets): over a long seeded run, the variance of
+//! §14.4, the targets): over a long seeded run, the variance of
 //! each component within 5 % of σ², and its Welch spectrum within 10 % of
 //! Φ over a decade of frequency around the filter's corner.
 //!

@@ -75,7 +75,7 @@ pub const ZOH_CACHE: usize = 8;
 /// C Δx + D Δu.
 #[derive(Debug)]
 pub struct Linearization {
-    /// Trim, matrices, names, units (what `cargo xtask linearize` writes).
+    /// Trim, matrices, names, units (what `quadrotor-fmu linearize` writes).
     pub model: LinearModel,
     /// [B f₀]: B and the state's rate at the trim f₀ = f(x_trim, u_trim),
     /// the drift of the position at the trim's ground velocity (every other

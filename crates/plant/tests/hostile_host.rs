@@ -1,4 +1,4 @@
-//! Regression tests for the reproducers of issue #15 ("hardened against
+//! Regression tests for the reproducers of the hardening work ("hardened against
 //! anything a host or a file throws at them"), each named after its finding,
 //! through the C-side functions of the export layer as an importer calls
 //! them. Each used to abort the host, hang it, or hand out a non-finite value
