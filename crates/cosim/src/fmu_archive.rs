@@ -61,37 +61,7 @@ impl VarType {
     }
 }
 
-/// `causality` of a scalar variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// `parameter`.
-    Parameter,
-    /// `calculatedParameter`.
-    CalculatedParameter,
-    /// `input`.
-    Input,
-    /// `output`.
-    Output,
-    /// `local` (the default).
-    Local,
-    /// `independent`.
-    Independent,
-}
-
-/// `variability` of a scalar variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    /// `constant`.
-    Constant,
-    /// `fixed`.
-    Fixed,
-    /// `tunable`.
-    Tunable,
-    /// `discrete`.
-    Discrete,
-    /// `continuous` (the default).
-    Continuous,
-}
+pub use fmi_export::variables::{Causality, Variability};
 
 /// One `<ScalarVariable>`.
 #[derive(Debug, Clone, PartialEq)]
@@ -483,23 +453,11 @@ fn scalar_variable(
                 sv["valueReference"]
             ))
         })?;
-    let causality = match sv.get("causality").map_or("local", String::as_str) {
-        "parameter" => Causality::Parameter,
-        "calculatedParameter" => Causality::CalculatedParameter,
-        "input" => Causality::Input,
-        "output" => Causality::Output,
-        "local" => Causality::Local,
-        "independent" => Causality::Independent,
-        other => return Err(fault(format!("unknown causality \"{other}\""))),
-    };
-    let variability = match sv.get("variability").map_or("continuous", String::as_str) {
-        "constant" => Variability::Constant,
-        "fixed" => Variability::Fixed,
-        "tunable" => Variability::Tunable,
-        "discrete" => Variability::Discrete,
-        "continuous" => Variability::Continuous,
-        other => return Err(fault(format!("unknown variability \"{other}\""))),
-    };
+    let causality = sv.get("causality").map_or("local", String::as_str);
+    let causality = Causality::parse(causality).ok_or_else(|| fault(format!("unknown causality \"{causality}\"")))?;
+    let variability = sv.get("variability").map_or("continuous", String::as_str);
+    let variability =
+        Variability::parse(variability).ok_or_else(|| fault(format!("unknown variability \"{variability}\"")))?;
     Ok(ScalarVariable {
         vr,
         kind,

@@ -2,25 +2,95 @@
 //! standard needs to know about it *and* its getter and setter. Runtime access
 //! (fmi2Get*/fmi2Set*) and `modelDescription.xml` are both generated from it.
 
-/// FMI causality.
+/// FMI 2.0 `causality` (§2.2.7), every value the standard defines: the one
+/// set of these types of the workspace (the master reads other FMUs'
+/// descriptions into it too).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(missing_docs)]
 pub enum Causality {
+    /// `parameter`.
     Parameter,
+    /// `calculatedParameter`: computed from parameters, read-only.
+    CalculatedParameter,
+    /// `input`.
     Input,
+    /// `output`.
     Output,
+    /// `local` (the default).
     Local,
+    /// `independent`: the independent variable (time); no value reference
+    /// may be set or read through it.
+    Independent,
 }
 
-/// FMI variability.
+impl Causality {
+    /// Every value, in the standard's order.
+    pub const ALL: [Causality; 6] = [
+        Causality::Parameter,
+        Causality::CalculatedParameter,
+        Causality::Input,
+        Causality::Output,
+        Causality::Local,
+        Causality::Independent,
+    ];
+
+    /// The attribute value as modelDescription.xml writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+
+    /// The value of the attribute text `name`.
+    pub fn parse(name: &str) -> Option<Causality> {
+        Causality::ALL.into_iter().find(|c| c.name() == name)
+    }
+}
+
+/// FMI 2.0 `variability` (§2.2.7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(missing_docs)]
 pub enum Variability {
+    /// `constant`.
     Constant,
+    /// `fixed`.
     Fixed,
+    /// `tunable`.
     Tunable,
+    /// `discrete`.
     Discrete,
+    /// `continuous` (the default).
     Continuous,
+}
+
+impl Variability {
+    /// Every value, in the standard's order.
+    pub const ALL: [Variability; 5] = [
+        Variability::Constant,
+        Variability::Fixed,
+        Variability::Tunable,
+        Variability::Discrete,
+        Variability::Continuous,
+    ];
+
+    /// The attribute value as modelDescription.xml writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+
+    /// The value of the attribute text `name`.
+    pub fn parse(name: &str) -> Option<Variability> {
+        Variability::ALL.into_iter().find(|v| v.name() == name)
+    }
 }
 
 /// FMI `initial` attribute (None in the table = the standard's default for the
@@ -252,10 +322,10 @@ impl<M> Variable<M> {
     /// inputs are exact, outputs calculated unless stated).
     pub fn effective_initial(&self) -> Option<Initial> {
         match (self.causality, self.initial) {
-            (Causality::Input, _) => None,
+            (Causality::Input | Causality::Independent, _) => None,
             (_, Some(i)) => Some(i),
             (Causality::Parameter, None) => Some(Initial::Exact),
-            (Causality::Output, None) | (Causality::Local, None) => Some(Initial::Calculated),
+            (Causality::Output | Causality::Local | Causality::CalculatedParameter, None) => Some(Initial::Calculated),
         }
     }
 
@@ -275,6 +345,9 @@ impl<M> Variable<M> {
         };
         if !writable || matches!(self.causality, Causality::Output | Causality::Local) {
             return Some("it is an output: only inputs and parameters can be set");
+        }
+        if matches!(self.causality, Causality::CalculatedParameter | Causality::Independent) {
+            return Some("it is computed by the model: only inputs and parameters can be set");
         }
         if self.variability == Variability::Constant {
             return Some("it is a constant");
