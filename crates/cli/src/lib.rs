@@ -30,6 +30,7 @@
 //! | `manoeuvre` | a scenario's input series as Manoeuvre.fmu instances (for `ssp`) |
 //! | `scenarios` | the example scenarios, built into the binary |
 //! | `figures` | PNG figures of recorded flights |
+//! | `svg_plot` | inline SVG figures for self-contained pages (the vehicle report's) |
 #![warn(missing_docs)]
 #![warn(unreachable_pub)]
 
@@ -49,6 +50,7 @@ pub mod replay;
 pub mod scenarios;
 pub mod specifications;
 pub mod ssp;
+mod svg_plot;
 pub mod sweep;
 pub mod vehicle_build;
 pub mod vehicle_report;

@@ -107,6 +107,9 @@ pub struct Fitted {
     /// The sweeps predicted by the calibrated model of the measured
     /// propeller (never fitted to).
     pub predictions: Vec<SweepComparison>,
+    /// The calibrated model of the measured propeller: the one fitted to the
+    /// static points and predicting the sweeps (for reports of the fit).
+    pub model: BladeElementRotor,
 }
 
 /// A vehicle, resolved: what the build needs.
@@ -928,6 +931,7 @@ fn calibrated(
             carried_over,
             stand,
             predictions,
+            model: measured_rotor,
         })),
     ))
 }
