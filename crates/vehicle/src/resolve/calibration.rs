@@ -176,6 +176,7 @@ pub(super) fn calibrated(
             carried_over,
             stand,
             predictions,
+            model: measured_rotor,
         })),
     ))
 }

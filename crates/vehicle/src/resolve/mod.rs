@@ -121,6 +121,9 @@ pub struct Fitted {
     /// The sweeps predicted by the calibrated model of the measured
     /// propeller (never fitted to).
     pub predictions: Vec<SweepComparison>,
+    /// The calibrated model of the measured propeller: the one fitted to the
+    /// static points and predicting the sweeps (for reports of the fit).
+    pub model: BladeElementRotor,
 }
 
 /// A vehicle, resolved: what the build needs.
