@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Manoeuvre" guid="{21be68cd-2f99-55ce-a258-f6df164770ca}" description="Manoeuvre schedule: piecewise-linear references and inputs from a CSV schedule, named after the inputs of Autopilot.fmu and Quadrotor.fmu they drive" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Manoeuvre" guid="{74313a29-6437-5fe7-b97d-128e804a7a76}" description="Manoeuvre schedule: piecewise-linear references and inputs from a CSV schedule, named after the inputs of Autopilot.fmu and Quadrotor.fmu they drive" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Manoeuvre" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{374c94f6-7f8b-5199-ac4a-f72f0f8c74d0}" description="Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu&apos;s wind inputs" author="quadrotor-fmu developers" version="0.1.0" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{0aef7e2c-0292-5b80-9f0f-4f7dc09ade3b}" description="Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu&apos;s wind inputs" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Wind" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">

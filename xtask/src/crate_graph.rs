@@ -17,7 +17,14 @@ use crate::repo_root;
 ///
 /// The vehicle file's reader may link `toml` too: it is read by the command
 /// line, never by an FMU.
-const MASTER_CRATES: &[&str] = &["cosim", "quadrotor-fmu", "quadrotor-vehicle", "fmi-fuzz", "xtask"];
+const MASTER_CRATES: &[&str] = &[
+    "cosim",
+    "quadrotor-fmu",
+    "quadrotor-vehicle",
+    "fmi-fuzz",
+    "fmu-bench",
+    "xtask",
+];
 /// The master's stack: archives, XML, dynamic loading, scenario files.
 const MASTER_STACK: &[&str] = &["zip", "quick-xml", "libloading", "toml", "tempfile"];
 
@@ -71,6 +78,9 @@ const ALLOWED: &[(&str, &[&str])] = &[
     // fuzzes any FMU through its C API: loads it with the master, knows no
     // model (its state machine is its own, not the export layer's)
     ("fmi-fuzz", &["cosim", "fmi-export"]),
+    // times the packaged FMUs through their C API, and in-process the map
+    // and the master: a developer's tool above the models
+    ("fmu-bench", &["cosim", "rotor-aero", "quadrotor-plant"]),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
     ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),
@@ -89,6 +99,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
             "cosim",
             "quadrotor-fmu",
             "fmi-fuzz",
+            "fmu-bench",
         ],
     ),
 ];

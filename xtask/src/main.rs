@@ -11,7 +11,7 @@
 //!   (warnings are errors), Rust tests, packaging, 60 s of `fuzz`, and the importer tests of
 //!   `fmu-tests/` in a virtual environment it creates.
 //! * `bench [--quick] [--repeats N]` — the speed table through the packaged FMUs (C host), with
-//!   targets and baselines timed in the same run (see `bench.rs`).
+//!   targets and baselines timed in the same run (a thin call into `fmu_bench`, crates/bench).
 //! * `demo [--confined]` — `package`, then `quadrotor-fmu demo` into `target/demo/`.
 //! * `fuzz [--seconds N] [--fmu NAME] [--seed S] [--case I] [--reference]` — call-sequence
 //!   fuzzing of the packaged FMUs' C API in `fmi-fuzz` child processes (`crates/fuzz`);
@@ -21,7 +21,6 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-mod bench;
 mod fuzz;
 mod package;
 mod pytests;
@@ -69,7 +68,7 @@ enum Command {
     Test,
     /// The speed table: communication steps through the packaged FMUs, instantiation,
     /// load-map generation, the evaluation flight; targets and baselines from the same run.
-    Bench(bench::BenchArgs),
+    Bench(fmu_bench::BenchArgs),
     /// Package the FMUs, then the paper's evaluation through them (`quadrotor-fmu demo`): CSVs,
     /// figures, table, replay page in target/demo/.
     Demo {
@@ -89,7 +88,7 @@ fn main() -> ExitCode {
         Command::Codegen { check } => xtask::codegen::codegen(check),
         Command::Check => xtask::crate_graph::check(),
         Command::Test => test(),
-        Command::Bench(args) => bench::bench(args),
+        Command::Bench(args) => package::package().and_then(|_| fmu_bench::bench(args)),
         Command::Demo { confined } => demo(confined),
         Command::Fuzz(args) => fuzz::fuzz(args),
     };

@@ -317,7 +317,9 @@ fn every_spec_autopilot_variable_is_there_with_its_causality_and_unit() {
             // a sampled controller: every output is piecewise constant
             // between communication points
             Causality::Output => assert_eq!(v.variability, Variability::Discrete, "{}", v.name),
-            Causality::Local => panic!("{}: no locals", v.name),
+            Causality::Local | Causality::CalculatedParameter | Causality::Independent => {
+                panic!("{}: the autopilot declares no {:?}", v.name, v.causality)
+            }
         }
         if v.base_type() == BaseType::Real {
             assert!(v.unit.is_some(), "{} has no unit", v.name);

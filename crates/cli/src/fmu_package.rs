@@ -14,6 +14,10 @@ use quadrotor_linear::QuadrotorLinear;
 use quadrotor_plant::Quadrotor;
 use wind::Wind;
 
+/// The project's licence, in every archive as `documentation/LICENSE.txt`
+/// (the modelDescription's `license` attribute points there).
+const LICENSE_TEXT: &str = include_str!("../../../LICENSE");
+
 /// One FMU the project ships.
 pub struct FmuSpec {
     /// modelIdentifier (= shared-library name).
@@ -154,6 +158,7 @@ fn write_archive(path: &Path, s: &FmuSpec, binary: &[u8]) -> Result<(), String> 
     }
     zip.add_directory("documentation/", options).map_err(err)?;
     add("documentation/index.html", s.documentation.as_bytes(), &mut zip)?;
+    add("documentation/LICENSE.txt", LICENSE_TEXT.as_bytes(), &mut zip)?;
     zip.finish().map_err(err)?;
     Ok(())
 }

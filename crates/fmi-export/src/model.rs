@@ -17,6 +17,12 @@ pub trait FmuModel: Clone + Send + Sized + 'static {
     const MODEL_IDENTIFIER: &'static str;
     /// One-line description for modelDescription.xml.
     const DESCRIPTION: &'static str;
+    /// The `copyright` attribute of modelDescription.xml.
+    const COPYRIGHT: &'static str = "Copyright (c) 2026 the quadrotor-fmu developers";
+    /// The `license` attribute of modelDescription.xml: the code's licence,
+    /// and the terms of any third-party data the FMU carries (a model that
+    /// embeds some says so here).
+    const LICENSE: &'static str = "MIT License (documentation/LICENSE.txt)";
 
     /// The model's interface, built once (see [`Interface::build`]).
     fn interface() -> &'static Interface<Self>;

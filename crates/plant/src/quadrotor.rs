@@ -395,6 +395,7 @@ impl Quadrotor {
 impl FmuModel for Quadrotor {
     const MODEL_IDENTIFIER: &'static str = "Quadrotor";
     const DESCRIPTION: &'static str = "6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4";
+    const LICENSE: &'static str = "MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c's, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository";
 
     fn interface() -> &'static fmi_export::Interface<Self> {
         super::interface::interface()

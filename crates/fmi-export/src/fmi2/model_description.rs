@@ -148,9 +148,11 @@ fn document<M: FmuModel>(
     let _ = writeln!(x, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         x,
-        r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{}" author="quadrotor-fmu developers" version="{}" generationTool="quadrotor-fmu {}" variableNamingConvention="flat">"#,
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="{guid}" description="{}" author="quadrotor-fmu developers" version="{}" copyright="{}" license="{}" generationTool="quadrotor-fmu {}" variableNamingConvention="flat">"#,
         escape(identity.description),
         env!("CARGO_PKG_VERSION"),
+        escape(M::COPYRIGHT),
+        escape(M::LICENSE),
         env!("CARGO_PKG_VERSION"),
     );
     let _ = writeln!(

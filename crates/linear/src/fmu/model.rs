@@ -361,6 +361,7 @@ impl QuadrotorLinear {
 impl FmuModel for QuadrotorLinear {
     const MODEL_IDENTIFIER: &'static str = "QuadrotorLinear";
     const DESCRIPTION: &'static str = "The paper's simplified linear quadrotor (Bibik et al., WUT): Quadrotor.fmu's plant trimmed at initialization for the flight condition of trim_speed, trim_climb_rate and trim_track on its load map, linearized there and stepped exactly; Quadrotor.fmu's variable names and units, absolute outputs";
+    const LICENSE: &'static str = "MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c's, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository";
 
     fn interface() -> &'static fmi_export::Interface<Self> {
         super::interface::interface()

@@ -1,4 +1,4 @@
-"""RotorPy's plant step, timed for `cargo xtask bench` (xtask/src/bench.rs):
+"""RotorPy's plant step, timed for `cargo xtask bench` (crates/bench/src/lib.rs):
 `Multirotor.step` of 1 ms with its aerodynamics (aero=True), Crazyflie
 parameters, hovering on constant motor-speed commands. Run by the
 interpreter `ROTORPY_PYTHON` names; prints "ns_per_op <median of the

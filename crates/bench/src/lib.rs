@@ -1,4 +1,5 @@
-//! `cargo xtask bench [--quick] [--repeats N]`: the speed figures in one
+//! `fmu-bench` (run by `cargo xtask bench [--quick] [--repeats N]`, which
+//! packages the FMUs first): the speed figures in one
 //! table from one run (README "Speed").
 //!
 //! Every communication-step figure is what a master pays per 1 ms step
@@ -35,11 +36,16 @@
 //! grid, a 1 s flight) checks that every row gets a finite figure; its
 //! numbers mean nothing.
 
+#![warn(missing_docs)]
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-use crate::repo_root;
+/// The repository's root.
+fn repo_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
 
 /// Options of `cargo xtask bench`.
 #[derive(clap::Args, Debug, Clone)]
@@ -246,7 +252,7 @@ fn gcc(args: &[&str], what: &str) -> Result<(), String> {
 fn build_host(dir: &Path) -> Result<PathBuf, String> {
     let headers = fmi2_headers()?;
     let exe = dir.join("bench_host");
-    let source = repo_root().join("xtask/src/bench_host.c");
+    let source = repo_root().join("crates/bench/src/bench_host.c");
     gcc(
         &[
             "-std=c11",
@@ -326,7 +332,6 @@ fn human(ns: f64) -> String {
 pub fn bench(args: BenchArgs) -> Result<(), String> {
     let quick = args.quick;
     let repeats = if quick { 2 } else { args.repeats.max(1) };
-    crate::package::package()?;
     let dir = repo_root().join("target/bench");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let host = build_host(&dir)?;
@@ -518,7 +523,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         Some(python) => {
             eprintln!("xtask: bench: RotorPy");
             let out = Command::new(&python)
-                .arg(repo_root().join("xtask/src/bench_rotorpy.py"))
+                .arg(repo_root().join("crates/bench/src/bench_rotorpy.py"))
                 .arg(if quick { "20" } else { "300" })
                 .arg(repeats.to_string())
                 // one thread, like our plant

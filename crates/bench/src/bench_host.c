@@ -1,4 +1,4 @@
-/* The C host of `cargo xtask bench` (xtask/src/bench.rs): loads one FMI 2.0
+/* The C host of `cargo xtask bench` (crates/bench/src/lib.rs): loads one FMI 2.0
  * Co-Simulation binary with dlopen, as every master does, and times what a
  * master pays per communication step: set the inputs in one fmi2SetReal
  * call, fmi2DoStep of 1 ms, get the outputs in one fmi2GetReal call. Also
