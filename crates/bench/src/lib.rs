@@ -26,7 +26,7 @@
 //! main's, which reads the JSON map): its fmi2Instantiate is timed beside
 //! ours by the same host.
 //!
-//! In-process figures (in the xtask's own build, not the FMU's release
+//! In-process figures (in this crate's own build, not the FMU's release
 //! build: comparisons within the rows, not absolute costs): reading the plant's load map in either form
 //! ([`quadrotor_plant::RotorAero::read`], the bulk of
 //! fmi2Instantiate), the map's generation (on all cores and on one), and
@@ -679,8 +679,8 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             "RotorPy Multirotor.step 1 ms", "not measured"
         ),
     }
-    line("map read + validated, binary (xtask build)", &read_bin, None);
-    line("map read + validated, JSON (xtask build)", &read_json, None);
+    line("map read + validated, binary (in-process, debug build)", &read_bin, None);
+    line("map read + validated, JSON (in-process, debug build)", &read_json, None);
     let gen_all_label = format!("load-map generation, {threads} threads, {gen_label}");
     line(&gen_all_label, &gen_all, if quick { None } else { Some(5e9) });
     line(&format!("load-map generation, 1 thread, {gen_label}"), &gen_one, None);
