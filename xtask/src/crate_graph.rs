@@ -80,7 +80,10 @@ const ALLOWED: &[(&str, &[&str])] = &[
     ("fmi-fuzz", &["cosim", "fmi-export"]),
     // times the packaged FMUs through their C API, and in-process the map
     // and the master: a developer's tool above the models
-    ("fmu-bench", &["cosim", "rotor-aero", "quadrotor-plant"]),
+    (
+        "fmu-bench",
+        &["cosim", "flight-conventions", "rotor-aero", "quadrotor-plant"],
+    ),
     ("quadrotor-fmu-plant", &["fmi-export", "quadrotor-plant"]),
     ("quadrotor-fmu-linear", &["fmi-export", "quadrotor-linear"]),
     ("quadrotor-fmu-autopilot", &["fmi-export", "quadrotor-autopilot"]),

@@ -342,16 +342,12 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
     let steps = if quick { 2_000 } else { 200_000 };
     let slow_steps = if quick { 20 } else { 300 };
     let instances = if quick { 3 } else { 30 };
-    let plant_in = plant.vrs(&[
-        "omega_cmd_1",
-        "omega_cmd_2",
-        "omega_cmd_3",
-        "omega_cmd_4",
-        "wind_n",
-        "wind_e",
-        "wind_d",
-    ])?;
-    let plant_out = plant.vrs(&["altitude", "phi", "theta", "psi", "v_n", "v_e", "v_d", "p", "q", "r"])?;
+    let inputs: Vec<&str> = conventions::wiring::ROTOR_COMMANDS
+        .into_iter()
+        .chain(conventions::wiring::WIND)
+        .collect();
+    let plant_in = plant.vrs(&inputs)?;
+    let plant_out = plant.vrs(&conventions::wiring::MEASUREMENTS)?;
     let rotor_model = plant.vr("rotor_model")?;
     let plant_step = |model: i32| {
         vec![
@@ -679,7 +675,11 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             "RotorPy Multirotor.step 1 ms", "not measured"
         ),
     }
-    line("map read + validated, binary (in-process, debug build)", &read_bin, None);
+    line(
+        "map read + validated, binary (in-process, debug build)",
+        &read_bin,
+        None,
+    );
     line("map read + validated, JSON (in-process, debug build)", &read_json, None);
     let gen_all_label = format!("load-map generation, {threads} threads, {gen_label}");
     line(&gen_all_label, &gen_all, if quick { None } else { Some(5e9) });

@@ -1,6 +1,6 @@
 //! Cost of one 1 ms fmi2DoStep of Quadrotor.fmu through the C ABI: the
 //! release `libQuadrotor.so` is loaded with dlopen and called through its
-//! exported symbols, as an importer does. Run with `cargo xtask package && cargo bench -p cosim --bench do_step` (`cargo xtask bench` prints the speed table instead)
+//! exported symbols, as an importer does. Run with `cargo xtask package && cargo bench -p quadrotor-fmu --bench do_step` (`cargo xtask bench` prints the speed table instead)
 //! (which builds the library and the load map first). Targets: ≤ 1 µs per
 //! step with the quadratic rotors, ≤ 1.5 µs with the load-map
 //! rotors; the direct blade-element rotors are measured to show
@@ -10,28 +10,21 @@
 //! than the plant's with the load-map rotors.
 
 use std::ffi::CString;
-use std::os::raw::{c_char, c_int, c_void};
+use std::os::raw::{c_int, c_void};
 use std::path::PathBuf;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi_export::fmi2::types::{fmi2CallbackFunctions, fmi2Component, fmi2Status};
+// the workspace's one set of FMI 2.0 function-pointer types, statuses as c_int
+use cosim::library::{
+    CallbackFunctions, FnDoStep as DoStep, FnFree as Free, FnInstantiate as Instantiate, FnSetInt, FnSetup as Setup,
+    FnSimple as Simple,
+};
+
+/// `fmi2OK`.
+const OK: c_int = 0;
 use fmi_export::FmuModel;
 use quadrotor_linear::QuadrotorLinear;
 use quadrotor_plant::Quadrotor;
-
-type Instantiate = unsafe extern "C" fn(
-    *const c_char,
-    c_int,
-    *const c_char,
-    *const c_char,
-    *const fmi2CallbackFunctions,
-    c_int,
-    c_int,
-) -> fmi2Component;
-type Simple = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-type Setup = unsafe extern "C" fn(fmi2Component, c_int, f64, f64, c_int, f64) -> fmi2Status;
-type DoStep = unsafe extern "C" fn(fmi2Component, f64, f64, c_int) -> fmi2Status;
-type Free = unsafe extern "C" fn(fmi2Component);
 
 fn library(var: &str, file: &str) -> PathBuf {
     std::env::var_os(var).map(PathBuf::from).unwrap_or_else(|| {
@@ -40,8 +33,6 @@ fn library(var: &str, file: &str) -> PathBuf {
             .join(file)
     })
 }
-
-type SetInteger = unsafe extern "C" fn(fmi2Component, *const u32, usize, *const c_int) -> fmi2Status;
 
 /// Value reference of `rotor_model` (crates/plant/src/interface.rs).
 const VR_ROTOR_MODEL: u32 = 213;
@@ -58,12 +49,12 @@ fn bench_library(c: &mut Criterion, path: &PathBuf, guid: &str, model: c_int, la
     // SAFETY: loading our own library, whose initialisers are Rust's.
     let lib = unsafe { libloading::Library::new(path) }
         .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask package`, which builds it)", path.display()));
-    let cb = fmi2CallbackFunctions {
+    let cb = CallbackFunctions {
         logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut::<c_void>(),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut::<c_void>(),
     };
     let name = CString::new("bench").unwrap();
     let guid = CString::new(guid).unwrap();
@@ -75,7 +66,7 @@ fn bench_library(c: &mut Criterion, path: &PathBuf, guid: &str, model: c_int, la
         let setup: libloading::Symbol<Setup> = lib.get(b"fmi2SetupExperiment").unwrap();
         let enter: libloading::Symbol<Simple> = lib.get(b"fmi2EnterInitializationMode").unwrap();
         let exit: libloading::Symbol<Simple> = lib.get(b"fmi2ExitInitializationMode").unwrap();
-        let set_integer: libloading::Symbol<SetInteger> = lib.get(b"fmi2SetInteger").unwrap();
+        let set_integer: libloading::Symbol<FnSetInt> = lib.get(b"fmi2SetInteger").unwrap();
         let do_step: libloading::Symbol<DoStep> = lib.get(b"fmi2DoStep").unwrap();
         let free: libloading::Symbol<Free> = lib.get(b"fmi2FreeInstance").unwrap();
         let inst = instantiate(name.as_ptr(), 1, guid.as_ptr(), resources.as_ptr(), &cb, 0, 0);
@@ -83,10 +74,10 @@ fn bench_library(c: &mut Criterion, path: &PathBuf, guid: &str, model: c_int, la
             !inst.is_null(),
             "fmi2Instantiate failed (stale build, or no target/loadmap: run `cargo xtask package`)"
         );
-        assert_eq!(set_integer(inst, &VR_ROTOR_MODEL, 1, &model), fmi2Status::fmi2OK);
-        assert_eq!(setup(inst, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
-        assert_eq!(enter(inst), fmi2Status::fmi2OK);
-        assert_eq!(exit(inst), fmi2Status::fmi2OK);
+        assert_eq!(set_integer(inst, &VR_ROTOR_MODEL, 1, &model), OK);
+        assert_eq!(setup(inst, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(enter(inst), OK);
+        assert_eq!(exit(inst), OK);
         let mut t = 0.0;
         let h = 1e-3;
         let mut group = c.benchmark_group("plant");

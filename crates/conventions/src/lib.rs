@@ -7,10 +7,12 @@
 //! half-open interval (−π, π], by the same function. And [`series`]: how a
 //! schedule of points becomes a signal, for the co-simulation master's input
 //! series and for Manoeuvre.fmu, which must give the same value at the same
-//! time.
+//! time. And [`wiring`]: the names the plant, the autopilot and the wind
+//! are wired by.
 #![warn(missing_docs)]
 
 pub mod series;
+pub mod wiring;
 
 use std::f64::consts::PI;
 

@@ -48,20 +48,12 @@ type F = common::Fmu<Quadrotor>;
 
 #[test]
 fn a_communication_step_allocates_nothing() {
-    let inputs: Vec<u32> = [
-        "omega_cmd_1",
-        "omega_cmd_2",
-        "omega_cmd_3",
-        "omega_cmd_4",
-        "wind_n",
-        "wind_e",
-        "wind_d",
-    ]
-    .map(F::vr)
-    .to_vec();
-    let outputs: Vec<u32> = ["altitude", "phi", "theta", "psi", "v_n", "v_e", "v_d", "p", "q", "r"]
+    let inputs: Vec<u32> = conventions::wiring::ROTOR_COMMANDS
+        .into_iter()
+        .chain(conventions::wiring::WIND)
         .map(F::vr)
-        .to_vec();
+        .collect();
+    let outputs: Vec<u32> = conventions::wiring::MEASUREMENTS.map(F::vr).to_vec();
     for model in [1, 2] {
         let f = F::new();
         let vr = F::vr("rotor_model");
