@@ -34,24 +34,22 @@ use quadrotor_autopilot::Autopilot;
 use crate::closed_loop::{get_real, set_real};
 use crate::vehicle_build::VehiclePlant;
 
-/// The paper's vehicle, as the autopilot's defaults are tuned for it.
+/// The paper's vehicle, as the autopilot's defaults are tuned for it: the
+/// plant's defaults (`quadrotor_plant::VehicleParams::default()` for the
+/// inertia and the motor lag).
 pub mod paper {
     /// Mass \[kg\].
     pub const MASS: f64 = quadrotor_plant::DEFAULT_MASS;
-    /// Principal inertia [kg·m²].
-    pub const INERTIA: [f64; 3] = [0.077, 0.077, 0.142];
     /// Arm length \[m\].
-    pub const ARM: f64 = 0.30;
+    pub const ARM: f64 = quadrotor_plant::DEFAULT_ARM_LENGTH;
     /// Hover rotor speed [rad/s].
     pub const OMEGA_HOVER: f64 = quadrotor_plant::DESIGN_HOVER_OMEGA;
     /// Hover torque of a rotor [N·m].
     pub const HOVER_TORQUE: f64 = quadrotor_plant::DEFAULT_HOVER_TORQUE;
-    /// Motor time constant \[s\].
-    pub const MOTOR_TIME_CONSTANT: f64 = 0.03;
 }
 
 /// Standard gravity [m/s²].
-const G: f64 = 9.80665;
+const G: f64 = quadrotor_plant::STANDARD_GRAVITY;
 
 /// Control effectiveness of the loops (the common factors of the mixer
 /// left out: only ratios are used).
@@ -84,7 +82,7 @@ impl Effectiveness {
     pub fn paper() -> Effectiveness {
         Effectiveness::of(
             paper::MASS,
-            paper::INERTIA,
+            quadrotor_plant::VehicleParams::default().inertia,
             paper::ARM,
             paper::OMEGA_HOVER,
             paper::HOVER_TORQUE,
@@ -195,7 +193,10 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
         values: ordered,
         effectiveness: (paper, mine),
         thrust_fit: (max, rms),
-        motor_time_constant: (paper::MOTOR_TIME_CONSTANT, v.motors.time_constant),
+        motor_time_constant: (
+            quadrotor_plant::VehicleParams::default().motor_time_constant,
+            v.motors.time_constant,
+        ),
     };
     t.autopilot()?; // the values pass the autopilot's own checks
     Ok(t)

@@ -116,10 +116,8 @@ impl Scale {
     /// A vehicle with the motor limit `max_speed` [rad/s] and rotor radius
     /// `radius` \[m\].
     pub(crate) fn of(max_speed: f64, radius: f64) -> Scale {
-        Scale {
-            omega: max_speed / 1200.0,
-            speed: max_speed * radius / (1200.0 * 0.1905),
-        }
+        let (omega, speed) = vehicle::envelope_scale(max_speed, radius);
+        Scale { omega, speed }
     }
 }
 

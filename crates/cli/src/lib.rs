@@ -58,6 +58,12 @@ mod vehicle_use;
 
 use std::path::{Path, PathBuf};
 
+/// `p` made absolute against the current directory (as given when it is
+/// absolute already, or when there is no current directory).
+pub(crate) fn absolute(p: &Path) -> PathBuf {
+    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
+}
+
 /// The default directory of the packaged FMUs, relative to the working
 /// directory: where `cargo xtask package` writes them in a clone.
 pub const DEFAULT_FMU_DIR: &str = "target/fmu";

@@ -86,20 +86,10 @@ pub(crate) fn parse_runs(text: &str, total: u64) -> Result<Range<u64>, String> {
     Ok(a..b)
 }
 
-fn absolute(p: &Path) -> PathBuf {
-    if p.is_absolute() {
-        p.to_path_buf()
-    } else {
-        std::env::current_dir()
-            .map(|d| d.join(p))
-            .unwrap_or_else(|_| p.to_path_buf())
-    }
-}
-
 /// `quadrotor-fmu sweep`.
 pub fn sweep(args: SweepArgs) -> Result<(), String> {
-    let fmu_dir = absolute(&args.fmu_dir);
-    let file = SweepFile::load(absolute(&args.file)).map_err(|e| e.to_string())?;
+    let fmu_dir = crate::absolute(&args.fmu_dir);
+    let file = SweepFile::load(crate::absolute(&args.file)).map_err(|e| e.to_string())?;
     let mut base = Scenario::load(file.scenario_path()).map_err(|e| e.to_string())?;
     if let Some(v) = &args.vehicle {
         crate::vehicle_use::apply(&mut base, &crate::vehicle_use::locate(v, &fmu_dir)?)?;
@@ -128,7 +118,7 @@ pub fn sweep(args: SweepArgs) -> Result<(), String> {
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    let out = absolute(&args.out);
+    let out = crate::absolute(&args.out);
     let to_stdout = args.csv.as_deref() == Some(Path::new("-"));
 
     let show_bar = !args.quiet && std::io::stderr().is_terminal();
@@ -158,7 +148,7 @@ pub fn sweep(args: SweepArgs) -> Result<(), String> {
     } else {
         std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
         let csv_path = match &args.csv {
-            Some(p) => absolute(p),
+            Some(p) => crate::absolute(p),
             None if whole => out.join(format!("{}.csv", plan.name)),
             None => out.join(format!("{}.runs_{}_{}.csv", plan.name, runs.start, runs.end)),
         };

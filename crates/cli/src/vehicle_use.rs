@@ -109,14 +109,10 @@ pub(crate) fn locate(arg: &Path, fmu_dir: &Path) -> Result<BuiltVehicle, String>
     };
     Ok(BuiltVehicle {
         name,
-        plant: absolute(&plant),
-        autopilot: autopilot.map(|p| absolute(&p)),
+        plant: crate::absolute(&plant),
+        autopilot: autopilot.map(|p| crate::absolute(&p)),
         tuned,
     })
-}
-
-fn absolute(p: &Path) -> PathBuf {
-    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf())
 }
 
 fn is_file_named(file: &Path, name: &str) -> bool {

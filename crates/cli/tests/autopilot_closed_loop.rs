@@ -67,29 +67,7 @@ fn run_until(cl: &mut QuadrotorLoop, t_end: f64, mut each: impl FnMut(&Quadrotor
 }
 
 /// Step-response figures of a signal y(t) towards `target` from `start`.
-struct StepFigures {
-    overshoot: f64,
-    settling_time: f64,
-}
-
-fn step_figures(samples: &[(f64, f64)], t_step: f64, start: f64, target: f64, band: f64) -> StepFigures {
-    let span = target - start;
-    let mut overshoot: f64 = 0.0;
-    let mut settling_time = 0.0;
-    for &(t, y) in samples {
-        if t < t_step {
-            continue;
-        }
-        overshoot = overshoot.max((y - target) / span);
-        if ((y - target) / span).abs() > band {
-            settling_time = t - t_step;
-        }
-    }
-    StepFigures {
-        overshoot,
-        settling_time,
-    }
-}
+use quadrotor_fmu::specifications::{step_figures, StepFigures};
 
 /// Hover in velocity mode with a plant 3 % heavier than the autopilot's
 /// trim assumes and a tilted start: after 5 s of settling the altitude stays

@@ -26,7 +26,9 @@ pub mod units;
 use std::path::Path;
 
 pub use error::VehicleError;
-pub use resolve::{Airframe, CalibrationOutcome, Fitted, Gear, HoverFigures, Layout, Motors, SpinPattern, Vehicle};
+pub use resolve::{
+    envelope_scale, Airframe, CalibrationOutcome, Fitted, Gear, HoverFigures, Layout, Motors, SpinPattern, Vehicle,
+};
 
 impl Vehicle {
     /// Read, parse and resolve the vehicle file at `path`.

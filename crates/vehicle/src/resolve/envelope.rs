@@ -8,6 +8,24 @@ use super::{Ctx, R};
 use crate::file::{self};
 use crate::units::Kind;
 
+/// The paper's motor limit, the top of the default envelope's rotor-speed
+/// axis \[rad/s\].
+const PAPER_MAX_SPEED: f64 = 1200.0;
+/// The paper's rotor radius (15 in diameter) \[m\].
+const PAPER_RADIUS: f64 = 0.1905;
+
+/// How a vehicle's default envelope scales the paper's: (rotor-speed
+/// factor, inflow-speed factor), both dimensionless, for a motor limit
+/// `max_speed` \[rad/s\] and rotor radius `radius` \[m\]: rotor speeds with
+/// the motor limit, inflow speeds with the tip speed there. Ones for the
+/// paper's vehicle.
+pub fn envelope_scale(max_speed: f64, radius: f64) -> (f64, f64) {
+    (
+        max_speed / PAPER_MAX_SPEED,
+        max_speed * radius / (PAPER_MAX_SPEED * PAPER_RADIUS),
+    )
+}
+
 /// The load map's axes: given as segments, or derived from the vehicle
 /// (docs/VEHICLE.md): the default envelope's node pattern with rotor speeds
 /// scaled to the motor's limit and inflow speeds to the rotor's tip speed
@@ -16,8 +34,7 @@ use crate::units::Kind;
 /// default envelope.
 pub(super) fn envelope(c: &Ctx, spec: Option<&Spanned<file::LoadMapSpec>>, m: &Motors, radius: f64) -> R<Axes> {
     let default = Axes::default_envelope();
-    let k_omega = m.max_speed / 1200.0;
-    let k_speed = m.max_speed * radius / (1200.0 * 0.1905);
+    let (k_omega, k_speed) = envelope_scale(m.max_speed, radius);
     let scale = |v: &[f64], k: f64| -> Vec<f64> {
         if k == 1.0 {
             v.to_vec()

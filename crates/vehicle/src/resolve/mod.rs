@@ -30,6 +30,7 @@ mod propeller;
 use airframe::{airframe, gear, motors};
 use calibration::calibrated;
 use envelope::envelope;
+pub use envelope::envelope_scale;
 use propeller::propeller;
 
 /// The frame's layout.
@@ -292,7 +293,7 @@ pub const MIN_THRUST_TO_WEIGHT: f64 = 1.3;
 /// Standard gravity [m/s²] and ISA sea-level density [kg/m³], the
 /// conditions of the thrust-to-weight check.
 const G: f64 = 9.80665;
-const RHO: f64 = 1.225;
+const RHO: f64 = rotor_aero::REFERENCE_DENSITY;
 
 /// Static thrust of the four rotors at the motor limit, against the weight.
 fn hover_check(c: &Ctx, v: &file::VehicleFile, rotor: &BladeElementRotor, a: &Airframe, m: &Motors) -> R<HoverFigures> {
