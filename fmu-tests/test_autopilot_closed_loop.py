@@ -321,7 +321,7 @@ def test_the_enhanced_autopilot_reduces_ise_of_altitude_3_fold(basic, enhanced):
 # ------------------------------- the flight-velocity coupling ----
 
 def test_the_coupling_reduces_ise_of_altitude_at_least_10_fold(basic, coupled):
-    """The target, through the packaged FMUs (measured 413 in-process,
+    """The target, through the packaged FMUs (measured 239 in-process,
     crates/cosim/tests/autopilot_velocity_coupling.rs)."""
     ratio = basic["ise_h"] / coupled["ise_h"]
     print(f"ISE_h basic {basic['ise_h']:.4g}, enhanced + coupling {coupled['ise_h']:.4g}, ratio {ratio:.1f}")
@@ -329,7 +329,7 @@ def test_the_coupling_reduces_ise_of_altitude_at_least_10_fold(basic, coupled):
 
 
 def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, enhanced, coupled):
-    """The azimuth target (measured 4.49 in-process): the exact yaw-rate
+    """The azimuth target (measured 4.51 in-process): the exact yaw-rate
     target r* = -q tan(phi) (docs/ARCHITECTURE.md §4.7) in place of the
     washout's small-angle one (2.30)."""
     ratio = basic["ise_psi"] / coupled["ise_psi"]
@@ -339,11 +339,9 @@ def test_the_coupling_reduces_ise_of_azimuth_at_least_3_fold(basic, enhanced, co
     assert coupled["ise_psi"] < enhanced["ise_psi"]
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "the ordering target is not met: with the coupling the largest |h - h_hold| is 0.032 m "
-    "accelerating and 0.048 m decelerating (eq. 14 alone 0.38 / 0.61 m): the vertical-speed integral "
-    "re-trims the thrust model's error between cruise and low speed (docs/ARCHITECTURE.md §6.4)"))
 def test_with_the_coupling_deceleration_disturbs_altitude_no_more_than_acceleration(coupled):
+    """The ordering target (measured in-process 0.048 m decelerating against 0.058 m accelerating): met
+    since the thrust model is smooth and even in the in-plane speed (docs/ARCHITECTURE.md §4.7)."""
     print(f"max |dh| accelerating {coupled['max_dh_accel']:.4f} m, decelerating {coupled['max_dh_decel']:.4f} m")
     assert coupled["max_dh_decel"] <= coupled["max_dh_accel"]
 

@@ -33,8 +33,8 @@ SPEC_OUTPUTS = {
 }
 SPEC_PARAMETERS = ["omega_hover", "w_omega", "omega_min", "omega_max", "max_tilt", "enhanced_altitude", "k_gamma",
                    "enhanced_azimuth", "k_wf", "washout_time_constant", "enhanced_velocity",
-                   "thrust_model_radius", "thrust_model_c_ax", "thrust_model_c_ip", "thrust_model_c_ax2",
-                   "thrust_model_c_ip2", "thrust_model_c_axip"]
+                   "thrust_model_radius", "thrust_model_c_ax", "thrust_model_c_ax2", "thrust_model_c_ip2",
+                   "thrust_model_c_axip2", "thrust_model_c_ip4"]
 
 
 # ------------------------------------------------------------ the archive ----

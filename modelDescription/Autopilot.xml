@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{be7dc0e2-69c5-5ff7-9b3e-0f2ba3f10abd}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{0e3ac3b8-10ea-568b-b6a4-277acfea3afb}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -302,28 +302,28 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="thrust_model_radius" valueReference="233" causality="parameter" variability="tunable" initial="exact" description="Rotor radius R of the autopilot&apos;s thrust model T = k_T Omega^2 (1 + c_ax l + c_ip m + c_ax2 l^2 + c_ip2 m^2 + c_axip l m), l = V_ax/(Omega R), m = V_ip/(Omega R)">
+    <ScalarVariable name="thrust_model_radius" valueReference="233" causality="parameter" variability="tunable" initial="exact" description="Rotor radius R of the autopilot&apos;s thrust model T = k_T Omega^2 (1 + c_ax l + c_ax2 l^2 + c_ip2 m^2 + c_axip2 l m^2 + c_ip4 m^4), l = V_ax/(Omega R), m = V_ip/(Omega R)">
       <Real unit="m" min="0.0" start="0.1905"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="thrust_model_c_ax" valueReference="234" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the axial inflow ratio V_ax/(Omega R) (V_ax &gt; 0: air enters the disk from above); fitted by quadrotor-fmu fit-autopilot-rotor">
-      <Real unit="1" start="-4.62509"/>
+      <Real unit="1" start="-4.78285"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="thrust_model_c_ip" valueReference="235" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the advance ratio V_ip/(Omega R) (in-plane inflow)">
-      <Real unit="1" start="1.93054"/>
+    <ScalarVariable name="thrust_model_c_ax2" valueReference="236" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the squared axial inflow ratio">
+      <Real unit="1" start="-18.13971"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="thrust_model_c_ax2" valueReference="236" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the squared axial inflow ratio">
-      <Real unit="1" start="-19.20049"/>
+    <ScalarVariable name="thrust_model_c_ip2" valueReference="237" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the squared advance ratio (V_ip/(Omega R))^2, V_ip the in-plane inflow">
+      <Real unit="1" start="13.24727"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="thrust_model_c_ip2" valueReference="237" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the squared advance ratio">
-      <Real unit="1" start="1.548"/>
+    <ScalarVariable name="thrust_model_c_axip2" valueReference="239" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the axial inflow ratio times the squared advance ratio">
+      <Real unit="1" start="-47.37755"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="thrust_model_c_axip" valueReference="238" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the product of the axial inflow and advance ratios">
-      <Real unit="1" start="-11.52328"/>
+    <ScalarVariable name="thrust_model_c_ip4" valueReference="240" causality="parameter" variability="tunable" initial="exact" description="Thrust model: coefficient of the advance ratio to the fourth power">
+      <Real unit="1" start="-72.24525"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="washout_time_constant" valueReference="230" causality="parameter" variability="tunable" initial="exact" description="Time constant tau of the washout filter WoF(s) = tau s / (tau s + 1)">

@@ -293,10 +293,10 @@ const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
         ("enhanced_velocity", Parameter, None),
         ("thrust_model_radius", Parameter, Some("m")),
         ("thrust_model_c_ax", Parameter, Some("1")),
-        ("thrust_model_c_ip", Parameter, Some("1")),
         ("thrust_model_c_ax2", Parameter, Some("1")),
         ("thrust_model_c_ip2", Parameter, Some("1")),
-        ("thrust_model_c_axip", Parameter, Some("1")),
+        ("thrust_model_c_axip2", Parameter, Some("1")),
+        ("thrust_model_c_ip4", Parameter, Some("1")),
     ]
 };
 

@@ -569,7 +569,7 @@ fn variables() -> Vec<Variable<A>> {
         "m",
         Some(0.0),
         None,
-        "Rotor radius R of the autopilot's thrust model T = k_T Omega^2 (1 + c_ax l + c_ip m + c_ax2 l^2 + c_ip2 m^2 + c_axip l m), l = V_ax/(Omega R), m = V_ip/(Omega R)",
+        "Rotor radius R of the autopilot's thrust model T = k_T Omega^2 (1 + c_ax l + c_ax2 l^2 + c_ip2 m^2 + c_axip2 l m^2 + c_ip4 m^4), l = V_ax/(Omega R), m = V_ip/(Omega R)",
         |m| m.params.thrust_model.radius,
         |m, x| {
             m.params.thrust_model.radius = positive(x)?;
@@ -600,12 +600,6 @@ fn variables() -> Vec<Variable<A>> {
         c_ax
     );
     coefficient!(
-        "thrust_model_c_ip",
-        235,
-        "Thrust model: coefficient of the advance ratio V_ip/(Omega R) (in-plane inflow)",
-        c_ip
-    );
-    coefficient!(
         "thrust_model_c_ax2",
         236,
         "Thrust model: coefficient of the squared axial inflow ratio",
@@ -614,14 +608,20 @@ fn variables() -> Vec<Variable<A>> {
     coefficient!(
         "thrust_model_c_ip2",
         237,
-        "Thrust model: coefficient of the squared advance ratio",
+        "Thrust model: coefficient of the squared advance ratio (V_ip/(Omega R))^2, V_ip the in-plane inflow",
         c_ip2
     );
     coefficient!(
-        "thrust_model_c_axip",
-        238,
-        "Thrust model: coefficient of the product of the axial inflow and advance ratios",
-        c_axip
+        "thrust_model_c_axip2",
+        239,
+        "Thrust model: coefficient of the axial inflow ratio times the squared advance ratio",
+        c_axip2
+    );
+    coefficient!(
+        "thrust_model_c_ip4",
+        240,
+        "Thrust model: coefficient of the advance ratio to the fourth power",
+        c_ip4
     );
     gain!(
         "washout_time_constant",

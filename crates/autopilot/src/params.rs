@@ -151,10 +151,10 @@ pub struct AutopilotParams {
 pub(crate) const DEFAULT_THRUST_MODEL: ThrustModel = ThrustModel {
     radius: 0.1905,
     c_ax: FIT_C_AX,
-    c_ip: FIT_C_IP,
     c_ax2: FIT_C_AX2,
     c_ip2: FIT_C_IP2,
-    c_axip: FIT_C_AXIP,
+    c_axip2: FIT_C_AXIP2,
+    c_ip4: FIT_C_IP4,
 };
 
 impl Default for AutopilotParams {
@@ -278,10 +278,10 @@ impl AutopilotParams {
         let t = &self.thrust_model;
         for (name, x) in [
             ("thrust_model_c_ax", t.c_ax),
-            ("thrust_model_c_ip", t.c_ip),
             ("thrust_model_c_ax2", t.c_ax2),
             ("thrust_model_c_ip2", t.c_ip2),
-            ("thrust_model_c_axip", t.c_axip),
+            ("thrust_model_c_axip2", t.c_axip2),
+            ("thrust_model_c_ip4", t.c_ip4),
         ] {
             if !x.is_finite() {
                 return Err(format!("parameter {name} = {x} must be finite"));
@@ -295,8 +295,8 @@ impl AutopilotParams {
 }
 
 // The fit's coefficients (printed by `quadrotor-fmu fit-autopilot-rotor`).
-const FIT_C_AX: f64 = -4.62509;
-const FIT_C_IP: f64 = 1.93054;
-const FIT_C_AX2: f64 = -19.20049;
-const FIT_C_IP2: f64 = 1.54800;
-const FIT_C_AXIP: f64 = -11.52328;
+const FIT_C_AX: f64 = -4.78285;
+const FIT_C_AX2: f64 = -18.13971;
+const FIT_C_IP2: f64 = 13.24727;
+const FIT_C_AXIP2: f64 = -47.37755;
+const FIT_C_IP4: f64 = -72.24525;

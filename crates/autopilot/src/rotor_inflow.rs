@@ -8,26 +8,40 @@
 //! μ = V_ip/(Ω R),
 //!
 //! T(Ω, V_ax, V_ip) = k_T Ω² · f(λ, μ),
-//! f(λ, μ) = 1 + c_ax λ + c_ip μ + c_ax2 λ² + c_ip2 μ² + c_axip λ μ   (VC-1)
+//! f(λ, μ) = 1 + c_ax λ + c_ax2 λ² + c_ip2 μ² + c_axip2 λ μ² + c_ip4 μ⁴   (VC-1)
 //!
 //! * Ω [rad/s] the rotor speed, R \[m\] the rotor radius, k_T [N·s²/rad²]
 //!   the static thrust coefficient (T = k_T Ω² at V = 0, eq. 11);
 //! * V_ax [m/s] the axial inflow, positive when air enters the disk from
 //!   above (climb; docs/ARCHITECTURE.md §1.4), V_ip ≥ 0 [m/s] the in-plane
 //!   (edgewise) inflow, both in the body frame FRD with the disk normal −z;
-//! * c_ax, c_ip, c_ax2, c_ip2, c_axip dimensionless, fitted to the default
-//!   rotor's load map by `quadrotor-fmu fit-autopilot-rotor` (the defaults in
-//!   [`super::params`]).
+//! * c_ax, c_ax2, c_ip2, c_axip2, c_ip4 dimensionless, fitted to the
+//!   default rotor's load map by `quadrotor-fmu fit-autopilot-rotor` (the
+//!   defaults in [`super::params`]).
 //!
-//! f is a second-order polynomial of the two inflow ratios, the blade-element
-//! result for a rotor of fixed pitch (C_T ∝ θ(1 + 3/2 μ²) − λ_total) with the
-//! induced-velocity change folded into the fitted coefficients. Multiplied
-//! out, T = k_T (Ω² + B Ω + C) with B = (c_ax V_ax + c_ip V_ip)/R and
-//! C = (c_ax2 V_ax² + c_ip2 V_ip² + c_axip V_ax V_ip)/R²: quadratic in Ω, so
-//! the thrust a speed gives and the speed a thrust needs are both closed
-//! forms, and the fit is linear least squares. k_T cancels from the
-//! coupling law (it compares thrusts of the same rotor), so the autopilot
-//! carries only R and the five coefficients.
+//! Thrust is a smooth, even function of the in-plane velocity (a rotor does
+//! not know which way the air crosses its disk), so f is a polynomial in λ
+//! and μ²: no term odd in μ. A μ or λμ term (μ = |v_ip|/(ΩR) ≥ 0) is a cone
+//! in the velocity: it gives the model a slope at μ = 0 that the rotor (and
+//! the map, C1 and mirrored at V_ip = 0, docs/ARCHITECTURE.md §3.7) does not
+//! have and overstates the edgewise gain at small μ. The terms to second
+//! order, 1 + c_ax λ + c_ax2 λ² + c_ip2 μ², are the blade-element result for
+//! a rotor of fixed pitch (C_T ∝ θ(1 + 3/2 μ²) − λ_total) with the
+//! induced-velocity change folded into the coefficients, and the shape of
+//! Gill & D'Andrea's oblique-flow fits (C_T = C_T0 + a λ + b μ² + c λ²);
+//! λμ² (the edgewise gain falling with the axial inflow) and μ⁴ (its
+//! saturation at high μ) halve the fit's error over the envelope
+//! (docs/ARCHITECTURE.md §4.7). Multiplied out,
+//!
+//! ```text
+//! T/k_T = Ω² + B Ω + C + D/Ω + E/Ω²,
+//! B = c_ax V_ax/R,  C = (c_ax2 V_ax² + c_ip2 V_ip²)/R²,
+//! D = c_axip2 V_ax V_ip²/R³,  E = c_ip4 V_ip⁴/R⁴
+//! ```
+//!
+//! linear in the coefficients, so the fit is linear least squares. k_T
+//! cancels from the coupling law (it compares thrusts of the same rotor), so
+//! the autopilot carries only R and the five coefficients.
 //!
 //! # Flight-velocity coupling
 //!
@@ -47,11 +61,16 @@
 //! where cos γ_c = cos γ (eq. 10) when the inclination compensation is on
 //! as well (then ΔΩ_v replaces eq. 14's ΔΩ and equals it at V = 0) and 1
 //! when it is off (then ΔΩ_v compensates the inflow alone). With (VC-1):
-//! Ω² + BΩ + C = Ω_H²/cos γ_c, so
+//! Ω² + BΩ + C + D/Ω + E/Ω² = Ω_H²/cos γ_c. Without D and E its larger root
 //!
-//! Ω_H + ΔΩ_v = (−B + √(B² − 4(C − Ω_H²/cos γ_c)))/2   (VC-3)
+//! Ω₀ = (−B + √(B² − 4(C − Ω_H²/cos γ_c)))/2   (VC-3)
 //!
-//! the larger root (the branch on which thrust grows with Ω). Bounds, so
+//! (the branch on which thrust grows with Ω) starts [`NEWTON_STEPS`] Newton
+//! steps on the whole equation, which give Ω_H + ΔΩ_v (D/Ω and E/Ω² are a
+//! few per cent of Ω² in the envelope, so the start is close and the steps
+//! converge quadratically; a step that would leave Ω > 0 or make the
+//! thrust's slope non-positive is not taken). A fixed number of steps keeps
+//! the law's cost and its result the same for the same inputs. Bounds, so
 //! that the law is finite and sane for any input: the speeds are clamped
 //! to ±[`INFLOW_LIMIT`] (V_ip to [0, INFLOW_LIMIT]) before use (the fit's
 //! envelope), cos γ is floored at [`super::enhancements::COS_GAMMA_FLOOR`]
@@ -65,6 +84,11 @@ use super::enhancements::{cos_inclination, COS_GAMMA_FLOOR};
 /// default coefficients were fitted over (|V| ≤ 25 m/s).
 pub(crate) const INFLOW_LIMIT: f64 = 25.0;
 
+/// Newton steps of [`ThrustModel::omega_for`] from the quadratic root
+/// (VC-3): at the envelope's edge (25 m/s, Ω_H) the start is within ~10 %
+/// and three steps reach round-off; one more is margin.
+pub(crate) const NEWTON_STEPS: usize = 4;
+
 /// The dimensionless coefficients and the radius of the thrust model (VC-1).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ThrustModel {
@@ -72,33 +96,34 @@ pub struct ThrustModel {
     pub radius: f64,
     /// c_ax: coefficient of λ = V_ax/(ΩR).
     pub c_ax: f64,
-    /// c_ip: coefficient of μ = V_ip/(ΩR).
-    pub c_ip: f64,
     /// c_ax2: coefficient of λ².
     pub c_ax2: f64,
-    /// c_ip2: coefficient of μ².
+    /// c_ip2: coefficient of μ² (μ = V_ip/(ΩR)).
     pub c_ip2: f64,
-    /// c_axip: coefficient of λ·μ.
-    pub c_axip: f64,
+    /// c_axip2: coefficient of λ·μ².
+    pub c_axip2: f64,
+    /// c_ip4: coefficient of μ⁴.
+    pub c_ip4: f64,
 }
 
 impl ThrustModel {
-    /// B = (c_ax V_ax + c_ip V_ip)/R [rad/s] and
-    /// C = (c_ax2 V_ax² + c_ip2 V_ip² + c_axip V_ax V_ip)/R² [rad²/s²] of
-    /// T = k_T (Ω² + BΩ + C).
-    pub fn b_c(&self, v_axial: f64, v_inplane: f64) -> (f64, f64) {
+    /// B [rad/s], C [rad²/s²], D [rad³/s³] and E [rad⁴/s⁴] of
+    /// T = k_T (Ω² + BΩ + C + D/Ω + E/Ω²) (module docs).
+    pub fn coefficients(&self, v_axial: f64, v_inplane: f64) -> [f64; 4] {
         let r = self.radius;
-        let b = (self.c_ax * v_axial + self.c_ip * v_inplane) / r;
-        let c =
-            (self.c_ax2 * v_axial * v_axial + self.c_ip2 * v_inplane * v_inplane + self.c_axip * v_axial * v_inplane)
-                / (r * r);
-        (b, c)
+        let (va, vp2) = (v_axial / r, (v_inplane / r) * (v_inplane / r));
+        [
+            self.c_ax * va,
+            self.c_ax2 * va * va + self.c_ip2 * vp2,
+            self.c_axip2 * va * vp2,
+            self.c_ip4 * vp2 * vp2,
+        ]
     }
 
-    /// T/k_T = Ω² f(λ, μ) = Ω² + BΩ + C [rad²/s²] (VC-1).
+    /// T/k_T = Ω² f(λ, μ) = Ω² + BΩ + C + D/Ω + E/Ω² [rad²/s²] (VC-1).
     pub fn thrust_over_k_t(&self, omega: f64, v_axial: f64, v_inplane: f64) -> f64 {
-        let (b, c) = self.b_c(v_axial, v_inplane);
-        omega * omega + b * omega + c
+        let [b, c, d, e] = self.coefficients(v_axial, v_inplane);
+        omega * omega + b * omega + c + d / omega + e / (omega * omega)
     }
 
     /// T \[N\] for a static thrust coefficient `k_t` [N·s²/rad²] (VC-1).
@@ -107,16 +132,28 @@ impl ThrustModel {
     }
 
     /// The rotor speed [rad/s] whose thrust is `target` = T/k_T [rad²/s²] at
-    /// this inflow: the larger root of Ω² + BΩ + C = target, or the vertex
-    /// −B/2 when the thrust exceeds the target everywhere (VC-3).
+    /// this inflow: the larger root Ω₀ of Ω² + BΩ + C = target (VC-3), or the
+    /// vertex −B/2 when that exceeds the target everywhere, refined by
+    /// [`NEWTON_STEPS`] Newton steps on the whole model (module docs).
     pub fn omega_for(&self, target: f64, v_axial: f64, v_inplane: f64) -> f64 {
-        let (b, c) = self.b_c(v_axial, v_inplane);
+        let [b, c, d, e] = self.coefficients(v_axial, v_inplane);
         let disc = b * b - 4.0 * (c - target);
-        if disc > 0.0 {
-            0.5 * (-b + disc.sqrt())
-        } else {
-            -0.5 * b
+        let mut omega = if disc > 0.0 { 0.5 * (-b + disc.sqrt()) } else { -0.5 * b };
+        for _ in 0..NEWTON_STEPS {
+            if omega.is_nan() || omega <= 0.0 {
+                break;
+            }
+            let (w2, w3) = (omega * omega, omega * omega * omega);
+            let residual = w2 + b * omega + c + d / omega + e / w2 - target;
+            let slope = 2.0 * omega + b - d / w2 - 2.0 * e / w3;
+            let next = omega - residual / slope;
+            // a NaN slope makes `next` NaN
+            if slope <= 0.0 || !next.is_finite() || next <= 0.0 {
+                break;
+            }
+            omega = next;
         }
+        omega
     }
 }
 
@@ -191,7 +228,8 @@ mod tests {
             (1200.0, 20.0, 1.0),
         ] {
             let (l, mu) = (va / (o * m.radius), vp / (o * m.radius));
-            let f = 1.0 + m.c_ax * l + m.c_ip * mu + m.c_ax2 * l * l + m.c_ip2 * mu * mu + m.c_axip * l * mu;
+            let f =
+                1.0 + m.c_ax * l + m.c_ax2 * l * l + m.c_ip2 * mu * mu + m.c_axip2 * l * mu * mu + m.c_ip4 * mu.powi(4);
             let t = k_t * o * o * f;
             let got = m.thrust(k_t, o, va, vp);
             assert!((got - t).abs() < 1e-12 * t.abs(), "{o} {va} {vp}: {got} vs {t}");
@@ -224,8 +262,9 @@ mod tests {
         }
     }
 
-    /// The speed for a thrust inverts the thrust of a speed (round-off:
-    /// 1e-9 relative of Ω²).
+    /// The speed for a thrust inverts the thrust of a speed, also at the
+    /// envelope's edges where D/Ω and E/Ω² are largest (|V| = 25 m/s at
+    /// hover speed): the Newton steps converge (round-off: 1e-9 relative).
     #[test]
     fn omega_for_inverts_the_thrust() {
         let m = model();
@@ -234,6 +273,9 @@ mod tests {
             (850.0, 12.0, 9.0),
             (1100.0, 17.0, 10.0),
             (500.0, -2.0, 15.0),
+            (600.0, 0.0, 25.0),
+            (600.0, 15.0, 20.0),
+            (600.0, -4.0, 24.0),
         ] {
             let t = m.thrust_over_k_t(o, va, vp);
             let back = m.omega_for(t, va, vp);

@@ -170,10 +170,10 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
     push("thrust_model_radius", v.rotor.geometry.radius);
     for (n, x) in [
         ("thrust_model_c_ax", m.c_ax),
-        ("thrust_model_c_ip", m.c_ip),
         ("thrust_model_c_ax2", m.c_ax2),
         ("thrust_model_c_ip2", m.c_ip2),
-        ("thrust_model_c_axip", m.c_axip),
+        ("thrust_model_c_axip2", m.c_axip2),
+        ("thrust_model_c_ip4", m.c_ip4),
     ] {
         push(n, x);
     }

@@ -14,10 +14,12 @@
 //! and 4 times the hover thrust T_H = T_map(Ω_H, 0, 0) (4 = 1/cos γ at the
 //! floor of eq. 14). These are the **flight envelope**.
 //!
-//! **Fit.** T = k_T Ω² + β_ax ΩV_ax/R + β_ip ΩV_ip/R + (β_ax2 V_ax² +
-//! β_ip2 V_ip² + β_axip V_ax V_ip)/R² is linear in (k_T, β…): weighted linear
-//! least squares with weights 1/T_map (the relative thrust error is
-//! minimised), then c = β/k_T. R is the map's propeller radius.
+//! **Fit.** T = k_T Ω² + β_ax ΩV_ax/R + (β_ax2 V_ax² + β_ip2 V_ip²)/R² +
+//! β_axip2 V_ax V_ip²/(Ω R³) + β_ip4 V_ip⁴/(Ω² R⁴) is linear in (k_T, β…):
+//! weighted linear least squares with weights 1/T_map
+//! (the relative thrust error is minimised), then c = β/k_T. R is the map's
+//! propeller radius. The model is even in V_ip, as the rotor's thrust is
+//! (VC-1 in `quadrotor_autopilot::ThrustModel` says why no odd term).
 //!
 //! **Another rotor.** Generate its load map (docs/ARCHITECTURE.md §3.8), run
 //! `quadrotor-fmu fit-autopilot-rotor --map FILE [--omega-hover W]`, and set
@@ -173,15 +175,9 @@ pub(crate) fn samples_scaled(
 }
 
 fn features(s: &Sample, r: f64) -> [f64; 6] {
-    let (o, va, vp) = (s.omega, s.v_axial, s.v_inplane);
-    [
-        o * o,
-        o * va / r,
-        o * vp / r,
-        va * va / (r * r),
-        vp * vp / (r * r),
-        va * vp / (r * r),
-    ]
+    let (o, va, vp) = (s.omega, s.v_axial / r, s.v_inplane / r);
+    let vp2 = vp * vp;
+    [o * o, o * va, va * va, vp2, va * vp2 / o, vp2 * vp2 / (o * o)]
 }
 
 /// Weighted linear least squares (module docs) over `samples`.
@@ -228,10 +224,10 @@ pub(crate) fn fit(samples: &[Sample], radius: f64) -> Result<Fit, String> {
         model: ThrustModel {
             radius,
             c_ax: x[1] / k_t,
-            c_ip: x[2] / k_t,
-            c_ax2: x[3] / k_t,
-            c_ip2: x[4] / k_t,
-            c_axip: x[5] / k_t,
+            c_ax2: x[2] / k_t,
+            c_ip2: x[3] / k_t,
+            c_axip2: x[4] / k_t,
+            c_ip4: x[5] / k_t,
         },
     })
 }
@@ -245,10 +241,10 @@ pub(crate) fn rounded(model: &ThrustModel) -> ThrustModel {
     ThrustModel {
         radius: model.radius,
         c_ax: r(model.c_ax),
-        c_ip: r(model.c_ip),
         c_ax2: r(model.c_ax2),
         c_ip2: r(model.c_ip2),
-        c_axip: r(model.c_axip),
+        c_axip2: r(model.c_axip2),
+        c_ip4: r(model.c_ip4),
     }
 }
 
@@ -290,7 +286,7 @@ pub(crate) fn run_scaled(file: &LoadMapFile, omega_hover: Option<f64>, k: Scale)
     let m = rounded(&fit.model);
     let mut out = String::new();
     out.push_str(&format!(
-        "autopilot thrust model T = k_T W^2 (1 + c_ax l + c_ip m + c_ax2 l^2 + c_ip2 m^2 + c_axip l m), l = V_ax/(W R), m = V_ip/(W R)\n\
+        "autopilot thrust model T = k_T W^2 (1 + c_ax l + c_ax2 l^2 + c_ip2 m^2 + c_axip2 l m^2 + c_ip4 m^4), l = V_ax/(W R), m = V_ip/(W R)\n\
          fitted to {} samples of the map ({}; W {}..{} rad/s, V_ax {}..{} m/s, |V| <= {} m/s, T within 0.5..4 x T(omega_hover = {omega_hover} rad/s))\n\n",
         s.len(),
         file.propeller.name,
@@ -308,10 +304,10 @@ pub(crate) fn run_scaled(file: &LoadMapFile, omega_hover: Option<f64>, k: Scale)
     for (name, x) in [
         ("thrust_model_radius", m.radius),
         ("thrust_model_c_ax", m.c_ax),
-        ("thrust_model_c_ip", m.c_ip),
         ("thrust_model_c_ax2", m.c_ax2),
         ("thrust_model_c_ip2", m.c_ip2),
-        ("thrust_model_c_axip", m.c_axip),
+        ("thrust_model_c_axip2", m.c_axip2),
+        ("thrust_model_c_ip4", m.c_ip4),
     ] {
         out.push_str(&format!("  {name:<22} = {x:.d$}\n"));
     }
@@ -367,7 +363,7 @@ mod tests {
         let defaults = AutopilotParams::default().thrust_model;
         assert_eq!(rounded(&fit.model), defaults, "{text}");
         // and the fit stays as good as documented (docs/ARCHITECTURE.md
-        // §4.7: 1.64 % rms, 8.82 % max); bounds at about twice that, the
+        // §4.7: 1.84 % rms, 5.85 % max); bounds at about twice that, the
         // point being to catch a model or sampling change that breaks the
         // fit, not to restate the figures
         let (_, max, rms) = errors(&fit, &samples_default(), &REGIONS[1]);

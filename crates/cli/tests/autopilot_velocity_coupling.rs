@@ -52,17 +52,16 @@ fn excursions(mut a: Autopilot, enhanced: bool) -> (f64, f64) {
     (acc, dec)
 }
 
-/// The targets (#10). Measured on the project's machine (the run is
+/// The coupling's targets. Measured on the project's machine (the run is
 /// deterministic, in-process, so the figures reproduce to round-off):
-/// ISE_h basic 2.7935, enhanced 0.8085, enhanced + coupling 0.0068 (ratio
-/// 412, target ≥ 10: met); ISE_ψ basic 0.0680, enhanced 0.0296, enhanced +
-/// coupling 0.0151 (ratio 4.49, target ≥ 3: met, by the exact yaw-rate
-/// target VC-4; the collective term alone gave 2.37); max |Δh|
-/// accelerating / decelerating 0.032 / 0.048 m with the coupling (target:
-/// deceleration no larger: NOT met, though 13× smaller than eq. 14's
-/// 0.614 m). The missed target is asserted as the measured shortfall (a
-/// strict expected failure): when a change meets it this assert fails and
-/// is to be replaced by the target.
+/// ISE_h basic 2.7966, enhanced 0.8102, enhanced + coupling 0.0117 (ratio
+/// 239, target ≥ 10); ISE_ψ basic 0.0680, enhanced 0.0296, enhanced +
+/// coupling 0.0151 (ratio 4.51, target ≥ 3, met by the exact yaw-rate
+/// target VC-4); max |Δh| accelerating / decelerating 0.058 / 0.048 m with
+/// the coupling (target: deceleration no larger; eq. 14 alone 0.382 /
+/// 0.615 m). The ordering is met since the thrust model is smooth and even
+/// in the in-plane speed (VC-1, docs/ARCHITECTURE.md §4.7): the model
+/// with a linear μ term (a cone at μ = 0) gave 0.032 / 0.048 m.
 #[test]
 fn velocity_coupling_on_the_evaluation_manoeuvre() {
     let basic = run_manoeuvre(plant(), Autopilot::default(), false, H).unwrap();
@@ -93,14 +92,15 @@ fn velocity_coupling_on_the_evaluation_manoeuvre() {
         100.0 * enhanced.saturated_fraction,
         100.0 * coupled_run.saturated_fraction
     );
-    // met: the target
+    // the targets (measured 239 and 4.51)
     assert!(basic.ise_altitude / coupled_run.ise_altitude >= 10.0);
-    // met: the target (measured 4.49)
     assert!(basic.ise_azimuth / coupled_run.ise_azimuth >= 3.0);
-    // expected failure (target dec <= acc not met; measured 0.048 > 0.032 m)
-    assert!(dec_c > acc_c, "deceleration target met: assert dec_c <= acc_c instead");
-    // what the coupling does achieve in deceleration: an order of magnitude
-    // below eq. 14 alone (measured 12.8x; 10x is the claim)
+    // the ordering target: the deceleration's excursion no larger than the
+    // acceleration's (measured 0.048 against 0.058 m)
+    assert!(dec_c <= acc_c, "deceleration {dec_c} m, acceleration {acc_c} m");
+    // and both an order of magnitude below eq. 14 alone (measured 6.6x
+    // and 12.8x smaller; 5x and 10x are the claims)
+    assert!(acc_c < 0.2 * acc_e, "{acc_c} vs {acc_e}");
     assert!(dec_c < 0.1 * dec_e, "{dec_c} vs {dec_e}");
     // no rotor at its limit in any of the runs (measured 0 %): the
     // feed-forward stays within the rotors
@@ -172,15 +172,15 @@ fn case_plant(case: Case) -> Quadrotor {
 ///
 /// Measured (ISE_h ratio basic/enhanced and basic/(enhanced + coupling);
 /// ISE_ψ ratio basic/(enhanced + coupling); share of steps with a rotor
-/// clamped), against 3.45 / 412 / 4.49 / 0 % with the nominal plant:
+/// clamped), against 3.45 / 239 / 4.51 / 0 % with the nominal plant:
 ///
 /// | case | ISE_h enh. | ISE_h coupl. | ISE_ψ coupl. | clamped |
 /// |---|---:|---:|---:|---:|
-/// | mass −20 % | 4.14 | 66.7 | 4.24 | 0 % |
-/// | mass +20 % | 1.10 | 1.97 | 4.57 | 21 % |
-/// | 5 m/s headwind | 3.45 | 38.9 | 4.46 | 0 % |
-/// | 5 m/s crosswind | 3.45 | 201 | 4.49 | 0 % |
-/// | rotors 10 % weaker (ρ × 0.9) | 3.16 | 213 | 4.32 | 0 % |
+/// | mass −20 % | 4.14 | 49.3 | 4.25 | 0 % |
+/// | mass +20 % | 1.10 | 2.00 | 4.58 | 21 % |
+/// | 5 m/s headwind | 3.45 | 44.8 | 4.46 | 0 % |
+/// | 5 m/s crosswind | 3.45 | 216 | 4.50 | 0 % |
+/// | rotors 10 % weaker (ρ × 0.9) | 3.16 | 196 | 4.33 | 0 % |
 ///
 /// The coupling helps least with the heavier vehicle: at 60° it needs 2.4×
 /// the hover thrust of the default vehicle and the rotors reach `omega_max`
@@ -217,7 +217,7 @@ fn robustness(case: Case) -> [quadrotor_fmu::closed_loop::ManoeuvreResult; 3] {
         "{case:?}: the coupling makes ISE_psi worse than the basic autopilot"
     );
     // and the azimuth target of the nominal plant holds in every case
-    // (measured 4.24 to 4.57: VC-4 uses the measured q and Φ only, which no
+    // (measured 4.25 to 4.58: VC-4 uses the measured q and Φ only, which no
     // case misinforms)
     assert!(
         basic.ise_azimuth / coupled_run.ise_azimuth >= 3.0,
