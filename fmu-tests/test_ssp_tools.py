@@ -165,8 +165,8 @@ def test_fmpy_simulate_ssp_agrees_once_its_connectors_start_from_the_fmus(varian
     "fmpy 0.3.32's simulate_ssp starts every connector at 0.0 and exchanges no values at initialization: in the "
     "first 1 ms step the autopilot measures altitude 0 (hold 50 m), the plant gets the commands of that sample; the "
     "derivative and integrator kicks saturate the rotors at omega_min and the vehicle sinks for seconds. Measured "
-    "(basic): ISE_h 72970 m2 s against the master's 2.794 (2.6e4 relative), ISE_psi 0.0746 against 0.0681 "
-    "(9.4 %). The test above shows this is the whole difference."))
+    "(basic): ISE_h 72971 m2 s against the master's 2.797 (2.6e4 relative), ISE_psi 0.0745 against 0.0681 "
+    "(9.5 %). The test above shows this is the whole difference."))
 def test_fmpy_simulate_ssp_as_shipped_agrees(variant):
     name, s, ssp, master = variant
     if name != "basic":

@@ -133,8 +133,8 @@ impl ThrustModel {
 
     /// The rotor speed [rad/s] whose thrust is `target` = T/k_T [rad²/s²] at
     /// this inflow: the larger root Ω₀ of Ω² + BΩ + C = target (VC-3), or the
-    /// vertex −B/2 when that exceeds the target everywhere, refined by
-    /// [`NEWTON_STEPS`] Newton steps on the whole model (module docs).
+    /// vertex −B/2 when that exceeds the target everywhere, refined by four
+    /// Newton steps on the whole model (module docs).
     pub fn omega_for(&self, target: f64, v_axial: f64, v_inplane: f64) -> f64 {
         let [b, c, d, e] = self.coefficients(v_axial, v_inplane);
         let disc = b * b - 4.0 * (c - target);
