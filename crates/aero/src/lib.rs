@@ -15,6 +15,7 @@
 //! | `propellers` | the built-in APC propellers, the derived 15×4″ ([`paper_15x4`]), their airfoils |
 //! | [`sources`] | propeller data from files a user names: UIUC and APC PE0 geometry, a generic planform, UIUC and thrust-stand measurements |
 //! | `calibration` | the fit of lift/drag factors on static data ([`CalibrationResult`]), sweep predictions ([`SweepComparison`]) |
+//! | `oblique` | the model in oblique flow against Gill & D'Andrea's fits ([`compare_oblique`], [`ObliqueComparison`], [`Multinomial`]) |
 //! | `validation` | the figures against measurements and momentum theory ([`validate_apc`], [`hover_figures`]), the printed [`report`] |
 //! | [`loadmap`] | the map file format, its generator, validation and C1 (cubic Hermite) lookup |
 //! | [`loadmap_binary`] | the map's compact binary form (what the FMUs read) |
@@ -29,6 +30,7 @@ pub mod loadmap;
 pub mod loadmap_binary;
 mod loads;
 mod measurements;
+mod oblique;
 mod polar;
 mod propellers;
 pub mod sources;
@@ -39,6 +41,11 @@ pub use calibration::{calibrate, predict_sweeps, CalibrationResult, SweepCompari
 pub use geometry::{PropellerGeometry, Section};
 pub use loads::RotorLoads;
 pub use measurements::{MeasuredPropeller, StaticPoint, Sweep, SweepPoint};
+pub use oblique::{
+    compare_apc_11x4_7sf, compare_oblique, gill_axial_fits, gill_oblique_fits, model_point, ratio_band, Multinomial,
+    ObliqueComparison, ObliquePoint, ADVANCE_RATIO_MAX, C_FT0_TOLERANCE, DISK_ANGLES_DEG, LAMBDA_C_MAX,
+    OBLIQUE_DENSITY, OBLIQUE_RPM, RATIO_MARGIN, RATIO_NAMES,
+};
 pub use polar::{Airfoil, Coefficients, PolarTable};
 pub use propellers::{clark_y, eppler_e63, paper_15x4, zero_lift_shifts, CALIBRATION_MIN_RPM};
 pub use validation::{hover_figures, report, validate_apc, PropellerValidation};
@@ -112,6 +119,7 @@ pub fn default_loadmap_fingerprint() -> String {
         include_str!("loadmap/lookup.rs"),
         include_str!("loadmap_binary.rs"),
         include_str!("measurements.rs"),
+        include_str!("oblique.rs"),
         include_str!("lib.rs"),
         include_str!("polar.rs"),
         include_str!("propellers.rs"),

@@ -7,6 +7,7 @@ use std::fmt::Write;
 use super::bem::{BladeElementRotor, RotorCondition};
 use super::calibration::{coefficients, predict_sweeps, CalibrationResult, SweepComparison};
 use super::measurements::{aeronaut_15x6_static, apc_11x3_8sf, apc_11x4_7sf, bench_14x4_8, MeasuredPropeller};
+use super::oblique::{compare_oblique, nearest_static};
 use super::propellers::{apc_11x3_8sf_geometry, apc_11x4_7sf_geometry, calibrated, paper_15x4};
 
 /// Largest advance ratio of the J-sweep target.
@@ -125,7 +126,8 @@ pub fn report() -> String {
         o,
         "Rotor model validation (blade-element model of src/aero, data in data/, see data/PROVENANCE.md)\n"
     );
-    for v in validate_apc() {
+    let apc = validate_apc();
+    for v in &apc {
         let c = &v.calibration.calibration;
         let _ = writeln!(o, "== {} ==", v.measured.name);
         let _ = writeln!(
@@ -232,5 +234,15 @@ pub fn report() -> String {
         "  why they differ: the derived 15x4 keeps the APC slow-flyer's wide blades (c/R up to 0.23, solidity {:.3}); multirotor carbon\n  and folding blades are narrower, so they give less thrust at the same speed (C_T 0.067-0.072 against {ct:.3}).",
         r.geometry.solidity()
     );
+    let _ = writeln!(o);
+    match compare_oblique(&apc[1].rotor) {
+        Ok(mut c) => {
+            c.measured_static = nearest_static(&apc[1].measured);
+            o.push_str(&c.report());
+        }
+        Err(e) => {
+            let _ = writeln!(o, "== Oblique flow: the model failed: {e} ==");
+        }
+    }
     o
 }
