@@ -65,8 +65,9 @@ enum Command {
         #[arg(long, default_value = loadmap::DEFAULT_CACHE_DIR)]
         out: PathBuf,
     },
-    /// The rotor model against the UIUC propeller measurements: thrust and power coefficients,
-    /// static and in advance-ratio sweeps.
+    /// The rotor model against measurements: the UIUC propellers' thrust and power
+    /// coefficients, static and in advance-ratio sweeps, and its loads in oblique flow against
+    /// Gill & D'Andrea's wind-tunnel fits.
     RotorReport,
     /// Fit the autopilot's thrust model (flight-velocity coupling) to a load map: the
     /// thrust_model_* parameters to set on Autopilot.fmu, and the fit's error.
