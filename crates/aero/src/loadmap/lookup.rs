@@ -27,11 +27,7 @@ use super::axis::{Axis, Parity};
 use super::{validate_axes, LoadMapFile, FORMAT, FORMAT_VERSION};
 use crate::loads::RotorLoads;
 
-/// Values per node of the four main loads: T, H, Q, M_r and their slopes
-/// along Ω, V_ip and V_ax (in that order, four each).
-const MAIN: usize = 16;
-/// Values per node of the two minor loads: Y, M_p and their three slopes.
-const MINOR: usize = 8;
+use wide::{f64x2, f64x4};
 
 /// The largest magnitude a load may have [N, N·m]: far beyond any rotor's,
 /// and small enough that no sum of the interpolation overflows (its
@@ -44,12 +40,12 @@ pub struct LoadMap {
     omega: Axis,
     v_inplane: Axis,
     v_axial: Axis,
-    /// Per node: the paper's four loads T, H, Q, M_r, then their slopes
-    /// along Ω, V_ip, V_ax ([`MAIN`] values, 128 bytes: two cache lines).
-    main: Vec<[f64; MAIN]>,
+    /// Per node: the paper's four loads T, H, Q, M_r side by side, then
+    /// their slopes along Ω, V_ip, V_ax (128 bytes: two cache lines).
+    main: Vec<[f64x4; 4]>,
     /// Per node: the two small ones Y, M_p and their slopes (read only for
     /// six components).
-    minor: Vec<[f64; MINOR]>,
+    minor: Vec<[f64x2; 4]>,
     /// Reference density [kg/m³].
     pub reference_density: f64,
     /// The file it came from (for messages).
@@ -68,6 +64,70 @@ const PARITY: [Parity; 6] = [
     Parity::Odd,  // side_force
     Parity::Odd,  // pitch_moment
 ];
+
+/// SIMD lanes of loads side by side: four ([`f64x4`], the main loads) or
+/// two ([`f64x2`], the minor ones), with plain IEEE multiplies and adds
+/// (never fused), so the lanes give the bits scalar code would.
+trait Lanes: Copy + std::ops::Add<Output = Self> + std::ops::Mul<Output = Self> + std::ops::AddAssign {
+    const ZERO: Self;
+    fn splat(x: f64) -> Self;
+}
+
+impl Lanes for f64x4 {
+    const ZERO: Self = f64x4::ZERO;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        f64x4::splat(x)
+    }
+}
+
+impl Lanes for f64x2 {
+    const ZERO: Self = f64x2::ZERO;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        f64x2::splat(x)
+    }
+}
+
+/// The tricubic Hermite blend of the module docs for loads side by side
+/// (lanes `V`), one axis at a time: along V_ax (each of the four
+/// (a, b) edges: the value from the two corners' values and V_ax-slopes,
+/// the Ω- and V_ip-slopes from their values), then along V_ip (the value
+/// from the edges' values and V_ip-slopes, the Ω-slope from theirs), then
+/// along Ω. Expanded, it is the module docs' sum over the eight corners
+/// (the same interpolant, 48 multiply-adds per load instead of 128).
+/// `node(a, b, c)` is the row of corner (a, b, c): the values, then their
+/// slopes along Ω, V_ip and V_ax; `wi`, `wj`, `wk` the
+/// axes' weights [H₀, H₁, G₀, G₁] ([`Axis::weights`]).
+#[inline(always)]
+fn blend<'a, V: Lanes + 'a>(
+    node: impl Fn(usize, usize, usize) -> &'a [V; 4],
+    wi: &[f64; 4],
+    wj: &[f64; 4],
+    wk: &[f64; 4],
+) -> V {
+    let mut f = V::ZERO;
+    for a in 0..2 {
+        // [value, Ω-slope] along the V_ip edge at this a
+        let (mut h_value, mut h_omega) = (V::ZERO, V::ZERO);
+        for b in 0..2 {
+            // [value, Ω-slope, V_ip-slope] along the V_ax edge at (a, b)
+            let (mut g_value, mut g_omega, mut g_ip) = (V::ZERO, V::ZERO, V::ZERO);
+            for c in 0..2 {
+                let n = node(a, b, c);
+                let (h, g) = (V::splat(wk[c]), V::splat(wk[2 + c]));
+                g_value += h * n[0] + g * n[3];
+                g_omega += h * n[1];
+                g_ip += h * n[2];
+            }
+            let (h, g) = (V::splat(wj[b]), V::splat(wj[2 + b]));
+            h_value += h * g_value + g * g_ip;
+            h_omega += h * g_omega;
+        }
+        f += V::splat(wi[a]) * h_value + V::splat(wi[2 + a]) * h_omega;
+    }
+    f
+}
 
 impl LoadMap {
     /// Validate a parsed file and build the lookup table from it: the
@@ -157,8 +217,10 @@ impl LoadMap {
                 }
             }
             // value, ∂Ω, ∂ip, ∂ax by quantity, the loads side by side
-            main.push(std::array::from_fn(|q| loads[q % 4][q / 4]));
-            minor.push(std::array::from_fn(|q| loads[4 + q % 2][q / 2]));
+            main.push(std::array::from_fn(|q| {
+                f64x4::new([loads[0][q], loads[1][q], loads[2][q], loads[3][q]])
+            }));
+            minor.push(std::array::from_fn(|q| f64x2::new([loads[4][q], loads[5][q]])));
         }
         Ok(LoadMap {
             omega,
@@ -215,32 +277,15 @@ impl LoadMap {
         let nk = self.v_axial.len();
         let plane = self.v_inplane.len() * nk;
         let base = (i * self.v_inplane.len() + j) * nk + k;
-        // the cell's eight nodes: (a, b) at base + a·plane + b·nk, c next
-        let offsets = [0, nk, plane, plane + nk];
-        let mut acc = [0.0f64; 4];
-        let mut minor = [0.0f64; 2];
-        for (ab, &offset) in offsets.iter().enumerate() {
-            let (a, b) = (ab >> 1, ab & 1);
-            // value, Ω-slope and V_ip-slope weights of the two corners
-            // along V_ax share their (a, b) factors
-            let (hh, gh, hg) = (wi[a] * wj[b], wi[2 + a] * wj[b], wi[a] * wj[2 + b]);
-            let pair = &self.main[base + offset..base + offset + 2];
-            for (c, node) in pair.iter().enumerate() {
-                let w = [hh * wk[c], gh * wk[c], hg * wk[c], hh * wk[2 + c]];
-                for l in 0..4 {
-                    acc[l] += w[0] * node[l] + w[1] * node[4 + l] + w[2] * node[8 + l] + w[3] * node[12 + l];
-                }
-            }
-            if six_components {
-                let pair = &self.minor[base + offset..base + offset + 2];
-                for (c, node) in pair.iter().enumerate() {
-                    let w = [hh * wk[c], gh * wk[c], hg * wk[c], hh * wk[2 + c]];
-                    for l in 0..2 {
-                        minor[l] += w[0] * node[l] + w[1] * node[2 + l] + w[2] * node[4 + l] + w[3] * node[6 + l];
-                    }
-                }
-            }
-        }
+        // corner (a, b, c) of the cell: a along Ω, b along V_ip, c along V_ax
+        let corner = |a: usize, b: usize, c: usize| base + a * plane + b * nk + c;
+        let main: [&[f64x4; 4]; 8] = std::array::from_fn(|q| &self.main[corner(q >> 2, (q >> 1) & 1, q & 1)]);
+        let acc = blend(|a, b, c| main[4 * a + 2 * b + c], &wi, &wj, &wk).to_array();
+        let minor = if six_components {
+            blend(|a, b, c| &self.minor[corner(a, b, c)], &wi, &wj, &wk).to_array()
+        } else {
+            [0.0; 2]
+        };
         let s = rho / self.reference_density;
         (
             RotorLoads {
