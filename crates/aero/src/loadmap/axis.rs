@@ -132,18 +132,22 @@ impl Axis {
     fn locate(&self, x: f64) -> (usize, f64, bool) {
         let v = &self.values;
         let n = v.len();
-        if x.is_nan() || x <= v[0] {
-            return (0, 0.0, x.is_nan() || x < v[0]);
+        let (lo, hi) = (v[0], v[n - 1]);
+        if x.is_nan() || x <= lo {
+            return (0, 0.0, x.is_nan() || x < lo);
         }
-        if x >= v[n - 1] {
-            return (n - 2, 1.0, x > v[n - 1]);
+        if x >= hi {
+            return (n - 2, 1.0, x > hi);
         }
-        let b = (((x - v[0]) * self.inv_bin) as usize).min(self.bins.len() - 1);
+        // lo < x < hi, so the bin is in [0, bins.len()] (the cast cannot
+        // saturate); a bin is at most half a cell wide, so the cell at its
+        // start is x's or the one before
+        let b = (((x - lo) * self.inv_bin) as u32 as usize).min(self.bins.len() - 1);
         let mut i = self.bins[b] as usize;
         while i + 2 < n && v[i + 1] <= x {
             i += 1;
         }
-        (i, (x - v[i]) / (v[i + 1] - v[i]), false)
+        (i, (x - v[i]) * self.inv_h[i], false)
     }
 
     /// The cell of `x` and its Hermite weights [h00, h01, h·h10, h·h11]:
