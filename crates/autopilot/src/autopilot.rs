@@ -162,12 +162,51 @@ pub struct Autopilot {
     pub(crate) state: ControllerState,
     /// Outputs of the last step.
     pub(crate) out: Outputs,
-    /// The parameters as last validated by a step: a step validates again
-    /// only when a tunable parameter has changed since (comparing is a
-    /// tenth of the cost of validating). Not part of a saved FMU state: a
-    /// restored instance validates at its first step.
+    /// Have the parameters been validated as a whole since they last
+    /// changed? Every change goes through [`Autopilot::params_mut`] (the
+    /// variable table's setters too), which clears it; a step validates
+    /// again only then. Not part of a saved FMU state: a restored instance
+    /// validates at its first step.
     #[serde(skip)]
-    validated: Option<AutopilotParams>,
+    validated: bool,
+    /// The filters' decays of the last step length (derived, not saved).
+    #[serde(skip)]
+    decays: Option<Decays>,
+}
+
+/// The decays e^(−h/τ) of one step ([`crate::washout::decay`]): of the
+/// three filtered derivatives (τ = `derivative_time_constant`) and of the
+/// azimuth washout (τ = `washout_time_constant`), for the step length and
+/// time constants in `key` (their bits). A master steps with one length,
+/// so the two `exp` are evaluated when the length or a time constant
+/// changes, not at every step; each decay is the same function of the same
+/// arguments, so the results are the same bits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Decays {
+    key: [u64; 3],
+    /// e^(−h/τ_d).
+    derivative: f64,
+    /// e^(−h/τ_w).
+    azimuth: f64,
+}
+
+impl Decays {
+    /// The decays of a step of `h` s with the time constants of `p`.
+    fn of(h: f64, p: &AutopilotParams) -> Decays {
+        Decays {
+            key: Self::key(h, p),
+            derivative: crate::washout::decay(h, p.derivative_time_constant),
+            azimuth: crate::washout::decay(h, p.washout_time_constant),
+        }
+    }
+
+    fn key(h: f64, p: &AutopilotParams) -> [u64; 3] {
+        [
+            h.to_bits(),
+            p.derivative_time_constant.to_bits(),
+            p.washout_time_constant.to_bits(),
+        ]
+    }
 }
 
 impl Autopilot {
@@ -179,6 +218,7 @@ impl Autopilot {
     /// The parameters, to change (all are tunable: a step validates them
     /// again as a whole when they changed, as after fmi2SetReal).
     pub fn params_mut(&mut self) -> &mut AutopilotParams {
+        self.validated = false;
         &mut self.params
     }
 
@@ -223,9 +263,18 @@ impl Autopilot {
         Ok(())
     }
 
-    /// One sample of the controller with sample time `h` \[s\]: the new state
-    /// and outputs, not committed.
-    pub(crate) fn compute(&self, h: f64) -> (ControllerState, Outputs) {
+    /// The decays of a step of `h` s, from the last step's when `h` and the
+    /// time constants are the same.
+    fn decays(&mut self, h: f64) -> Decays {
+        match self.decays {
+            Some(d) if d.key == Decays::key(h, &self.params) => d,
+            _ => *self.decays.insert(Decays::of(h, &self.params)),
+        }
+    }
+
+    /// One sample of the controller with sample time `h` \[s\] and its
+    /// filters' `decays`: the new state and outputs, not committed.
+    pub(crate) fn compute(&self, h: f64, decays: Decays) -> (ControllerState, Outputs) {
         let p = &self.params;
         let m = &self.measured;
         let op = &self.operator;
@@ -335,11 +384,11 @@ impl Autopilot {
         let allow_u = velocity_mode && mix.allows(&sens_u, vel.longitudinal.integral_increment);
         let allow_v = velocity_mode && mix.allows(&sens_v, vel.lateral.integral_increment);
         // one decay e^(−h/τ_d) for the three filtered derivatives
-        let decay_d = crate::washout::decay(h, tau_d);
+        let decay_d = decays.derivative;
         s.velocity.advance(&vin, &vel, p.max_tilt, decay_d, (allow_u, allow_v));
         s.flight_level.advance(&fl, climb, decay_d, allow_w);
         s.yaw.advance(&yaw, p.max_yaw_command, allow_psi);
-        s.azimuth.advance(phi, theta, h, p.washout_time_constant);
+        s.azimuth.advance_by(phi, theta, decays.azimuth);
         s.last_mode = op.mode;
 
         let out = Outputs {
@@ -417,11 +466,12 @@ impl FmuModel for Autopilot {
     fn do_step(&mut self, time: f64, h: f64, _log: &mut dyn ModelLog) -> Result<(), String> {
         // Tunable parameters may have been changed one by one: check them
         // as a whole before they are used (when they changed).
-        if self.validated.as_ref() != Some(&self.params) {
+        if !self.validated {
             self.params.validate()?;
-            self.validated = Some(self.params.clone());
+            self.validated = true;
         }
-        let (state, out) = self.compute(h);
+        let decays = self.decays(h);
+        let (state, out) = self.compute(h, decays);
         if !outputs_finite(&out) || !state_finite(&state) {
             return Err(format!(
                 "the controller's outputs or state became non-finite at t = {time} s; the step was not taken"
@@ -588,17 +638,17 @@ mod tests {
     #[test]
     fn inconsistent_parameters_are_refused_at_the_step() {
         let mut a = initialized(|_| {});
-        a.params.omega_min = 2000.0;
+        a.params_mut().omega_min = 2000.0;
         let e = a.do_step(0.0, 1e-3, &mut MemoryLog::default()).unwrap_err();
         assert!(e.contains("omega_min") && e.contains("omega_max"), "{e}");
         // after good steps too (a step re-validates what changed since the last)
-        a.params.omega_min = AutopilotParams::default().omega_min;
+        a.params_mut().omega_min = AutopilotParams::default().omega_min;
         step(&mut a);
         step(&mut a);
-        a.params.omega_min = 2000.0;
+        a.params_mut().omega_min = 2000.0;
         let e = a.do_step(0.0, 1e-3, &mut MemoryLog::default()).unwrap_err();
         assert!(e.contains("omega_min") && e.contains("omega_max"), "{e}");
-        a.params.omega_min = AutopilotParams::default().omega_min;
+        a.params_mut().omega_min = AutopilotParams::default().omega_min;
         step(&mut a);
     }
 

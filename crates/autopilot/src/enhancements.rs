@@ -102,8 +102,15 @@ impl AzimuthCoupling {
     }
 
     /// Advance the filter over a step of `h` s.
+    #[cfg(test)]
     pub(crate) fn advance(&mut self, phi: f64, theta: f64, h: f64, tau: f64) {
         self.washout.advance(phi * theta, h, tau);
+    }
+
+    /// The step of `advance` with its decay `a` = e^(−h/τ)
+    /// ([`crate::washout::decay`]) computed by the caller.
+    pub(crate) fn advance_by(&mut self, phi: f64, theta: f64, a: f64) {
+        self.washout.advance_by(phi * theta, a);
     }
 }
 

@@ -276,7 +276,7 @@ fn variables() -> Vec<Variable<A>> {
     macro_rules! gain {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
             v.push(param($name, $vr, $unit, Some(0.0), None, $desc, |m| m.params.$($field)+, |m, x| {
-                m.params.$($field)+ = non_negative(x)?;
+                m.params_mut().$($field)+ = non_negative(x)?;
                 Ok(())
             }))
         };
@@ -284,7 +284,7 @@ fn variables() -> Vec<Variable<A>> {
     macro_rules! positive_param {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
             v.push(param($name, $vr, $unit, Some(0.0), None, $desc, |m| m.params.$($field)+, |m, x| {
-                m.params.$($field)+ = positive(x)?;
+                m.params_mut().$($field)+ = positive(x)?;
                 Ok(())
             }))
         };
@@ -305,7 +305,7 @@ fn variables() -> Vec<Variable<A>> {
                     p.omega_min, p.omega_max
                 ));
             }
-            m.params.omega_hover = x;
+            m.params_mut().omega_hover = x;
             Ok(())
         },
     )));
@@ -323,7 +323,7 @@ fn variables() -> Vec<Variable<A>> {
                     "value {x} must lie strictly between 0 and 1 (0: no lift control, 1: no attitude control)"
                 ));
             }
-            m.params.w_omega = x;
+            m.params_mut().w_omega = x;
             Ok(())
         },
     ));
@@ -343,7 +343,7 @@ fn variables() -> Vec<Variable<A>> {
                     p.omega_max, p.omega_hover
                 ));
             }
-            m.params.omega_min = x;
+            m.params_mut().omega_min = x;
             Ok(())
         },
     )));
@@ -363,7 +363,7 @@ fn variables() -> Vec<Variable<A>> {
                     p.omega_min, p.omega_hover
                 ));
             }
-            m.params.omega_max = x;
+            m.params_mut().omega_max = x;
             Ok(())
         },
     )));
@@ -379,7 +379,7 @@ fn variables() -> Vec<Variable<A>> {
             if !(x > 0.0 && x < std::f64::consts::FRAC_PI_2) {
                 return Err(format!("value {x} must lie in (0, pi/2)"));
             }
-            m.params.max_tilt = x;
+            m.params_mut().max_tilt = x;
             Ok(())
         },
     ));
@@ -519,7 +519,7 @@ fn variables() -> Vec<Variable<A>> {
         "Enhanced flight level: add k_gamma * delta_omega_gamma (eq. 14) to the collective",
         |m| m.params.enhanced_altitude,
         |m, x| {
-            m.params.enhanced_altitude = x;
+            m.params_mut().enhanced_altitude = x;
             Ok(())
         },
     ));
@@ -536,7 +536,7 @@ fn variables() -> Vec<Variable<A>> {
         "Enhanced azimuth: add k_wf * WoF(phi * theta) to the yaw control signal",
         |m| m.params.enhanced_azimuth,
         |m, x| {
-            m.params.enhanced_azimuth = x;
+            m.params_mut().enhanced_azimuth = x;
             Ok(())
         },
     ));
@@ -549,7 +549,7 @@ fn variables() -> Vec<Variable<A>> {
         "Gain of the washout-filtered product phi*theta into u_Psi (negative: yaws against the azimuth the attitude change induces)",
         |m| m.params.k_wf,
         |m, x| {
-            m.params.k_wf = x;
+            m.params_mut().k_wf = x;
             Ok(())
         },
     ));
@@ -559,7 +559,7 @@ fn variables() -> Vec<Variable<A>> {
         "Flight-velocity coupling: add k_gamma * delta_omega_velocity to the collective (replacing delta_omega_gamma when enhanced_altitude is on too); with enhanced_azimuth, the exact yaw-rate target r* = -q tan(phi) times kd_psi replaces k_wf * WoF(phi*theta)",
         |m| m.params.enhanced_velocity,
         |m, x| {
-            m.params.enhanced_velocity = x;
+            m.params_mut().enhanced_velocity = x;
             Ok(())
         },
     ));
@@ -572,7 +572,7 @@ fn variables() -> Vec<Variable<A>> {
         "Rotor radius R of the autopilot's thrust model T = k_T Omega^2 (1 + c_ax l + c_ax2 l^2 + c_ip2 m^2 + c_axip2 l m^2 + c_ip4 m^4), l = V_ax/(Omega R), m = V_ip/(Omega R)",
         |m| m.params.thrust_model.radius,
         |m, x| {
-            m.params.thrust_model.radius = positive(x)?;
+            m.params_mut().thrust_model.radius = positive(x)?;
             Ok(())
         },
     ));
@@ -587,7 +587,7 @@ fn variables() -> Vec<Variable<A>> {
                 $desc,
                 |m| m.params.thrust_model.$field,
                 |m, x| {
-                    m.params.thrust_model.$field = x;
+                    m.params_mut().thrust_model.$field = x;
                     Ok(())
                 },
             ))

@@ -40,11 +40,12 @@ impl Washout {
     /// Advance the state over a step of `h` > 0 s with `x` held, time
     /// constant `tau` ≥ 0 s (τ = 0: the low-pass follows the input at once,
     /// the washout passes nothing).
+    #[cfg(test)]
     pub(crate) fn advance(&mut self, x: f64, h: f64, tau: f64) {
         self.advance_by(x, decay(h, tau));
     }
 
-    /// [`Self::advance`] with the step's decay `a` = [`decay`]`(h, τ)`
+    /// The step of `advance` with its decay `a` = [`decay`]`(h, τ)`
     /// computed by the caller (filters of one τ share one `exp`).
     pub(crate) fn advance_by(&mut self, x: f64, a: f64) {
         self.lowpass = a * self.lowpass + (1.0 - a) * x;

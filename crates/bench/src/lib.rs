@@ -62,6 +62,93 @@ pub struct BenchArgs {
     pub instructions: bool,
 }
 
+/// The row of the Manoeuvre.fmu baseline step.
+pub const MANOEUVRE_STEP: &str = "baseline: Manoeuvre.fmu step (no input, 10 outputs)";
+/// The row of the plant's load-map step.
+pub const PLANT_STEP: &str = "plant step, load-map rotors (7 in, 10 out)";
+/// The row of the autopilot's step.
+pub const AUTOPILOT_STEP: &str = "autopilot step (16 in, 10 out)";
+/// The row of the linear plant's step.
+pub const LINEAR_STEP: &str = "QuadrotorLinear step (7 in, 10 out)";
+/// The row of the wind's step, Dryden turbulence on.
+pub const WIND_STEP: &str = "Wind step, Dryden turbulence on (1 in, 10 out)";
+
+/// One communication-step row's instruction count per step (valgrind
+/// callgrind, the same on any machine whatever its load): the figure
+/// committed with the code, which `cargo xtask bench --instructions`
+/// prints beside its count and the test `instruction_counts` holds the
+/// packaged FMUs to (within [`INSTRUCTION_TOLERANCE`]), and the target.
+/// The figures and how they were measured: docs/RESULTS.md §10.
+#[derive(Debug, Clone, Copy)]
+pub struct InstructionFigure {
+    /// The row's label.
+    pub label: &'static str,
+    /// Instructions per step, as committed.
+    pub committed: f64,
+    /// The target, if the row has one.
+    pub target: Option<f64>,
+}
+
+/// The committed instruction counts (docs/RESULTS.md §10).
+pub const INSTRUCTIONS: [InstructionFigure; 5] = [
+    InstructionFigure {
+        label: MANOEUVRE_STEP,
+        committed: 0.0,
+        target: None,
+    },
+    InstructionFigure {
+        label: PLANT_STEP,
+        committed: 0.0,
+        target: None,
+    },
+    InstructionFigure {
+        label: AUTOPILOT_STEP,
+        committed: 0.0,
+        target: Some(1_000.0),
+    },
+    InstructionFigure {
+        label: LINEAR_STEP,
+        committed: 0.0,
+        target: Some(1_500.0),
+    },
+    InstructionFigure {
+        label: WIND_STEP,
+        committed: 0.0,
+        target: Some(1_000.0),
+    },
+];
+
+/// How far a measured count may lie from its committed figure (relative)
+/// before the test `instruction_counts` fails: a change of the code that
+/// moves a step by more than this updates the figure (and RESULTS §10).
+pub const INSTRUCTION_TOLERANCE: f64 = 0.10;
+
+/// Time targets relative to the Reference-FMUs VanDerPol step timed in the
+/// same run (only with `REFERENCE_FMUS`): (row, at most this many times
+/// VanDerPol's median).
+const VDP_TARGETS: [(&str, f64); 3] = [(AUTOPILOT_STEP, 1.5), (LINEAR_STEP, 2.0), (WIND_STEP, 2.0)];
+
+/// The instruction count per step of every row of [`INSTRUCTIONS`],
+/// through the packaged FMUs of `target/fmu`, with `(short, long)` steps
+/// (see `HostRow::instructions`): (row, measured). Needs gcc, the FMI 2.0
+/// headers (as the bench) and valgrind.
+pub fn instruction_counts((short, long): (usize, usize)) -> Result<Vec<(InstructionFigure, f64)>, String> {
+    let dir = repo_root().join("target/bench");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let host = build_host(&dir)?;
+    let rows = host_rows(true)?.rows;
+    INSTRUCTIONS
+        .iter()
+        .map(|f| {
+            let row = rows
+                .iter()
+                .find(|r| r.label == f.label)
+                .ok_or_else(|| format!("no bench row {}", f.label))?;
+            Ok((*f, row.instructions(&host, (short, long))?))
+        })
+        .collect()
+}
+
 /// One measured figure: its repeats \[ns\].
 #[derive(Debug, Default, Clone)]
 struct Figure {
@@ -138,10 +225,13 @@ impl HostRow {
     }
 
     /// Instructions per operation, counted by callgrind: the difference of
-    /// the totals of a run of 12,000 and of 2,000 operations, divided by the
-    /// 11,000 operations between them (the host warms up with a tenth of its
-    /// count, so start-up, instantiation and warm-up cancel).
-    fn instructions(&self, host: &Path) -> Result<f64, String> {
+    /// the totals of a run of `long` and of `short` operations, divided by
+    /// the 1.1 (`long` − `short`) operations between them (the host warms up
+    /// with a tenth of its count, so start-up, instantiation and warm-up
+    /// cancel). The bench counts 12,000 against 2,000, the test
+    /// `instruction_counts` 2,500 against 500: the per-step figure is the
+    /// same to a fraction of an instruction.
+    fn instructions(&self, host: &Path, (short, long): (usize, usize)) -> Result<f64, String> {
         let total = |count: usize| -> Result<f64, String> {
             let out = Command::new("valgrind")
                 .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
@@ -161,7 +251,8 @@ impl HostRow {
                 .filter(|_| out.status.success())
                 .ok_or_else(|| format!("{}: callgrind failed ({}): {err}", self.label, out.status))
         };
-        Ok((total(12_000)? - total(2_000)?) / 11_000.0)
+        let between = 1.1 * (long - short) as f64;
+        Ok((total(long)? - total(short)?) / between)
     }
 }
 
@@ -328,13 +419,17 @@ fn human(ns: f64) -> String {
     }
 }
 
-/// `cargo xtask bench`.
-pub fn bench(args: BenchArgs) -> Result<(), String> {
-    let quick = args.quick;
-    let repeats = if quick { 2 } else { args.repeats.max(1) };
-    let dir = repo_root().join("target/bench");
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let host = build_host(&dir)?;
+/// The C host's rows, in the order of the table; `surfaces` and
+/// `powertrain` are the indices of the rows compared with the load-map step.
+struct HostRows {
+    rows: Vec<HostRow>,
+    surfaces: usize,
+    powertrain: usize,
+}
+
+/// Every row the C host measures through the packaged FMUs of
+/// `target/fmu` (`quick`: tiny counts).
+fn host_rows(quick: bool) -> Result<HostRows, String> {
     let plant = Packaged::open("Quadrotor.fmu")?;
     let autopilot = Packaged::open("Autopilot.fmu")?;
     let manoeuvre = Packaged::open("Manoeuvre.fmu")?;
@@ -342,6 +437,8 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
     let steps = if quick { 2_000 } else { 200_000 };
     let slow_steps = if quick { 20 } else { 300 };
     let instances = if quick { 3 } else { 30 };
+    let linear = Packaged::open("QuadrotorLinear.fmu")?;
+    let wind = Packaged::open("Wind.fmu")?;
     let inputs: Vec<&str> = conventions::wiring::ROTOR_COMMANDS
         .into_iter()
         .chain(conventions::wiring::WIND)
@@ -401,15 +498,23 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         "wind_n",
         "wind_e",
     ])?;
+    let linear_in = linear.vrs(&inputs)?;
+    let linear_out = linear.vrs(&conventions::wiring::MEASUREMENTS)?;
+    let wind_out = wind.vrs(&[
+        "wind_n",
+        "wind_e",
+        "wind_d",
+        "mean_wind_speed",
+        "gust_speed",
+        "turbulence_u",
+        "turbulence_v",
+        "turbulence_w",
+        "sigma_u",
+        "sigma_w",
+    ])?;
     let g = |v: &str| vec!["-g".to_owned(), v.to_owned()];
     let mut rows = vec![
-        manoeuvre.row(
-            "baseline: Manoeuvre.fmu step (no input, 10 outputs)",
-            "step",
-            steps,
-            g(&man_out),
-            None,
-        ),
+        manoeuvre.row(MANOEUVRE_STEP, "step", steps, g(&man_out), None),
         plant.row(
             "baseline: one fmi2GetReal (1 value) of Quadrotor.fmu",
             "get1",
@@ -417,13 +522,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             g(&plant_out),
             None,
         ),
-        plant.row(
-            "plant step, load-map rotors (7 in, 10 out)",
-            "step",
-            steps,
-            plant_step(2),
-            Some(500.0),
-        ),
+        plant.row(PLANT_STEP, "step", steps, plant_step(2), Some(500.0)),
         plant.row(
             "plant step, quadratic rotors",
             "step",
@@ -439,11 +538,32 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             None,
         ),
         autopilot.row(
-            "autopilot step (16 in, 10 out)",
+            AUTOPILOT_STEP,
             "step",
             steps,
             vec!["-s".to_owned(), ap_in, "-g".to_owned(), ap_out],
             Some(150.0),
+        ),
+        linear.row(
+            LINEAR_STEP,
+            "step",
+            steps,
+            vec!["-s".to_owned(), linear_in, "-g".to_owned(), linear_out],
+            None,
+        ),
+        wind.row(
+            WIND_STEP,
+            "step",
+            steps,
+            vec![
+                "-b".to_owned(),
+                format!("{}=1", wind.vr("turbulence")?),
+                "-s".to_owned(),
+                wind.vr("altitude")?,
+                "-g".to_owned(),
+                wind_out,
+            ],
+            None,
         ),
         plant.row(
             "plant fmi2Instantiate + fmi2FreeInstance",
@@ -471,7 +591,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         surfaces_step,
         None,
     ));
-    let surfaces_row = rows.len() - 1;
+    let surfaces = rows.len() - 1;
     // The load-map step with the powertrain on (docs/ARCHITECTURE.md §2.8),
     // against row 2: the motors' torque balance, the speed controllers, the
     // bus and the battery in every evaluation (target: at most +15 %).
@@ -484,7 +604,29 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         powertrain_step,
         None,
     ));
-    let powertrain_row = rows.len() - 1;
+    let powertrain = rows.len() - 1;
+    Ok(HostRows {
+        rows,
+        surfaces,
+        powertrain,
+    })
+}
+
+/// `cargo xtask bench`.
+pub fn bench(args: BenchArgs) -> Result<(), String> {
+    let quick = args.quick;
+    let repeats = if quick { 2 } else { args.repeats.max(1) };
+    let dir = repo_root().join("target/bench");
+    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let host = build_host(&dir)?;
+    let HostRows {
+        mut rows,
+        surfaces: surfaces_row,
+        powertrain: powertrain_row,
+    } = host_rows(quick)?;
+    let plant = Packaged::open("Quadrotor.fmu")?;
+    let steps = if quick { 2_000 } else { 200_000 };
+    let instances = if quick { 3 } else { 30 };
     // Another build's plant (e.g. main's, which parses the JSON map), timed by
     // the same host in the same run: the before of an instantiation change.
     let other_plant = match std::env::var_os("BENCH_OTHER_PLANT_FMU") {
@@ -512,7 +654,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
                 guid,
                 mode: "step",
                 count: steps,
-                args: g("1,3"),
+                args: vec!["-g".to_owned(), "1,3".to_owned()],
                 target_ns: None,
                 figure: Figure::default(),
             });
@@ -651,6 +793,10 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             return;
         };
         let ratio = |b: Option<f64>| b.map_or("n/m".to_owned(), |b| format!("{:.1}", m / b));
+        let vdp_ratio = match (vdp_median, VDP_TARGETS.iter().find(|t| t.0 == label)) {
+            (Some(b), Some(&(_, t))) => format!("{:.1}{}", m / b, if m / b > t { " MISSED" } else { "" }),
+            _ => ratio(vdp_median),
+        };
         println!(
             "{label:<60} {:>10} {:>23} {:>9} {:>8} {:>9} {:>9}",
             human(m),
@@ -662,7 +808,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
                 if m > t { " MISSED" } else { "" }
             )),
             ratio(base),
-            ratio(vdp_median),
+            vdp_ratio,
         );
     };
     for row in &rows {
@@ -726,8 +872,25 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         eprintln!("xtask: bench: instruction counts (callgrind)");
         println!();
         println!("instructions per operation (valgrind callgrind; independent of the machine's load):");
+        println!(
+            "{:<60} {:>10} {:>10} {:>9} {:>8}",
+            "figure", "count", "committed", "target", "÷target"
+        );
         for row in rows.iter().filter(|r| r.mode != "instantiate" && r.count >= 1000) {
-            println!("{:<60} {:>10.0}", row.label, row.instructions(&host)?);
+            let count = row.instructions(&host, (2_000, 12_000))?;
+            let figure = INSTRUCTIONS.iter().find(|f| f.label == row.label);
+            let committed = figure.map_or("-".to_owned(), |f| format!("{:.0}", f.committed));
+            let target = figure.and_then(|f| f.target);
+            println!(
+                "{:<60} {count:>10.0} {committed:>10} {:>9} {:>8}",
+                row.label,
+                target.map_or("-".to_owned(), |t| format!("{t:.0}")),
+                target.map_or("-".to_owned(), |t| format!(
+                    "{:.2}{}",
+                    count / t,
+                    if count > t { " MISSED" } else { "" }
+                )),
+            );
         }
     }
     // the smoke check: every row got a finite figure

@@ -374,10 +374,76 @@ pub(crate) enum SetPhase {
     Running,
 }
 
+impl SetPhase {
+    /// Every phase.
+    const ALL: [SetPhase; 3] = [
+        SetPhase::BeforeInitialization,
+        SetPhase::Initialization,
+        SetPhase::Running,
+    ];
+
+    /// This phase's bit in [`RealRow::phases`].
+    #[inline]
+    pub(crate) fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// What fmi2SetReal and fmi2GetReal need of a Real row, derived from it
+/// once, when the table is built (docs/ARCHITECTURE.md §5.4): the
+/// accessors, the phases in which the variable may be set, and its range
+/// as two finite bounds, so that one range check `lo <= x <= hi` says that
+/// a value is finite (NaN fails both comparisons, ±∞ lies outside
+/// [−MAX, MAX]) and within the declared `[min, max]`.
+pub(crate) struct RealRow<M> {
+    /// The getter.
+    pub(crate) get: fn(&M) -> f64,
+    /// The setter (`None`: not settable; then [`RealRow::phases`] is 0).
+    pub(crate) set: Option<Setter<M, f64>>,
+    /// `min`, or −[`f64::MAX`].
+    pub(crate) lo: f64,
+    /// `max`, or [`f64::MAX`].
+    pub(crate) hi: f64,
+    /// [`SetPhase::bit`] of each phase in which
+    /// [`Variable::set_forbidden`] allows a set.
+    pub(crate) phases: u8,
+}
+
+impl<M> RealRow<M> {
+    /// The row of `v`, if it is a Real.
+    fn of(v: &Variable<M>) -> Option<RealRow<M>> {
+        let Access::Real { get, set } = v.access else {
+            return None;
+        };
+        let phases = SetPhase::ALL
+            .into_iter()
+            .filter(|&p| set.is_some() && v.set_forbidden(p).is_none())
+            .fold(0, |bits, p| bits | p.bit());
+        Some(RealRow {
+            get,
+            set,
+            lo: v.min.map_or(-f64::MAX, |a| a.max(-f64::MAX)),
+            hi: v.max.map_or(f64::MAX, |b| b.min(f64::MAX)),
+            phases,
+        })
+    }
+
+    /// May `x` be set in the phase whose bit is `phase`: is the variable
+    /// settable then, and is `x` finite and within its range? One test of
+    /// the bits and one range check; `false` sends the call to the general
+    /// path, which finds and names the fault.
+    #[inline]
+    pub(crate) fn accepts(&self, phase: u8, x: f64) -> bool {
+        self.phases & phase != 0 && self.lo <= x && x <= self.hi
+    }
+}
+
 /// A model's table with a value-reference index.
 pub struct VariableTable<M: 'static> {
     variables: Vec<Variable<M>>,
     by_vr: VrIndex,
+    /// [`RealRow`] of each row (`None`: not a Real), by row.
+    reals: Vec<Option<RealRow<M>>>,
 }
 
 /// Value reference → row, for the lookup every fmi2Get*/fmi2Set* value
@@ -442,7 +508,12 @@ impl<M> VariableTable<M> {
         for v in &variables {
             assert!(names.insert(v.name), "duplicate variable name {}", v.name);
         }
-        let table = VariableTable { variables, by_vr };
+        let reals = variables.iter().map(RealRow::of).collect();
+        let table = VariableTable {
+            variables,
+            by_vr,
+            reals,
+        };
         let types = table.enumeration_types();
         for (i, t) in types.iter().enumerate() {
             assert!(!t.items.is_empty(), "enumeration type {} has no item", t.name);
@@ -474,6 +545,13 @@ impl<M> VariableTable<M> {
     /// Look up by value reference.
     pub fn by_vr(&self, vr: u32) -> Option<&Variable<M>> {
         self.by_vr.row(vr).map(|i| &self.variables[i])
+    }
+
+    /// The precomputed Real row of `vr`: `None` for an unknown reference or
+    /// a variable of another type (the general path then says which).
+    #[inline]
+    pub(crate) fn real_row(&self, vr: u32) -> Option<&RealRow<M>> {
+        self.by_vr.row(vr).and_then(|i| self.reals[i].as_ref())
     }
 
     /// Look up by name.

@@ -10,7 +10,7 @@ use crate::fmi2::types::fmi2Status;
 use crate::fmu_state;
 use crate::logging::{Category, Logger};
 use crate::model::FmuModel;
-use crate::variables::{Access, SetPhase, Variable, VariableTable};
+use crate::variables::{Access, RealRow, SetPhase, Variable, VariableTable};
 
 /// A failed call: the message names the fault; the function name is added by
 /// the caller.
@@ -229,27 +229,29 @@ impl<M: FmuModel> Instance<M> {
         self.refresh_initial_state()
     }
 
-    /// fmi2GetReal.
+    /// fmi2GetReal: per value the precomputed row of the table
+    /// ([`crate::variables::VariableTable::real_row`]: one index load), its
+    /// getter, and the finiteness check; the messages of an unknown
+    /// reference or another type come from the table's rows, off this path.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> CallResult {
         self.prepare_get()?;
         let table = &M::interface().table;
-        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
-            let v = row_of(table, *vr)?;
-            match v.access {
-                Access::Real { get, .. } => {
-                    let x = get(&self.model);
-                    // never a non-finite value with fmi2OK, whatever the
-                    // model computed
-                    if !x.is_finite() {
-                        return Err(format!(
-                            "'{}' (vr {}) is {x}: the model produced a non-finite value; the instance cannot go on (fmi2Reset or fmi2SetFMUstate recovers it)",
-                            v.name, v.vr
-                        ));
-                    }
-                    *slot = x;
-                }
-                _ => return Err(type_mismatch(v, "Real")),
+        for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let Some(r) = table.real_row(vr) else {
+                let v = row_of(table, vr)?;
+                return Err(type_mismatch(v, "Real"));
+            };
+            let x = (r.get)(&self.model);
+            // never a non-finite value with fmi2OK, whatever the model
+            // computed
+            if !x.is_finite() {
+                let v = row_of(table, vr)?;
+                return Err(format!(
+                    "'{}' (vr {}) is {x}: the model produced a non-finite value; the instance cannot go on (fmi2Reset or fmi2SetFMUstate recovers it)",
+                    v.name, v.vr
+                ));
             }
+            *slot = x;
         }
         Ok(fmi2Status::fmi2OK)
     }
@@ -381,7 +383,54 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// fmi2SetReal: NaN and ±∞ are refused for every variable.
+    ///
+    /// The common path (a call of up to [`SET_INLINE`] values, each a Real
+    /// the current phase may set, finite and within its range) validates
+    /// every value with one test of the table's precomputed row
+    /// ([`crate::variables::RealRow::accepts`]) before anything is written,
+    /// then applies the values in order through the setters, keeping each
+    /// old value in a stack array for the rollback should a setter refuse.
+    /// Any value that fails the test sends the whole call to the general
+    /// path ([`Instance::set_values`]), which checks the values again in
+    /// the same order and names the first fault: the messages and the
+    /// all-or-nothing behaviour are those of the general path.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult {
+        let n = vrs.len().min(values.len());
+        if n <= SET_INLINE {
+            let (vrs, values) = (&vrs[..n], &values[..n]);
+            let phase = self.set_phase();
+            let bit = phase.bit();
+            let table = &M::interface().table;
+            let mut targets: [Option<&RealRow<M>>; SET_INLINE] = [None; SET_INLINE];
+            let mut valid = true;
+            for ((&vr, &x), slot) in vrs.iter().zip(values).zip(targets.iter_mut()) {
+                *slot = table.real_row(vr).filter(|r| r.accepts(bit, x));
+                if slot.is_none() {
+                    valid = false;
+                    break;
+                }
+            }
+            if valid {
+                let mut old = [0.0; SET_INLINE];
+                for (i, r) in targets[..n].iter().flatten().enumerate() {
+                    let Some(set) = r.set else { continue };
+                    old[i] = (r.get)(&self.model);
+                    if let Err(e) = set(&mut self.model, values[i]) {
+                        for (t, &x) in targets[..i].iter().zip(&old).rev() {
+                            if let Some(put_back) = t.and_then(|r| r.set) {
+                                let _ = put_back(&mut self.model, x);
+                            }
+                        }
+                        let v = row_of(table, vrs[i])?;
+                        return Err(format!("'{}' (vr {}): {e}", v.name, v.vr));
+                    }
+                }
+                if phase != SetPhase::Running {
+                    self.initial_state_stale = true;
+                }
+                return Ok(fmi2Status::fmi2OK);
+            }
+        }
         self.set_values(
             "Real",
             vrs,
