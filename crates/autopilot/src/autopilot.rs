@@ -372,17 +372,26 @@ impl Autopilot {
         );
 
         // Anti-windup and the state update.
-        let cyc = 1.0 - p.w_omega;
-        let sens_collective = [p.w_omega; 4];
-        let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * YAW[i]);
-        // I_u raises a_u, lowers Θ_D, lowers u_Θ; I_v raises Φ_D and u_Φ.
-        let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * PITCH[i]);
-        let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * ROLL[i]);
-        let allow_w = mix.allows(&sens_collective, fl.pid.integral_increment);
-        let allow_psi = mix.allows(&sens_yaw, yaw.unlimited.integral_increment);
+        // With no rotor at a limit and no collective shift every integral
+        // may advance ([`Mixer::constrains`]): the sensitivities are needed
+        // only when the mixer constrains.
         let velocity_mode = op.mode == Mode::Velocity;
-        let allow_u = velocity_mode && mix.allows(&sens_u, vel.longitudinal.integral_increment);
-        let allow_v = velocity_mode && mix.allows(&sens_v, vel.lateral.integral_increment);
+        let (allow_w, allow_psi, allow_u, allow_v) = if mix.constrains() {
+            let cyc = 1.0 - p.w_omega;
+            let sens_collective = [p.w_omega; 4];
+            let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * YAW[i]);
+            // I_u raises a_u, lowers Θ_D, lowers u_Θ; I_v raises Φ_D and u_Φ.
+            let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * PITCH[i]);
+            let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * ROLL[i]);
+            (
+                mix.allows(&sens_collective, fl.pid.integral_increment),
+                mix.allows(&sens_yaw, yaw.unlimited.integral_increment),
+                velocity_mode && mix.allows(&sens_u, vel.longitudinal.integral_increment),
+                velocity_mode && mix.allows(&sens_v, vel.lateral.integral_increment),
+            )
+        } else {
+            (true, true, velocity_mode, velocity_mode)
+        };
         // one decay e^(−h/τ_d) for the three filtered derivatives
         let decay_d = decays.derivative;
         s.velocity.advance(&vin, &vel, p.max_tilt, decay_d, (allow_u, allow_v));

@@ -120,6 +120,14 @@ impl Mixer {
         }
     }
 
+    /// Does the saturation constrain any integral: is a rotor clamped or
+    /// the collective shifted? When not, [`Mixer::allows`] is `true` for
+    /// every sensitivity and increment (each rotor's test passes unclamped,
+    /// the shift's with no shift).
+    pub(crate) fn constrains(&self) -> bool {
+        self.collective_shift != 0.0 || self.saturation.iter().any(|&s| s != Saturation::None)
+    }
+
     /// May an integral whose increment changes rotor i by
     /// `sensitivity[i]·increment` take it? No if that deepens any
     /// saturation.
@@ -142,6 +150,31 @@ impl Mixer {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A mixer that does not constrain allows every increment, and one
+    /// that does is asked (the shortcut of the autopilot's anti-windup):
+    /// over commands inside, at and beyond the limits, with sensitivities
+    /// and increments of either sign.
+    #[test]
+    fn an_unconstrained_mixer_allows_every_increment() {
+        let (mut free, mut constrained) = (0, 0);
+        for collective in [-900.0, -300.0, -1e-9, 0.0, 50.0, 380.0, 2000.0] {
+            for u in [-500.0, -20.0, 0.0, 7.0, 800.0] {
+                let m = Mixer::form(600.0, 0.4, collective, u, -0.5 * u, 0.25 * u, 100.0, 1000.0);
+                if m.constrains() {
+                    constrained += 1;
+                    continue;
+                }
+                free += 1;
+                for sens in [[0.4; 4], ROLL, PITCH.map(|x| -3.0 * x), YAW] {
+                    for inc in [-1e3, -1e-6, 0.0, 1e-6, 1e3] {
+                        assert!(m.allows(&sens, inc), "{collective} {u}: {m:?}");
+                    }
+                }
+            }
+        }
+        assert!(free > 3 && constrained > 3, "{free} free, {constrained} constrained");
+    }
 
     /// Signs per rotor (docs/ARCHITECTURE.md §1): +roll speeds up 3 and 4, +pitch 1 and 4,
     /// +yaw 2 and 4; the weights are 0.33/0.33/0.34.

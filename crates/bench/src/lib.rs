@@ -136,7 +136,8 @@ pub fn instruction_counts((short, long): (usize, usize)) -> Result<Vec<(Instruct
     let dir = repo_root().join("target/bench");
     std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let host = build_host(&dir)?;
-    let rows = host_rows(true)?.rows;
+    let host_rows = host_rows(true)?;
+    let rows = &host_rows.rows;
     INSTRUCTIONS
         .iter()
         .map(|f| {
@@ -425,6 +426,8 @@ struct HostRows {
     rows: Vec<HostRow>,
     surfaces: usize,
     powertrain: usize,
+    /// The extracted archives the rows' binaries lie in (removed on drop).
+    _fmus: Vec<Packaged>,
 }
 
 /// Every row the C host measures through the packaged FMUs of
@@ -609,6 +612,7 @@ fn host_rows(quick: bool) -> Result<HostRows, String> {
         rows,
         surfaces,
         powertrain,
+        _fmus: vec![plant, autopilot, manoeuvre, linear, wind],
     })
 }
 
@@ -623,6 +627,7 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
         mut rows,
         surfaces: surfaces_row,
         powertrain: powertrain_row,
+        _fmus,
     } = host_rows(quick)?;
     let plant = Packaged::open("Quadrotor.fmu")?;
     let steps = if quick { 2_000 } else { 200_000 };

@@ -442,9 +442,16 @@ impl<M> RealRow<M> {
 pub struct VariableTable<M: 'static> {
     variables: Vec<Variable<M>>,
     by_vr: VrIndex,
-    /// [`RealRow`] of each row (`None`: not a Real), by row.
+    /// [`RealRow`] of each Real (`None`: no Real there): by value
+    /// reference when the references are below [`REALS_BY_VR_LIMIT`] (one
+    /// index, no search), else by row.
     reals: Vec<Option<RealRow<M>>>,
+    reals_by_vr: bool,
 }
+
+/// The largest value reference for which [`VariableTable`] keeps its Real
+/// rows in an array indexed by the reference itself (160 KiB at most).
+const REALS_BY_VR_LIMIT: u32 = 1 << 12;
 
 /// Value reference → row, for the lookup every fmi2Get*/fmi2Set* value
 /// makes (docs/ARCHITECTURE.md §5.4): a direct array when the references
@@ -508,11 +515,22 @@ impl<M> VariableTable<M> {
         for v in &variables {
             assert!(names.insert(v.name), "duplicate variable name {}", v.name);
         }
-        let reals = variables.iter().map(RealRow::of).collect();
+        let max_vr = variables.iter().map(|v| v.vr).max().unwrap_or(0);
+        let reals_by_vr = max_vr < REALS_BY_VR_LIMIT;
+        let reals = if reals_by_vr {
+            let mut reals: Vec<Option<RealRow<M>>> = (0..=max_vr).map(|_| None).collect();
+            for v in &variables {
+                reals[v.vr as usize] = RealRow::of(v);
+            }
+            reals
+        } else {
+            variables.iter().map(RealRow::of).collect()
+        };
         let table = VariableTable {
             variables,
             by_vr,
             reals,
+            reals_by_vr,
         };
         let types = table.enumeration_types();
         for (i, t) in types.iter().enumerate() {
@@ -551,7 +569,12 @@ impl<M> VariableTable<M> {
     /// a variable of another type (the general path then says which).
     #[inline]
     pub(crate) fn real_row(&self, vr: u32) -> Option<&RealRow<M>> {
-        self.by_vr.row(vr).and_then(|i| self.reals[i].as_ref())
+        let i = if self.reals_by_vr {
+            vr as usize
+        } else {
+            self.by_vr.row(vr)?
+        };
+        self.reals.get(i)?.as_ref()
     }
 
     /// Look up by name.

@@ -10,7 +10,7 @@ use crate::fmi2::types::fmi2Status;
 use crate::fmu_state;
 use crate::logging::{Category, Logger};
 use crate::model::FmuModel;
-use crate::variables::{Access, RealRow, SetPhase, Variable, VariableTable};
+use crate::variables::{Access, SetPhase, Variable, VariableTable};
 
 /// A failed call: the message names the fault; the function name is added by
 /// the caller.
@@ -401,23 +401,20 @@ impl<M: FmuModel> Instance<M> {
             let phase = self.set_phase();
             let bit = phase.bit();
             let table = &M::interface().table;
-            let mut targets: [Option<&RealRow<M>>; SET_INLINE] = [None; SET_INLINE];
-            let mut valid = true;
-            for ((&vr, &x), slot) in vrs.iter().zip(values).zip(targets.iter_mut()) {
-                *slot = table.real_row(vr).filter(|r| r.accepts(bit, x));
-                if slot.is_none() {
-                    valid = false;
-                    break;
-                }
-            }
+            let valid = vrs
+                .iter()
+                .zip(values)
+                .all(|(&vr, &x)| table.real_row(vr).is_some_and(|r| r.accepts(bit, x)));
             if valid {
                 let mut old = [0.0; SET_INLINE];
-                for (i, r) in targets[..n].iter().flatten().enumerate() {
-                    let Some(set) = r.set else { continue };
-                    old[i] = (r.get)(&self.model);
-                    if let Err(e) = set(&mut self.model, values[i]) {
-                        for (t, &x) in targets[..i].iter().zip(&old).rev() {
-                            if let Some(put_back) = t.and_then(|r| r.set) {
+                for (i, (&vr, &x)) in vrs.iter().zip(values).enumerate() {
+                    let Some((get, set)) = table.real_row(vr).and_then(|r| Some((r.get, r.set?))) else {
+                        continue;
+                    };
+                    old[i] = get(&self.model);
+                    if let Err(e) = set(&mut self.model, x) {
+                        for (&vr, &x) in vrs[..i].iter().zip(&old[..i]).rev() {
+                            if let Some(put_back) = table.real_row(vr).and_then(|r| r.set) {
                                 let _ = put_back(&mut self.model, x);
                             }
                         }
