@@ -22,6 +22,16 @@
 //! (`bench_rotorpy.py`) when `ROTORPY_PYTHON` names a Python interpreter
 //! with rotorpy installed, else "not measured".
 //!
+//! The models' steps: the plant's (with each rotor model, every effect
+//! on, the powertrain on), the autopilot's, QuadrotorLinear.fmu's (the
+//! plant's inputs and outputs) and Wind.fmu's (Dryden turbulence on: the
+//! altitude in, ten outputs), each with its target; the autopilot's, the
+//! linear plant's and the wind's also against VanDerPol's step (at most
+//! 1.5×, 2× and 2× its time in the same run).
+//! `--instructions` prints each step's callgrind count beside the figure
+//! committed in [`INSTRUCTIONS`] and its target; the test
+//! `tests/instruction_counts.rs` holds the packaged FMUs to those figures.
+//!
 //! `BENCH_OTHER_PLANT_FMU` may name another build's Quadrotor.fmu (say
 //! main's, which reads the JSON map): its fmi2Instantiate is timed beside
 //! ours by the same host.
@@ -89,31 +99,32 @@ pub struct InstructionFigure {
     pub target: Option<f64>,
 }
 
-/// The committed instruction counts (docs/RESULTS.md §10).
+/// The committed instruction counts (docs/RESULTS.md §10: `cargo xtask
+/// bench --quick --instructions`, 2026-12-20).
 pub const INSTRUCTIONS: [InstructionFigure; 5] = [
     InstructionFigure {
         label: MANOEUVRE_STEP,
-        committed: 0.0,
+        committed: 951.0,
         target: None,
     },
     InstructionFigure {
         label: PLANT_STEP,
-        committed: 0.0,
+        committed: 23_760.0,
         target: None,
     },
     InstructionFigure {
         label: AUTOPILOT_STEP,
-        committed: 0.0,
+        committed: 2_870.0,
         target: Some(1_000.0),
     },
     InstructionFigure {
         label: LINEAR_STEP,
-        committed: 0.0,
+        committed: 5_668.0,
         target: Some(1_500.0),
     },
     InstructionFigure {
         label: WIND_STEP,
-        committed: 0.0,
+        committed: 3_386.0,
         target: Some(1_000.0),
     },
 ];
@@ -227,9 +238,9 @@ impl HostRow {
 
     /// Instructions per operation, counted by callgrind: the difference of
     /// the totals of a run of `long` and of `short` operations, divided by
-    /// the 1.1 (`long` − `short`) operations between them (the host warms up
-    /// with a tenth of its count, so start-up, instantiation and warm-up
-    /// cancel). The bench counts 12,000 against 2,000, the test
+    /// the operations between them (start-up and instantiation cancel; a
+    /// `step` row warms up with a tenth of its count, so 1.1 (`long` −
+    /// `short`) steps lie between them). The bench counts 12,000 against 2,000, the test
     /// `instruction_counts` 2,500 against 500: the per-step figure is the
     /// same to a fraction of an instruction.
     fn instructions(&self, host: &Path, (short, long): (usize, usize)) -> Result<f64, String> {
@@ -252,7 +263,9 @@ impl HostRow {
                 .filter(|_| out.status.success())
                 .ok_or_else(|| format!("{}: callgrind failed ({}): {err}", self.label, out.status))
         };
-        let between = 1.1 * (long - short) as f64;
+        // `step` warms up with a tenth of its count, `get1` does not
+        let warm_up = if self.mode == "step" { 1.1 } else { 1.0 };
+        let between = warm_up * (long - short) as f64;
         Ok((total(long)? - total(short)?) / between)
     }
 }
