@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{0aef7e2c-0292-5b80-9f0f-4f7dc09ade3b}" description="Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu&apos;s wind inputs" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Wind" guid="{1e1c8b79-ac95-5e76-865b-234cadfb2e53}" description="Wind: steady wind with log-law shear, a 1-cosine gust and seeded Dryden turbulence (MIL-F-8785C low altitude), named after Quadrotor.fmu&apos;s wind inputs" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Wind" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -26,7 +26,7 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="altitude" valueReference="1" causality="input" variability="continuous" description="Altitude h = -z of the vehicle (Quadrotor.fmu&apos;s output of that name): the height of the shear profile and of the turbulence scales">
-      <Real unit="m" start="50.0"/>
+      <Real unit="m" min="-1000000.0" max="1000000.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="wind_n" valueReference="100" causality="output" variability="continuous" initial="calculated" description="Wind velocity, north component (NED: where the air moves to): the sum of the components">

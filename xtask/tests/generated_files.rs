@@ -203,7 +203,9 @@ fn declared_initial_dependencies_cover_what_really_changes() {
         {
             let mut m = base_model.clone();
             match knob.access {
-                Access::Real { get, set: Some(set) } => {
+                Access::Real {
+                    get, set: Some(set), ..
+                } => {
                     // up, or down from the top of the row's range
                     let x = get(&m);
                     let up = x * 1.001 + 1e-4;
@@ -405,7 +407,9 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
     {
         let mut m = base_model.clone();
         let changed = match knob.access {
-            Access::Real { get, set: Some(set) } => {
+            Access::Real {
+                get, set: Some(set), ..
+            } => {
                 let x = get(&m) * 0.999 - 1e-4;
                 set(&mut m, x)
             }
@@ -466,7 +470,9 @@ fn autopilot_outputs_do_not_feed_through() {
     let before = outputs(&m);
     for v in iface.table.all().iter().filter(|v| v.causality == Causality::Input) {
         match v.access {
-            Access::Real { get, set: Some(set) } => {
+            Access::Real {
+                get, set: Some(set), ..
+            } => {
                 let x = get(&m) + 0.3;
                 set(&mut m, x).unwrap()
             }
@@ -660,7 +666,10 @@ fn table_ranges_are_what_the_models_enforce() {
             .iter()
             .filter(|v| v.causality == Causality::Parameter)
         {
-            let Access::Real { get, set: Some(set) } = v.access else {
+            let Access::Real {
+                get, set: Some(set), ..
+            } = v.access
+            else {
                 continue;
             };
             let refused = |x: f64| {

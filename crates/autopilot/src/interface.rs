@@ -20,7 +20,8 @@ use fmi_export::Interface;
 type A = Autopilot;
 type Setter = fn(&mut A, f64) -> Result<(), String>;
 
-use fmi_export::variables::row::{input, rpm};
+use fmi_export::real_field;
+use fmi_export::variables::row::{input_field, rpm};
 
 #[allow(clippy::too_many_arguments)]
 fn param(
@@ -88,10 +89,13 @@ fn variables() -> Vec<Variable<A>> {
     // ----- measured inputs (the plant's outputs of the same names) -----
     macro_rules! meas {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $($field:tt)+) => {
-            v.push(input::<A>($name, $vr, $unit, $desc, |m| m.measured.$($field)+, |m, x| {
-                m.measured.$($field)+ = x;
-                Ok(())
-            }))
+            v.push(input_field::<A>(
+                $name,
+                $vr,
+                $unit,
+                $desc,
+                real_field!(|m: &A| m.measured.$($field)+, |m: &mut A| m.measured.$($field)+),
+            ))
         };
     }
     meas!("v_n", 1, "m/s", "Measured velocity north (NED)", v_ned[0]);
@@ -128,16 +132,12 @@ fn variables() -> Vec<Variable<A>> {
     });
     macro_rules! opin {
         ($name:literal, $vr:literal, $unit:literal, $desc:literal, $field:ident) => {
-            v.push(input::<A>(
+            v.push(input_field::<A>(
                 $name,
                 $vr,
                 $unit,
                 $desc,
-                |m| m.operator.$field,
-                |m, x| {
-                    m.operator.$field = x;
-                    Ok(())
-                },
+                real_field!(|m: &A| m.operator.$field, |m: &mut A| m.operator.$field),
             ))
         };
     }

@@ -104,27 +104,27 @@ pub struct InstructionFigure {
 pub const INSTRUCTIONS: [InstructionFigure; 5] = [
     InstructionFigure {
         label: MANOEUVRE_STEP,
-        committed: 951.0,
+        committed: 961.0,
         target: None,
     },
     InstructionFigure {
         label: PLANT_STEP,
-        committed: 23_760.0,
+        committed: 22_083.0,
         target: None,
     },
     InstructionFigure {
         label: AUTOPILOT_STEP,
-        committed: 2_870.0,
+        committed: 2_505.0,
         target: Some(1_000.0),
     },
     InstructionFigure {
         label: LINEAR_STEP,
-        committed: 5_668.0,
+        committed: 5_557.0,
         target: Some(1_500.0),
     },
     InstructionFigure {
         label: WIND_STEP,
-        committed: 3_386.0,
+        committed: 3_339.0,
         target: Some(1_000.0),
     },
 ];

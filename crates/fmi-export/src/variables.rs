@@ -103,8 +103,43 @@ pub enum Initial {
     Calculated,
 }
 
+/// The [`Access::Real`] of a Real stored in a plain `f64` field of the
+/// model: `real_field!(|m: &M| <the field through m>, |m: &mut M| <the
+/// same field through m>)` writes the getter, the setter (the store, which
+/// refuses nothing: the table's range and phases are the checks) and the
+/// [`Place`] from the two paths, so that they cannot disagree.
+///
+/// ```
+/// # use fmi_export::{real_field, variables::Access};
+/// struct Model { inputs: [f64; 2] }
+/// let access: Access<Model> = real_field!(|m: &Model| m.inputs[1], |m: &mut Model| m.inputs[1]);
+/// let Access::Real { get, set: Some(set), place: Some(place) } = access else { unreachable!() };
+/// let mut m = Model { inputs: [0.0; 2] };
+/// set(&mut m, 2.5).unwrap();
+/// *place(&mut m) += 1.0;
+/// assert_eq!((get(&m), m.inputs), (3.5, [0.0, 3.5]));
+/// ```
+#[macro_export]
+macro_rules! real_field {
+    (|$m:ident: &$M:ty| $get:expr, |$mm:ident: &mut $MM:ty| $field:expr) => {
+        $crate::variables::Access::Real {
+            get: |$m: &$M| $get,
+            set: Some(|$mm: &mut $MM, x: f64| {
+                $field = x;
+                Ok(())
+            }),
+            place: Some({
+                let place: $crate::variables::Place<$MM> = |$mm: &mut $MM| &mut $field;
+                place
+            }),
+        }
+    };
+}
+
 /// A setter: writes a value into the model or says why it is refused.
 pub type Setter<M, T> = fn(&mut M, T) -> Result<(), String>;
+/// The field of a Real stored as a plain `f64` ([`Access::Real::place`]).
+pub type Place<M> = fn(&mut M) -> &mut f64;
 /// A setter of a String variable.
 pub type StrSetter<M> = for<'a> fn(&mut M, &'a str) -> Result<(), String>;
 
@@ -155,6 +190,13 @@ pub enum Access<M> {
         get: fn(&M) -> f64,
         /// Write the value, or explain why not.
         set: Option<Setter<M, f64>>,
+        /// The field the value is stored in, when `set` is exactly the
+        /// store `*place(m) = x` (it can refuse nothing the table's range
+        /// and phases have not already refused): fmi2SetReal's common path
+        /// then writes the field directly, with no old value to keep for a
+        /// rollback (docs/ARCHITECTURE.md §5.4). Give it with
+        /// [`real_field!`](crate::real_field), which writes `set` from it.
+        place: Option<Place<M>>,
     },
     /// fmi2Integer.
     Integer {
@@ -400,6 +442,9 @@ pub(crate) struct RealRow<M> {
     pub(crate) get: fn(&M) -> f64,
     /// The setter (`None`: not settable; then [`RealRow::phases`] is 0).
     pub(crate) set: Option<Setter<M, f64>>,
+    /// The field `set` stores into, if it is a plain store
+    /// ([`Access::Real::place`]).
+    pub(crate) place: Option<Place<M>>,
     /// `min`, or −[`f64::MAX`].
     pub(crate) lo: f64,
     /// `max`, or [`f64::MAX`].
@@ -412,7 +457,7 @@ pub(crate) struct RealRow<M> {
 impl<M> RealRow<M> {
     /// The row of `v`, if it is a Real.
     fn of(v: &Variable<M>) -> Option<RealRow<M>> {
-        let Access::Real { get, set } = v.access else {
+        let Access::Real { get, set, place } = v.access else {
             return None;
         };
         let phases = SetPhase::ALL
@@ -422,6 +467,7 @@ impl<M> RealRow<M> {
         Some(RealRow {
             get,
             set,
+            place: if set.is_some() { place } else { None },
             lo: v.min.map_or(-f64::MAX, |a| a.max(-f64::MAX)),
             hi: v.max.map_or(f64::MAX, |b| b.min(f64::MAX)),
             phases,
@@ -577,6 +623,15 @@ impl<M> VariableTable<M> {
         self.reals.get(i)?.as_ref()
     }
 
+    /// The Real rows indexed by value reference itself, when the references
+    /// are small enough for that ([`REALS_BY_VR_LIMIT`]): the common paths
+    /// of fmi2SetReal and fmi2GetReal take this slice once per call and then
+    /// find each value's row with one bounds-checked index.
+    #[inline]
+    pub(crate) fn reals_by_vr(&self) -> Option<&[Option<RealRow<M>>]> {
+        self.reals_by_vr.then_some(&self.reals[..])
+    }
+
     /// Look up by name.
     pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
         self.variables.iter().find(|v| v.name == name)
@@ -714,7 +769,7 @@ pub mod row {
             min: None,
             max: None,
             description,
-            access: Access::Real { get, set },
+            access: Access::Real { get, set, place: None },
             initial_dependencies: Dependencies::NONE,
         }
     }
@@ -769,6 +824,35 @@ pub mod row {
             get,
             Some(set),
         )
+    }
+
+    /// A continuous Real input stored in a plain field: `access` from
+    /// [`real_field!`](crate::real_field), so that fmi2SetReal's common path
+    /// writes the field directly.
+    pub fn input_field<M>(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+        access: Access<M>,
+    ) -> Variable<M> {
+        assert!(
+            matches!(access, Access::Real { place: Some(_), .. }),
+            "input {name}: input_field takes the access of real_field!"
+        );
+        Variable {
+            access,
+            ..real(
+                name,
+                vr,
+                Causality::Input,
+                Variability::Continuous,
+                unit,
+                description,
+                |_| 0.0,
+                None,
+            )
+        }
     }
 
     /// A continuous Real output whose initial value depends on `deps`.

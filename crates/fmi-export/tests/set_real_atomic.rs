@@ -4,7 +4,8 @@
 //! bounds) changes nothing, and a value refused by the model's own setter
 //! puts back the values the same call had already written. The messages
 //! name the variable, its value reference and the fault, the same for both
-//! sizes.
+//! sizes. Inputs stored in plain fields (`real_field!`), which the common
+//! path writes directly, obey the same rules.
 
 mod common;
 
@@ -16,7 +17,7 @@ use fmi_export::fmi2::types::fmi2Status::{self, fmi2Error, fmi2OK};
 use fmi_export::fmi2::SET_INLINE;
 use fmi_export::logging::ModelLog;
 use fmi_export::variables::{row, Causality, Variability, Variable};
-use fmi_export::{FmuModel, Interface};
+use fmi_export::{real_field, FmuModel, Interface};
 
 /// More inputs than the stack arrays hold, so both sizes are exercised.
 const N: usize = 30;
@@ -27,6 +28,8 @@ const N: usize = 30;
 struct Picky {
     x: [f64; N],
     y: f64,
+    /// Inputs in plain fields (vr 401–403, range [−100, 100]).
+    z: [f64; 3],
 }
 
 const NAMES: [&str; N] = [
@@ -101,6 +104,18 @@ impl FmuModel for Picky {
                 input::<28>(),
                 input::<29>(),
             ];
+            for (i, name) in ["z0", "z1", "z2"].into_iter().enumerate() {
+                let access = match i {
+                    0 => real_field!(|m: &Picky| m.z[0], |m: &mut Picky| m.z[0]),
+                    1 => real_field!(|m: &Picky| m.z[1], |m: &mut Picky| m.z[1]),
+                    _ => real_field!(|m: &Picky| m.z[2], |m: &mut Picky| m.z[2]),
+                };
+                v.push(Variable {
+                    min: Some(-100.0),
+                    max: Some(100.0),
+                    ..row::input_field(name, 401 + i as u32, "m", "plain input", access)
+                });
+            }
             v.push(row::real(
                 "y",
                 100,
@@ -146,10 +161,11 @@ impl FmuModel for Picky {
     }
     type State = Vec<f64>;
     fn save_state(&self) -> Vec<f64> {
-        self.x.to_vec()
+        self.x.iter().chain(&self.z).copied().collect()
     }
     fn restore_state(&mut self, x: Vec<f64>) -> Result<(), String> {
-        self.x.copy_from_slice(&x);
+        self.x.copy_from_slice(&x[..N]);
+        self.z.copy_from_slice(&x[N..]);
         Ok(())
     }
 }
@@ -244,5 +260,47 @@ fn a_value_refused_by_a_check_changes_nothing_and_names_the_fault() {
             assert!(e.contains(message), "{n} values: {e}");
             assert_eq!(inputs(&f, n - 1), vec![0.0; n - 1], "{message}: nothing changed");
         }
+    }
+}
+
+/// The plain fields' inputs (vr 401–403).
+fn plain(f: &F) -> [f64; 3] {
+    ["z0", "z1", "z2"].map(|n| f.get_real(n))
+}
+
+/// A call of plain fields only is stored in order (the later of two values
+/// for one variable wins); mixed with setter-backed inputs it is applied
+/// through the setters, and a setter's refusal puts the plain fields back
+/// too.
+#[test]
+fn plain_fields_are_stored_in_order_and_put_back_with_the_rest() {
+    let f = running();
+    assert_eq!(set(&f, &[401, 402, 403, 401], &[1.0, 2.0, 3.0, 4.0]), fmi2OK);
+    assert_eq!(plain(&f), [4.0, 2.0, 3.0]);
+    assert_eq!(set(&f, &[401, 1, 403], &[7.0, 8.0, 9.0]), fmi2OK);
+    assert_eq!((plain(&f), f.get_real("x0")), ([7.0, 2.0, 9.0], 8.0));
+    assert_eq!(set(&f, &[402, 403, 1, 2], &[-1.0, -2.0, 5.0, 13.0]), fmi2Error);
+    assert!(
+        f.last_error().contains("'x1' (vr 2): 13 is unlucky"),
+        "{}",
+        f.last_error()
+    );
+    assert_eq!((plain(&f), f.get_real("x0")), ([7.0, 2.0, 9.0], 8.0), "nothing changed");
+}
+
+/// A plain field's value refused by a check (finiteness, bounds) changes
+/// nothing, in a call of plain fields only, and the message names it.
+#[test]
+fn a_plain_fields_refused_value_changes_nothing_and_names_the_fault() {
+    for (bad, message) in [
+        (f64::NAN, "'z2' (vr 403): value NaN is not finite"),
+        (f64::INFINITY, "'z2' (vr 403): value inf is not finite"),
+        (-100.5, "'z2' (vr 403): value -100.5 is below the minimum -100"),
+    ] {
+        let f = running();
+        assert_eq!(set(&f, &[401, 402, 403], &[1.0, 2.0, bad]), fmi2Error, "{message}");
+        let e = f.last_error();
+        assert!(e.contains(message), "{e}");
+        assert_eq!(plain(&f), [0.0; 3], "{message}: nothing changed");
     }
 }

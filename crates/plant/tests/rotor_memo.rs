@@ -136,7 +136,9 @@ fn busy_plant(model: RotorModelKind) -> Quadrotor {
 /// of the same map.
 fn change(v: &Variable<Quadrotor>, m: &mut Quadrotor) {
     match v.access {
-        Access::Real { get, set: Some(set) } => {
+        Access::Real {
+            get, set: Some(set), ..
+        } => {
             // up by 1 %, or down where that leaves the row's range
             let x = get(m);
             let d = 0.01 * x.abs().max(0.1);

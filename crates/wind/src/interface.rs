@@ -129,17 +129,17 @@ fn variables() -> Vec<Variable<W>> {
         };
     }
     // ----- input -----
-    v.push(row::input::<W>(
-        "altitude",
-        1,
-        "m",
-        "Altitude h = -z of the vehicle (Quadrotor.fmu's output of that name): the height of the shear profile and of the turbulence scales",
-        |m| m.altitude,
-        |m, x| {
-            m.altitude = within(x, -1e6, 1e6)?;
-            Ok(())
-        },
-    ));
+    v.push(Variable {
+        min: Some(-1e6),
+        max: Some(1e6),
+        ..row::input_field::<W>(
+            "altitude",
+            1,
+            "m",
+            "Altitude h = -z of the vehicle (Quadrotor.fmu's output of that name): the height of the shear profile and of the turbulence scales",
+            fmi_export::real_field!(|m: &W| m.altitude, |m: &mut W| m.altitude),
+        )
+    });
     // ----- outputs -----
     v.push(wind(
         "wind_n",
@@ -376,12 +376,15 @@ mod tests {
             ("wind_speed", f64::NAN),
             ("gust_amplitude", -0.5),
             ("gust_length", 0.0),
-            ("altitude", f64::INFINITY),
         ] {
             let e = set(name, x).unwrap_err();
             assert!(e.contains(&format!("{x}")) && e.contains("range"), "{name}: {e}");
         }
         assert!(set("turbulence_w20", 15.0).is_ok());
+        // the altitude is a plain field: its range is the table's, which the
+        // export layer checks before the store (finite and within it)
+        let h = t.by_name("altitude").unwrap();
+        assert_eq!((h.min, h.max), (Some(-1e6), Some(1e6)));
         // the defaults pass the table's own check
         t.check_values(&Wind::default()).unwrap();
     }

@@ -10,7 +10,7 @@ use crate::fmi2::types::fmi2Status;
 use crate::fmu_state;
 use crate::logging::{Category, Logger};
 use crate::model::FmuModel;
-use crate::variables::{Access, SetPhase, Variable, VariableTable};
+use crate::variables::{Access, RealRow, SetPhase, Variable, VariableTable};
 
 /// A failed call: the message names the fault; the function name is added by
 /// the caller.
@@ -382,14 +382,58 @@ impl<M: FmuModel> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// fmi2SetReal's shortest path: when every value of the call is a plain
+    /// field's ([`crate::variables::Access::Real::place`]) that the phase
+    /// may set, finite and within its range, store them in order and say
+    /// `true`; else change nothing and say `false` (the caller's paths then
+    /// apply the call or name its fault). One pass checks a value, keeps
+    /// the field's old value and stores the new one; a value that fails
+    /// puts the fields back in reverse order (a variable given twice gets
+    /// its value from before the call). `rows` is the table's
+    /// [`crate::variables::VariableTable::reals_by_vr`].
+    #[inline(always)]
+    fn set_plain_fields(&mut self, rows: &[Option<RealRow<M>>], vrs: &[u32], values: &[f64], phase: SetPhase) -> bool {
+        let bit = phase.bit();
+        let place_of = |vr: u32| match rows.get(vr as usize) {
+            Some(Some(RealRow { place: Some(place), .. })) => Some(*place),
+            _ => None,
+        };
+        // one pass: check, keep the old value, store; a value that fails
+        // puts back what the pass had stored, in reverse order
+        let mut old = [0.0; SET_INLINE];
+        for (i, (&vr, &x)) in vrs.iter().zip(values).enumerate() {
+            let place = match rows.get(vr as usize) {
+                Some(Some(r)) if r.accepts(bit, x) => r.place,
+                _ => None,
+            };
+            let Some(place) = place else {
+                for (&vr, &x) in vrs[..i].iter().zip(&old[..i]).rev() {
+                    if let Some(place) = place_of(vr) {
+                        *place(&mut self.model) = x;
+                    }
+                }
+                return false;
+            };
+            let field = place(&mut self.model);
+            old[i] = *field;
+            *field = x;
+        }
+        if phase != SetPhase::Running {
+            self.initial_state_stale = true;
+        }
+        true
+    }
+
     /// fmi2SetReal: NaN and ±∞ are refused for every variable.
     ///
     /// The common path (a call of up to [`SET_INLINE`] values, each a Real
     /// the current phase may set, finite and within its range) validates
     /// every value with one test of the table's precomputed row
     /// ([`crate::variables::RealRow::accepts`]) before anything is written,
-    /// then applies the values in order through the setters, keeping each
-    /// old value in a stack array for the rollback should a setter refuse.
+    /// then applies the values in order: when every one is a plain field
+    /// by storing it there (`set_plain_fields`), else through
+    /// the setters, keeping each old value in a stack array for the
+    /// rollback should a setter refuse.
     /// Any value that fails the test sends the whole call to the general
     /// path ([`Instance::set_values`]), which checks the values again in
     /// the same order and names the first fault: the messages and the
@@ -401,6 +445,11 @@ impl<M: FmuModel> Instance<M> {
             let phase = self.set_phase();
             let bit = phase.bit();
             let table = &M::interface().table;
+            if let Some(rows) = table.reals_by_vr() {
+                if self.set_plain_fields(rows, vrs, values, phase) {
+                    return Ok(fmi2Status::fmi2OK);
+                }
+            }
             let valid = vrs
                 .iter()
                 .zip(values)

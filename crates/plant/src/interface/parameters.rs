@@ -131,7 +131,12 @@ impl Parameter {
     fn variable<M>(&self, access: Access<M>) -> Variable<M> {
         let (name, vr, fixed, description) = (self.name, self.vr, Variability::Fixed, self.description);
         match (self.kind, access) {
-            (Kind::Real { unit, range, rpm, .. }, Access::Real { get, set: Some(set) }) => {
+            (
+                Kind::Real { unit, range, rpm, .. },
+                Access::Real {
+                    get, set: Some(set), ..
+                },
+            ) => {
                 let v = row::parameter(name, vr, fixed, unit, bounds(range), description, get, set);
                 if rpm {
                     row::rpm(v)
@@ -248,6 +253,7 @@ macro_rules! access {
                 m.plant_mut().parameters_mut().$($f)+ = x;
                 Ok(())
             }),
+            place: None,
         }
     };
     (speed $($row:tt)*) => {

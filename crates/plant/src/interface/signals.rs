@@ -100,12 +100,12 @@ impl Signal {
     /// Its row of the variable table, with `access` to its field.
     fn variable<M>(&self, access: Access<M>) -> Variable<M> {
         let v = match (self.flow, access) {
-            (Flow::Input(range, _), Access::Real { get, set: Some(set) }) => Variable {
+            (Flow::Input(range, _), access @ Access::Real { place: Some(_), .. }) => Variable {
                 min: range.map(|r| r.0),
                 max: range.map(|r| r.1),
-                ..row::input(self.name, self.vr, self.unit, self.description, get, set)
+                ..row::input_field(self.name, self.vr, self.unit, self.description, access)
             },
-            (Flow::Output(depends), Access::Real { get, set: None }) => row::output(
+            (Flow::Output(depends), Access::Real { get, set: None, .. }) => row::output(
                 self.name,
                 self.vr,
                 self.unit,
@@ -162,13 +162,10 @@ macro_rules! access {
         access!(@input $reach, ($($f)+), $desc)
     };
     (@input $reach:expr, ($($f:tt)+), $desc:literal) => {
-        Access::Real {
-            get: |m: &M| m.plant().inputs().$($f)+,
-            set: Some(|m: &mut M, x| {
-                m.plant_mut().inputs_mut().$($f)+ = x;
-                Ok(())
-            }),
-        }
+        fmi_export::real_field!(
+            |m: &M| m.plant().inputs().$($f)+,
+            |m: &mut M| m.plant_mut().inputs_mut().$($f)+
+        )
     };
     (output $unit:literal $(rpm)?, $depends:expr, |$q:ident| $get:expr, $desc:literal) => {
         Access::Real {
@@ -177,6 +174,7 @@ macro_rules! access {
                 $get
             },
             set: None,
+            place: None,
         }
     };
 }
