@@ -39,13 +39,14 @@
 use std::path::Path;
 
 use super::attitude_control::{pd, YawControl};
-use super::enhancements::{delta_omega_gamma, kinematic_yaw_rate, AzimuthCoupling};
+use super::enhancements::{delta_omega_gamma_of, kinematic_yaw_rate, AzimuthCoupling};
 use super::flight_level::FlightLevel;
 use super::mixer::{Mixer, PITCH, ROLL, YAW};
 use super::params::AutopilotParams;
 use super::pid::Pid;
 use super::rotor_inflow::delta_omega_velocity;
-use super::velocity_control::{heading_frame, VelocityControl, VelocityInputs};
+use super::trig::EulerTrig;
+use super::velocity_control::{heading_frame_of, VelocityControl, VelocityInputs};
 use fmi_export::logging::ModelLog;
 use fmi_export::FmuModel;
 
@@ -280,6 +281,7 @@ impl Autopilot {
         let op = &self.operator;
         let mut s = self.state;
         let [phi, theta, psi] = m.euler;
+        let trig = EulerTrig::of(m.euler);
         let [rp, rq, rr] = m.rates;
         let tau_d = p.derivative_time_constant;
 
@@ -288,7 +290,7 @@ impl Autopilot {
             s.velocity.longitudinal = Pid::default();
             s.velocity.lateral = Pid::default();
         }
-        let (u_h, v_h) = heading_frame(m.v_ned[0], m.v_ned[1], psi);
+        let (u_h, v_h) = heading_frame_of(m.v_ned[0], m.v_ned[1], trig.psi);
         let vin = VelocityInputs {
             u_h,
             v_h,
@@ -326,7 +328,7 @@ impl Autopilot {
         );
 
         // Enhancements.
-        let d_omega = delta_omega_gamma(phi, theta, p.omega_hover);
+        let d_omega = delta_omega_gamma_of(trig.cos_inclination(), p.omega_hover);
         let wof = s.azimuth.washout_output(phi, theta);
         // With the third switch the exact rate target (VC-4) replaces the
         // washout's small-angle one (docs/ARCHITECTURE.md §4.7).
@@ -337,7 +339,7 @@ impl Autopilot {
         };
         // ΔΩ_v includes the inclination when both are on, so it replaces
         // eq. 14's ΔΩ then (docs/ARCHITECTURE.md §4.7).
-        let d_omega_v = delta_omega_velocity(&p.thrust_model, m.v_ned, m.euler, p.omega_hover, p.enhanced_altitude);
+        let d_omega_v = delta_omega_velocity(&p.thrust_model, m.v_ned, &trig, p.omega_hover, p.enhanced_altitude);
         let feed_forward = match (p.enhanced_velocity, p.enhanced_altitude) {
             (true, _) => d_omega_v,
             (false, true) => d_omega,
@@ -508,6 +510,7 @@ impl FmuModel for Autopilot {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::enhancements::delta_omega_gamma;
     use fmi_export::logging::MemoryLog;
 
     fn initialized(setup: impl FnOnce(&mut Autopilot)) -> Autopilot {

@@ -76,15 +76,23 @@ pub(crate) fn kinematic_yaw_rate(q: f64, phi: f64) -> f64 {
 /// Lowest cos γ the inclination compensation uses (γ ≈ 75.5°: ΔΩ ≤ Ω_H).
 pub(crate) const COS_GAMMA_FLOOR: f64 = 0.25;
 
-/// cos γ = cos Φ cos Θ (eq. 10).
+/// cos γ = cos Φ cos Θ (eq. 10); the step takes it from
+/// [`crate::trig::EulerTrig::cos_inclination`].
+#[cfg(test)]
 pub(crate) fn cos_inclination(phi: f64, theta: f64) -> f64 {
     phi.cos() * theta.cos()
 }
 
 /// ΔΩ = (1/√cos γ − 1)·Ω_H (eq. 14) [rad/s], cos γ floored at
 /// [`COS_GAMMA_FLOOR`].
+#[cfg(test)]
 pub(crate) fn delta_omega_gamma(phi: f64, theta: f64, omega_hover: f64) -> f64 {
-    let c = cos_inclination(phi, theta).max(COS_GAMMA_FLOOR);
+    delta_omega_gamma_of(cos_inclination(phi, theta), omega_hover)
+}
+
+/// ΔΩ of eq. 14 [rad/s] from cos γ ([`crate::trig::EulerTrig::cos_inclination`]).
+pub(crate) fn delta_omega_gamma_of(cos_gamma: f64, omega_hover: f64) -> f64 {
+    let c = cos_gamma.max(COS_GAMMA_FLOOR);
     (1.0 / c.sqrt() - 1.0) * omega_hover
 }
 

@@ -32,6 +32,7 @@ mod mixer;
 mod params;
 mod pid;
 mod rotor_inflow;
+mod trig;
 mod velocity_control;
 mod washout;
 

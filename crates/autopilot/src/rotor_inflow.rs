@@ -78,7 +78,8 @@
 //! target at every speed) gives the vertex −B/2, and ΔΩ_v is clamped to
 //! [−Ω_H/2, Ω_H] (the upper bound that of eq. 14 at the floor).
 
-use super::enhancements::{cos_inclination, COS_GAMMA_FLOOR};
+use super::enhancements::COS_GAMMA_FLOOR;
+use super::trig::EulerTrig;
 
 /// Limit of |V_ax| and V_ip the coupling uses [m/s]: the flight envelope the
 /// default coefficients were fitted over (|V| ≤ 25 m/s).
@@ -151,6 +152,10 @@ impl ThrustModel {
             if slope <= 0.0 || !next.is_finite() || next <= 0.0 {
                 break;
             }
+            // a fixed point: every further step would give these bits again
+            if next == omega {
+                break;
+            }
             omega = next;
         }
         omega
@@ -160,10 +165,14 @@ impl ThrustModel {
 /// Axial and in-plane inflow (V_ax, V_ip) [m/s] of a rotor disk with normal
 /// −z_body from the NED velocity and the ZYX attitude (no wind, no
 /// rotation): v_b = Rᵀ·v_NED, V_ax = −(v_b)_z, V_ip = |(v_b)_xy|.
+#[cfg(test)]
 pub(crate) fn inflow(v_ned: [f64; 3], phi: f64, theta: f64, psi: f64) -> (f64, f64) {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
+    inflow_of(v_ned, &EulerTrig::of([phi, theta, psi]))
+}
+
+/// (V_ax, V_ip) [m/s] of [`inflow`] from the attitude's sines and cosines.
+pub(crate) fn inflow_of(v_ned: [f64; 3], trig: &EulerTrig) -> (f64, f64) {
+    let ((sf, cf), (st, ct), (sp, cp)) = (trig.phi, trig.theta, trig.psi);
     let [n, e, d] = v_ned;
     // rows of Rᵀ (NED → body), R = Rz(ψ)·Ry(θ)·Rx(φ)
     let x = ct * cp * n + ct * sp * e - st * d;
@@ -179,12 +188,11 @@ pub(crate) fn inflow(v_ned: [f64; 3], phi: f64, theta: f64, psi: f64) -> (f64, f
 pub(crate) fn delta_omega_velocity(
     model: &ThrustModel,
     v_ned: [f64; 3],
-    euler: [f64; 3],
+    trig: &EulerTrig,
     omega_hover: f64,
     with_inclination: bool,
 ) -> f64 {
-    let [phi, theta, psi] = euler;
-    let (v_ax, v_ip) = inflow(v_ned, phi, theta, psi);
+    let (v_ax, v_ip) = inflow_of(v_ned, trig);
     // NaN-safe clamps: a non-finite product becomes the limit
     let v_ax = if v_ax.is_nan() {
         0.0
@@ -197,7 +205,7 @@ pub(crate) fn delta_omega_velocity(
         v_ip.clamp(0.0, INFLOW_LIMIT)
     };
     let cos_c = if with_inclination {
-        cos_inclination(phi, theta).max(COS_GAMMA_FLOOR)
+        trig.cos_inclination().max(COS_GAMMA_FLOOR)
     } else {
         1.0
     };
@@ -311,10 +319,13 @@ mod tests {
     fn at_rest_the_coupling_is_eq_14() {
         let m = model();
         for (phi, theta) in [(0.0, 0.0), (0.3, -0.2), (FRAC_PI_4, FRAC_PI_4), (1.5, 1.5)] {
-            let d = delta_omega_velocity(&m, [0.0; 3], [phi, theta, 0.7], 600.0, true);
+            let d = delta_omega_velocity(&m, [0.0; 3], &EulerTrig::of([phi, theta, 0.7]), 600.0, true);
             let e = delta_omega_gamma(phi, theta, 600.0);
             assert!((d - e).abs() < 1e-9, "{phi} {theta}: {d} vs {e}");
-            assert_eq!(delta_omega_velocity(&m, [0.0; 3], [phi, theta, 0.7], 600.0, false), 0.0);
+            assert_eq!(
+                delta_omega_velocity(&m, [0.0; 3], &EulerTrig::of([phi, theta, 0.7]), 600.0, false),
+                0.0
+            );
         }
     }
 
@@ -334,13 +345,13 @@ mod tests {
         ] {
             for euler in [[0.0, 0.0, 0.0], [3.0, 0.0, 1.0], [FRAC_PI_4, FRAC_PI_4, 0.0]] {
                 for incl in [false, true] {
-                    let d = delta_omega_velocity(&m, v, euler, oh, incl);
+                    let d = delta_omega_velocity(&m, v, &EulerTrig::of(euler), oh, incl);
                     assert!(d.is_finite() && (-0.5 * oh..=oh).contains(&d), "{v:?} {euler:?}: {d}");
                 }
             }
         }
-        let climb = delta_omega_velocity(&m, [0.0, 0.0, -3.0], [0.0; 3], oh, false);
-        let edgewise = delta_omega_velocity(&m, [15.0, 0.0, 0.0], [0.0; 3], oh, false);
+        let climb = delta_omega_velocity(&m, [0.0, 0.0, -3.0], &EulerTrig::of([0.0; 3]), oh, false);
+        let edgewise = delta_omega_velocity(&m, [15.0, 0.0, 0.0], &EulerTrig::of([0.0; 3]), oh, false);
         assert!(climb > 0.0 && edgewise < 0.0, "{climb} {edgewise}");
     }
 }

@@ -25,8 +25,13 @@ use super::pid::{increment_allowed_by_limit, Pid, PidGains, PidOutput};
 use super::washout::FilteredDerivative;
 
 /// (u_h, v_h): the NED horizontal velocity in the heading frame [m/s].
+#[cfg(test)]
 pub(crate) fn heading_frame(v_n: f64, v_e: f64, psi: f64) -> (f64, f64) {
-    let (s, c) = psi.sin_cos();
+    heading_frame_of(v_n, v_e, psi.sin_cos())
+}
+
+/// (u_h, v_h) [m/s] from (sin ψ, cos ψ) ([`crate::trig::EulerTrig::psi`]).
+pub(crate) fn heading_frame_of(v_n: f64, v_e: f64, (s, c): (f64, f64)) -> (f64, f64) {
     (v_n * c + v_e * s, -v_n * s + v_e * c)
 }
 

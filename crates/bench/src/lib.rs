@@ -114,7 +114,7 @@ pub const INSTRUCTIONS: [InstructionFigure; 5] = [
     },
     InstructionFigure {
         label: AUTOPILOT_STEP,
-        committed: 2_505.0,
+        committed: 2_231.0,
         target: Some(1_000.0),
     },
     InstructionFigure {
