@@ -359,11 +359,7 @@ mod tests {
                 vec![a, a, 0.01 * a, 1.2 * a.abs(), 50.0 - a, 10.0 * a, 5.0 * a, 0.0]
             })
             .collect();
-        Recording {
-            names: names.iter().map(|s| s.to_string()).collect(),
-            time,
-            rows,
-        }
+        Recording::from_rows(names.iter().map(|s| s.to_string()).collect(), time, rows)
     }
 
     /// Every figure renders with the embedded font (no system font) into a

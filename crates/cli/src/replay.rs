@@ -446,7 +446,7 @@ mod tests {
                     .collect()
             })
             .collect();
-        Recording { names, time, rows }
+        Recording::from_rows(names, time, rows)
     }
 
     fn embedded_json(html: &str) -> serde_json::Value {

@@ -31,8 +31,10 @@ pub struct Recording {
     pub names: Vec<String>,
     /// Communication points \[s\].
     pub time: Vec<f64>,
-    /// One row per point, one value per name (Integers and Booleans as f64).
-    pub rows: Vec<Vec<f64>>,
+    /// The rows one after another, one value per name in each (Integers and
+    /// Booleans as f64): one allocation that grows, not one per point
+    /// ([`Recording::row`], [`Recording::rows`]).
+    values: Vec<f64>,
 }
 
 impl Recorder {
@@ -72,15 +74,41 @@ impl Recorder {
 
     /// Record the current values at the system's current time.
     pub fn sample(&mut self, system: &System) -> Result<()> {
-        let mut row = vec![0.0; self.names.len()];
-        for (s, vrs, cols) in &self.reals {
-            self.scratch.resize(vrs.len(), 0.0);
-            system.slaves()[*s].get_reals(vrs, &mut self.scratch)?;
-            for (&c, &x) in cols.iter().zip(&self.scratch) {
+        let values = &mut self.recording.values;
+        let start = values.len();
+        values.resize(start + self.names.len(), 0.0);
+        let result = Self::fill(
+            &self.reals,
+            &self.others,
+            &mut self.scratch,
+            system,
+            &mut values[start..],
+        );
+        if result.is_err() {
+            // a failed sample leaves no partial row
+            values.truncate(start);
+            return result;
+        }
+        self.recording.time.push(system.time());
+        Ok(())
+    }
+
+    /// The current values of every column into `row`.
+    fn fill(
+        reals: &[(usize, Vec<u32>, Vec<usize>)],
+        others: &[(usize, u32, VarType, usize)],
+        scratch: &mut Vec<f64>,
+        system: &System,
+        row: &mut [f64],
+    ) -> Result<()> {
+        for (s, vrs, cols) in reals {
+            scratch.resize(vrs.len(), 0.0);
+            system.slaves()[*s].get_reals(vrs, scratch)?;
+            for (&c, &x) in cols.iter().zip(scratch.iter()) {
                 row[c] = x;
             }
         }
-        for &(s, vr, kind, col) in &self.others {
+        for &(s, vr, kind, col) in others {
             row[col] = if kind == VarType::Boolean {
                 let mut b = [false];
                 system.slaves()[s].get_booleans(&[vr], &mut b)?;
@@ -91,8 +119,6 @@ impl Recorder {
                 i[0] as f64
             };
         }
-        self.recording.time.push(system.time());
-        self.recording.rows.push(row);
         Ok(())
     }
 
@@ -108,10 +134,42 @@ impl Recorder {
 }
 
 impl Recording {
+    /// A recording of `rows` (one per point of `time`, one value per name
+    /// in each).
+    ///
+    /// # Panics
+    /// If the rows and the points, or a row and the names, differ in
+    /// number: a programming error.
+    pub fn from_rows(names: Vec<String>, time: Vec<f64>, rows: Vec<Vec<f64>>) -> Recording {
+        assert_eq!(time.len(), rows.len(), "one row per point");
+        assert!(
+            rows.iter().all(|r| r.len() == names.len()),
+            "one value per name in each row"
+        );
+        Recording {
+            names,
+            time,
+            values: rows.concat(),
+        }
+    }
+
+    /// The values of point `k` (one per name).
+    pub fn row(&self, k: usize) -> &[f64] {
+        let n = self.names.len();
+        &self.values[k * n..(k + 1) * n]
+    }
+
+    /// The rows in time order.
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = &[f64]> + '_ {
+        let n = self.names.len();
+        // with no column there are no values: one empty row per point
+        (0..self.time.len()).map(move |k| &self.values[k * n..(k + 1) * n])
+    }
+
     /// The samples of column `name` (`instance.variable`).
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let j = self.names.iter().position(|n| n == name)?;
-        Some(self.rows.iter().map(|r| r[j]).collect())
+        Some(self.rows().map(|r| r[j]).collect())
     }
 
     /// Write every `every`-th row (the first and the last always) as CSV.
@@ -132,7 +190,7 @@ impl Recording {
         writeln!(w).map_err(fault)?;
         let every = every.max(1);
         let last = self.time.len().saturating_sub(1);
-        for (k, (t, row)) in self.time.iter().zip(&self.rows).enumerate() {
+        for (k, (t, row)) in self.time.iter().zip(self.rows()).enumerate() {
             if k % every != 0 && k != last {
                 continue;
             }
@@ -175,7 +233,7 @@ impl Recording {
                 )));
             }
             rec.time.push(values.remove(0));
-            rec.rows.push(values);
+            rec.values.extend_from_slice(&values);
         }
         Ok(rec)
     }

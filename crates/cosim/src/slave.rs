@@ -12,6 +12,7 @@
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use super::error::{Error, Result};
@@ -92,6 +93,9 @@ pub struct LogRecord {
 struct SlaveLog {
     model: Arc<Fmu>,
     records: Mutex<Vec<LogRecord>>,
+    /// `records.len()`, kept beside it so that every call into the FMU can
+    /// note where its messages will start without taking the lock.
+    len: AtomicUsize,
     echo: bool,
 }
 
@@ -132,6 +136,7 @@ unsafe extern "C" fn sink(
         }
         if let Ok(mut records) = log.records.lock() {
             records.push(record);
+            log.len.store(records.len(), Ordering::Release);
         }
     });
 }
@@ -195,6 +200,7 @@ impl Slave {
         let log = Box::new(SlaveLog {
             model: fmu.clone(),
             records: Mutex::new(Vec::new()),
+            len: AtomicUsize::new(0),
             echo: options.logging_on,
         });
         let mut env = Box::new(LogEnvironment {
@@ -273,7 +279,7 @@ impl Slave {
     }
 
     fn log_len(&self) -> usize {
-        self.log.records.lock().map(|r| r.len()).unwrap_or(0)
+        self.log.len.load(Ordering::Acquire)
     }
 
     /// Turn a returned status into a Result.

@@ -136,7 +136,7 @@ fn input_series_are_applied_at_the_start_of_each_step() {
         s.do_step(t, 0.001).unwrap();
         for (j, n) in names.iter().enumerate() {
             let mine = s.get_real(n).unwrap();
-            let master = rec.rows[k as usize + 1][j];
+            let master = rec.row(k as usize + 1)[j];
             // the series value is the same expression, except for the
             // interpolation's rounding: ≤ 1 ulp of 605 in the command
             assert!(
@@ -145,7 +145,7 @@ fn input_series_are_applied_at_the_start_of_each_step() {
             );
         }
     }
-    let last = rec.rows.last().unwrap();
+    let last = rec.row(rec.time.len() - 1);
     assert!(
         last[1] < 0.0 && last[2] > 0.0,
         "a faster rotor 1 rolls left and pitches up (docs/ARCHITECTURE.md §1)"
