@@ -29,13 +29,15 @@ OUTPUTS = {
 # required on every Real, see test_every_real_has_a_unit)
 PARAMETERS = {
     **{name: "Real" for name in [
-        "mass", "Ixx", "Iyy", "Izz", "arm_length", "rotor_inertia",
+        "mass", "Ixx", "Iyy", "Izz", "arm_length", "rotor_height", "rotor_inertia",
         "motor_time_constant", "omega_max", "rho", "g",
         "drag_area_x", "drag_area_y", "drag_area_z", "k_thrust", "k_torque", "max_step",
         "x0", "y0", "z0", "u0", "v0", "w0", "phi0", "theta0", "psi0", "p0", "q0", "r0",
     ]},
     "rotor_model": "Integer",
+    "layout": "Integer",
     "six_component_loads": "Boolean",
+    "spin_mirrored": "Boolean",
     "loadmap_file": "String",
 }
 # the initial states have obvious SI units
@@ -180,6 +182,7 @@ PARAMETER_RANGES = {
     # physical ranges (crates/plant/src/interface.rs, PARAMETER_RANGES), as written
     "mass": ("0.001", "10000.0"), "Ixx": ("1e-9", "10000.0"), "Iyy": ("1e-9", "10000.0"),
     "Izz": ("1e-9", "10000.0"), "arm_length": ("0.001", "10.0"), "rotor_inertia": ("0.0", "1.0"),
+    "rotor_height": ("0.0", "10.0"),
     "motor_time_constant": ("0.0", "10.0"), "omega_max": ("1.0", "10000.0"), "rho": ("0.001", "10.0"),
     "g": ("0.0", "100.0"), "drag_area_x": ("0.0", "100.0"), "drag_area_y": ("0.0", "100.0"),
     "drag_area_z": ("0.0", "100.0"), "k_thrust": ("1e-12", "1.0"), "k_torque": ("0.0", "1.0"),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{5b82c04b-ca00-5a55-a64c-3c0a8ab54485}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c&apos;s, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{43d1afcf-2c74-5846-a862-e6f666d18fce}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c&apos;s, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -366,234 +366,246 @@
       <Real unit="m" min="0.001" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 70 -->
+    <ScalarVariable name="layout" valueReference="264" causality="parameter" variability="fixed" initial="exact" description="Rotor layout: 1 x (the paper&apos;s: rotor 1 front-right, 2 rear-right, 3 rear-left, 4 front-left), 2 + (rotor 1 front, 2 right, 3 rear, 4 left), each rotor arm_length from the centre of mass">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="rotor_height" valueReference="265" causality="parameter" variability="fixed" initial="exact" description="Height of the rotor planes above the centre of mass (the hubs at z = -rotor_height in body axes)">
+      <Real unit="m" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="spin_mirrored" valueReference="266" causality="parameter" variability="fixed" initial="exact" description="Spin pattern: false the paper&apos;s (rotors 1 and 3 clockwise seen from above, 2 and 4 counter-clockwise), true mirrored (rotor 1 counter-clockwise)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 73 -->
     <ScalarVariable name="rotor_inertia" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Spin inertia of one rotor with its motor bell">
       <Real unit="kg.m2" min="0.0" max="1.0" start="0.00035"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 74 -->
     <ScalarVariable name="motor_time_constant" valueReference="206" causality="parameter" variability="fixed" initial="exact" description="First-order motor lag time constant (0 = ideal motor)">
       <Real unit="s" min="0.0" max="10.0" start="0.03"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 75 -->
     <ScalarVariable name="omega_max" valueReference="207" causality="parameter" variability="fixed" initial="exact" description="Upper limit of rotor speed">
       <Real unit="rad/s" displayUnit="rpm" min="1.0" max="10000.0" start="1200.0"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 76 -->
     <ScalarVariable name="rho" valueReference="208" causality="parameter" variability="fixed" initial="exact" description="Air density">
       <Real unit="kg/m3" min="0.001" max="10.0" start="1.225"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 77 -->
     <ScalarVariable name="g" valueReference="209" causality="parameter" variability="fixed" initial="exact" description="Gravitational acceleration (along +z NED)">
       <Real unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 78 -->
     <ScalarVariable name="drag_area_x" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body x">
       <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 79 -->
     <ScalarVariable name="drag_area_y" valueReference="211" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body y">
       <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 80 -->
     <ScalarVariable name="drag_area_z" valueReference="212" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body z">
       <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 81 -->
     <ScalarVariable name="rotor_model" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (interpolated in loadmap_file, C1 cubic), 3 blade-element model solved at every evaluation (slow)">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 82 -->
     <ScalarVariable name="six_component_loads" valueReference="214" causality="parameter" variability="fixed" initial="exact" description="Use all six rotor loads (true) or the paper&apos;s four: thrust, H-force, torque, rolling moment (false)">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 83 -->
     <ScalarVariable name="k_thrust" valueReference="215" causality="parameter" variability="fixed" initial="exact" description="Quadratic thrust coefficient (rotor_model = 1)">
       <Real unit="N.s2/rad2" min="1e-12" max="1.0" start="5.251441325496528e-5"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 84 -->
     <ScalarVariable name="k_torque" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Quadratic torque coefficient (rotor_model = 1)">
       <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="9.640108333333333e-7"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 85 -->
     <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3): binary (loadmap_15x4.bin, the default) or JSON (loadmap_15x4.json, the same map)">
       <String start="loadmap_15x4.bin"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 86 -->
     <ScalarVariable name="max_step" valueReference="218" causality="parameter" variability="fixed" initial="exact" description="Largest internal RK4 step; each communication step is split into equal sub-steps">
       <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 87 -->
     <ScalarVariable name="surface_effects" valueReference="232" causality="parameter" variability="fixed" initial="exact" description="Ground and ceiling effect on each rotor&apos;s thrust: 0 off, 1 Cheeseman-Bennett (1955) single rotor, 2 Sanchez-Cuevas et al. (2017) multirotor (neighbouring rotors and body); the ceiling effect applies in 1 and 2 when ceiling_present">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 88 -->
     <ScalarVariable name="rotor_radius" valueReference="233" causality="parameter" variability="fixed" initial="exact" description="Rotor radius R of the surface models (0.1905 m: 15 in propeller)">
       <Real unit="m" min="0.001" max="10.0" start="0.1905"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 89 -->
     <ScalarVariable name="ground_altitude" valueReference="234" causality="parameter" variability="fixed" initial="exact" description="Altitude (-z NED) of the ground plane">
       <Real unit="m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 90 -->
     <ScalarVariable name="table_altitude" valueReference="235" causality="parameter" variability="fixed" initial="exact" description="Altitude (-z NED) of the table&apos;s top: a raised rectangle on the ground">
       <Real unit="m" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 91 -->
     <ScalarVariable name="table_x_min" valueReference="236" causality="parameter" variability="fixed" initial="exact" description="Table extent north, lower edge (no table when table_x_min &gt;= table_x_max)">
       <Real unit="m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 92 -->
     <ScalarVariable name="table_x_max" valueReference="237" causality="parameter" variability="fixed" initial="exact" description="Table extent north, upper edge">
       <Real unit="m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 93 -->
     <ScalarVariable name="table_y_min" valueReference="238" causality="parameter" variability="fixed" initial="exact" description="Table extent east, lower edge (no table when table_y_min &gt;= table_y_max)">
       <Real unit="m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 94 -->
     <ScalarVariable name="table_y_max" valueReference="239" causality="parameter" variability="fixed" initial="exact" description="Table extent east, upper edge">
       <Real unit="m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 95 -->
     <ScalarVariable name="ceiling_present" valueReference="240" causality="parameter" variability="fixed" initial="exact" description="Is there a ceiling at ceiling_altitude (its effect applies when surface_effects &gt; 0)?">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 96 -->
     <ScalarVariable name="ceiling_altitude" valueReference="241" causality="parameter" variability="fixed" initial="exact" description="Altitude (-z NED) of the ceiling">
       <Real unit="m" min="-10000.0" max="10000.0" start="100.0"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 97 -->
     <ScalarVariable name="ground_effect_kb" valueReference="242" causality="parameter" variability="fixed" initial="exact" description="Body coefficient K_b of the multirotor ground-effect model (surface_effects = 2)">
       <Real unit="1" min="0.0" max="100.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 98 -->
     <ScalarVariable name="ceiling_k1" valueReference="243" causality="parameter" variability="fixed" initial="exact" description="K1 of the ceiling model T_ICE/T_OCE = 1/(1 - (R/(z + K2))^2/K1)">
       <Real unit="1" min="0.001" max="1000.0" start="6.924"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 99 -->
     <ScalarVariable name="ceiling_k2" valueReference="244" causality="parameter" variability="fixed" initial="exact" description="K2 of the ceiling model (a length)">
       <Real unit="m" min="0.0" max="10.0" start="0.03782"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 100 -->
     <ScalarVariable name="ground_contact" valueReference="245" causality="parameter" variability="fixed" initial="exact" description="Model the landing gear&apos;s contact with the ground plane and the table top (four feet, spring-damper and friction)">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 101 -->
     <ScalarVariable name="gear_radius" valueReference="246" causality="parameter" variability="fixed" initial="exact" description="Horizontal distance of each foot from the centre (feet under the arms)">
       <Real unit="m" min="0.0" max="10.0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 102 -->
     <ScalarVariable name="gear_depth" valueReference="247" causality="parameter" variability="fixed" initial="exact" description="Depth of the feet below the centre of mass along z_body">
       <Real unit="m" min="0.0" max="10.0" start="0.15"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 103 -->
     <ScalarVariable name="contact_stiffness" valueReference="248" causality="parameter" variability="fixed" initial="exact" description="Normal stiffness of each foot">
       <Real unit="N/m" min="0.0" max="100000000.0" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 104 -->
     <ScalarVariable name="contact_damping" valueReference="249" causality="parameter" variability="fixed" initial="exact" description="Normal damping of each foot (the force is clipped at zero: no pull)">
       <Real unit="N.s/m" min="0.0" max="1000000.0" start="250.0"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 105 -->
     <ScalarVariable name="friction_coefficient" valueReference="250" causality="parameter" variability="fixed" initial="exact" description="Coulomb friction coefficient of the feet">
       <Real unit="1" min="0.0" max="10.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 106 -->
     <ScalarVariable name="friction_slip_speed" valueReference="251" causality="parameter" variability="fixed" initial="exact" description="Slip speed of the regularized Coulomb friction">
       <Real unit="m/s" min="1e-6" max="10.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 107 -->
     <ScalarVariable name="powertrain" valueReference="252" causality="parameter" variability="fixed" initial="exact" description="Model each rotor&apos;s brushless motor, its speed controller (PI on speed, duty cycle in [0, 1]) and the battery, the rotor speeds driven by the torque balance (true), or the first-order lag of motor_time_constant (false); with true, motor_time_constant is the speed controllers&apos; closed-loop time constant">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 108 -->
     <ScalarVariable name="motor_kt" valueReference="253" causality="parameter" variability="fixed" initial="exact" description="Motor torque constant Kt = back-EMF constant, 60/(2 pi Kv) for Kv in rpm/V (default: the KDE2814XF-775, Kv = 775 rpm/V)">
       <Real unit="N.m/A" min="1e-6" max="10.0" start="0.012321673013566091"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 109 -->
     <ScalarVariable name="motor_resistance" valueReference="254" causality="parameter" variability="fixed" initial="exact" description="Motor winding resistance, with the speed controller&apos;s">
       <Real unit="Ohm" min="1e-6" max="100.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 110 -->
     <ScalarVariable name="motor_no_load_current" valueReference="255" causality="parameter" variability="fixed" initial="exact" description="Motor no-load current I0: the shaft loses Kt*I0 to friction and iron losses">
       <Real unit="A" min="0.0" max="1000.0" start="0.31"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 111 -->
     <ScalarVariable name="battery_cells_series" valueReference="256" causality="parameter" variability="fixed" initial="exact" description="Battery cells in series">
       <Integer min="1" max="100" start="6"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 112 -->
     <ScalarVariable name="battery_cells_parallel" valueReference="257" causality="parameter" variability="fixed" initial="exact" description="Battery strings of cells in parallel">
       <Integer min="1" max="1000" start="12"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 113 -->
     <ScalarVariable name="battery_cell_capacity" valueReference="258" causality="parameter" variability="fixed" initial="exact" description="Capacity of one cell (1 mAh = 3.6 A.s)">
       <Real unit="A.s" min="0.001" max="10000000.0" start="3060.0"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 114 -->
     <ScalarVariable name="battery_cell_r0" valueReference="259" causality="parameter" variability="fixed" initial="exact" description="Series resistance of one cell">
       <Real unit="Ohm" min="0.0" max="10.0" start="0.07446"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 115 -->
     <ScalarVariable name="battery_cell_r1" valueReference="260" causality="parameter" variability="fixed" initial="exact" description="Resistance of one cell&apos;s RC pair (0: none)">
       <Real unit="Ohm" min="0.0" max="10.0" start="0.04669"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 116 -->
     <ScalarVariable name="battery_cell_c1" valueReference="261" causality="parameter" variability="fixed" initial="exact" description="Capacitance of one cell&apos;s RC pair">
       <Real unit="F" min="1e-6" max="1000000000.0" start="703.6"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 117 -->
     <ScalarVariable name="battery_cell_cutoff" valueReference="262" causality="parameter" variability="fixed" initial="exact" description="Cut-off voltage per cell: the speed controllers draw no more power than holds the battery voltage at cells_series times this">
       <Real unit="V" min="0.0" max="5.0" start="3.0"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 118 -->
     <ScalarVariable name="battery_initial_soc" valueReference="263" causality="parameter" variability="fixed" initial="exact" description="State of charge at initialization">
       <Real unit="1" min="0.0" max="1.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 119 -->
     <ScalarVariable name="x0" valueReference="220" causality="parameter" variability="fixed" initial="exact" description="Initial position north (NED)">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 120 -->
     <ScalarVariable name="y0" valueReference="221" causality="parameter" variability="fixed" initial="exact" description="Initial position east (NED)">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 121 -->
     <ScalarVariable name="z0" valueReference="222" causality="parameter" variability="fixed" initial="exact" description="Initial position down (NED; -altitude)">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 122 -->
     <ScalarVariable name="u0" valueReference="223" causality="parameter" variability="fixed" initial="exact" description="Initial velocity along body x">
       <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 123 -->
     <ScalarVariable name="v0" valueReference="224" causality="parameter" variability="fixed" initial="exact" description="Initial velocity along body y">
       <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 124 -->
     <ScalarVariable name="w0" valueReference="225" causality="parameter" variability="fixed" initial="exact" description="Initial velocity along body z">
       <Real unit="m/s" min="-250.0" max="250.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 125 -->
     <ScalarVariable name="phi0" valueReference="226" causality="parameter" variability="fixed" initial="exact" description="Initial roll angle">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 126 -->
     <ScalarVariable name="theta0" valueReference="227" causality="parameter" variability="fixed" initial="exact" description="Initial pitch angle">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 127 -->
     <ScalarVariable name="psi0" valueReference="228" causality="parameter" variability="fixed" initial="exact" description="Initial yaw angle">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 128 -->
     <ScalarVariable name="p0" valueReference="229" causality="parameter" variability="fixed" initial="exact" description="Initial roll rate">
       <Real unit="rad/s" displayUnit="deg/s" min="-200.0" max="200.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 129 -->
     <ScalarVariable name="q0" valueReference="230" causality="parameter" variability="fixed" initial="exact" description="Initial pitch rate">
       <Real unit="rad/s" displayUnit="deg/s" min="-200.0" max="200.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 130 -->
     <ScalarVariable name="r0" valueReference="231" causality="parameter" variability="fixed" initial="exact" description="Initial yaw rate">
       <Real unit="rad/s" displayUnit="deg/s" min="-200.0" max="200.0" start="0.0"/>
     </ScalarVariable>
@@ -647,51 +659,51 @@
       <Unknown index="64" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2" dependencies="1 72"/>
-      <Unknown index="3" dependencies="1 17 18 19 41 45 49 69 72 73 78 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="4" dependencies="1 17 18 19 41 45 49 69 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="6" dependencies="5 72"/>
-      <Unknown index="7" dependencies="5 17 18 19 42 46 50 69 72 73 78 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="8" dependencies="5 17 18 19 42 46 50 69 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="10" dependencies="9 72"/>
-      <Unknown index="11" dependencies="9 17 18 19 43 47 51 69 72 73 78 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="12" dependencies="9 17 18 19 43 47 51 69 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="14" dependencies="13 72"/>
-      <Unknown index="15" dependencies="13 17 18 19 44 48 52 69 72 73 78 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="16" dependencies="13 17 18 19 44 48 52 69 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="20" dependencies="116"/>
-      <Unknown index="21" dependencies="117"/>
-      <Unknown index="22" dependencies="118"/>
-      <Unknown index="23" dependencies="118"/>
-      <Unknown index="24" dependencies="119"/>
-      <Unknown index="25" dependencies="120"/>
-      <Unknown index="26" dependencies="121"/>
-      <Unknown index="27" dependencies="125"/>
-      <Unknown index="28" dependencies="126"/>
-      <Unknown index="29" dependencies="127"/>
-      <Unknown index="30" dependencies="122 123 124"/>
-      <Unknown index="31" dependencies="122 123 124"/>
-      <Unknown index="32" dependencies="122 123 124"/>
-      <Unknown index="33" dependencies="119 120 121 122 123 124"/>
-      <Unknown index="34" dependencies="119 120 121 122 123 124"/>
-      <Unknown index="35" dependencies="119 120 121 122 123 124"/>
-      <Unknown index="36" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 65 69 72 73 75 76 77 78 79 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="37" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 65 69 72 73 75 76 77 78 79 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="38" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 65 69 72 73 75 76 77 78 79 80 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="39" dependencies="122 123 124"/>
-      <Unknown index="40" dependencies="86 87 88 89 90 91 97 98 99 100 101 102 103 116 117 118 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="53" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="54" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="55" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="56" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="57" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="58" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="59" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="60" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="61" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="62" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="63" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
-      <Unknown index="64" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 78 81 82 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 119 120 121 122 123 124 125 126 127"/>
+      <Unknown index="2" dependencies="1 75"/>
+      <Unknown index="3" dependencies="1 17 18 19 41 45 49 69 70 71 72 75 76 81 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="4" dependencies="1 17 18 19 41 45 49 69 70 71 72 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="6" dependencies="5 75"/>
+      <Unknown index="7" dependencies="5 17 18 19 42 46 50 69 70 71 72 75 76 81 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="8" dependencies="5 17 18 19 42 46 50 69 70 71 72 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="10" dependencies="9 75"/>
+      <Unknown index="11" dependencies="9 17 18 19 43 47 51 69 70 71 72 75 76 81 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="12" dependencies="9 17 18 19 43 47 51 69 70 71 72 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="14" dependencies="13 75"/>
+      <Unknown index="15" dependencies="13 17 18 19 44 48 52 69 70 71 72 75 76 81 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="16" dependencies="13 17 18 19 44 48 52 69 70 71 72 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="20" dependencies="119"/>
+      <Unknown index="21" dependencies="120"/>
+      <Unknown index="22" dependencies="121"/>
+      <Unknown index="23" dependencies="121"/>
+      <Unknown index="24" dependencies="122"/>
+      <Unknown index="25" dependencies="123"/>
+      <Unknown index="26" dependencies="124"/>
+      <Unknown index="27" dependencies="128"/>
+      <Unknown index="28" dependencies="129"/>
+      <Unknown index="29" dependencies="130"/>
+      <Unknown index="30" dependencies="125 126 127"/>
+      <Unknown index="31" dependencies="125 126 127"/>
+      <Unknown index="32" dependencies="125 126 127"/>
+      <Unknown index="33" dependencies="122 123 124 125 126 127"/>
+      <Unknown index="34" dependencies="122 123 124 125 126 127"/>
+      <Unknown index="35" dependencies="122 123 124 125 126 127"/>
+      <Unknown index="36" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 65 69 70 71 72 75 76 78 79 80 81 82 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="37" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 65 69 70 71 72 75 76 78 79 80 81 82 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="38" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 65 69 70 71 72 75 76 78 79 80 81 82 83 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="39" dependencies="125 126 127"/>
+      <Unknown index="40" dependencies="89 90 91 92 93 94 100 101 102 103 104 105 106 119 120 121 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="53" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="54" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="55" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="56" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="57" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="58" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="59" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="60" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="61" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="62" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="63" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
+      <Unknown index="64" dependencies="1 5 9 13 17 18 19 41 42 43 44 45 46 47 48 49 50 51 52 69 70 71 72 73 74 75 76 81 84 85 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 122 123 124 125 126 127 128 129 130"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

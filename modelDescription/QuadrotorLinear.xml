@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorLinear" guid="{7efaa826-d529-51fe-8d07-b697da9b206d}" description="The paper&apos;s simplified linear quadrotor (Bibik et al., WUT): Quadrotor.fmu&apos;s plant trimmed at initialization for the flight condition of trim_speed, trim_climb_rate and trim_track on its load map, linearized there and stepped exactly; Quadrotor.fmu&apos;s variable names and units, absolute outputs" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c&apos;s, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="QuadrotorLinear" guid="{ab53d823-fc17-5480-a769-ce8e4b4471ba}" description="The paper&apos;s simplified linear quadrotor (Bibik et al., WUT): Quadrotor.fmu&apos;s plant trimmed at initialization for the flight condition of trim_speed, trim_climb_rate and trim_track on its load map, linearized there and stepped exactly; Quadrotor.fmu&apos;s variable names and units, absolute outputs" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c&apos;s, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="QuadrotorLinear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -233,78 +233,90 @@
       <Real unit="m" min="0.001" max="10.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 45 -->
+    <ScalarVariable name="layout" valueReference="264" causality="parameter" variability="fixed" initial="exact" description="Rotor layout: 1 x (the paper&apos;s: rotor 1 front-right, 2 rear-right, 3 rear-left, 4 front-left), 2 + (rotor 1 front, 2 right, 3 rear, 4 left), each rotor arm_length from the centre of mass">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="rotor_height" valueReference="265" causality="parameter" variability="fixed" initial="exact" description="Height of the rotor planes above the centre of mass (the hubs at z = -rotor_height in body axes)">
+      <Real unit="m" min="0.0" max="10.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="spin_mirrored" valueReference="266" causality="parameter" variability="fixed" initial="exact" description="Spin pattern: false the paper&apos;s (rotors 1 and 3 clockwise seen from above, 2 and 4 counter-clockwise), true mirrored (rotor 1 counter-clockwise)">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 48 -->
     <ScalarVariable name="rotor_inertia" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Spin inertia of one rotor with its motor bell">
       <Real unit="kg.m2" min="0.0" max="1.0" start="0.00035"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 49 -->
     <ScalarVariable name="motor_time_constant" valueReference="206" causality="parameter" variability="fixed" initial="exact" description="First-order motor lag time constant (0 = ideal motor)">
       <Real unit="s" min="0.0" max="10.0" start="0.03"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 50 -->
     <ScalarVariable name="omega_max" valueReference="207" causality="parameter" variability="fixed" initial="exact" description="Upper limit of rotor speed">
       <Real unit="rad/s" displayUnit="rpm" min="1.0" max="10000.0" start="1200.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 51 -->
     <ScalarVariable name="rho" valueReference="208" causality="parameter" variability="fixed" initial="exact" description="Air density">
       <Real unit="kg/m3" min="0.001" max="10.0" start="1.225"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 52 -->
     <ScalarVariable name="g" valueReference="209" causality="parameter" variability="fixed" initial="exact" description="Gravitational acceleration (along +z NED)">
       <Real unit="m/s2" min="0.0" max="100.0" start="9.80665"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 53 -->
     <ScalarVariable name="drag_area_x" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body x">
       <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 54 -->
     <ScalarVariable name="drag_area_y" valueReference="211" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body y">
       <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 55 -->
     <ScalarVariable name="drag_area_z" valueReference="212" causality="parameter" variability="fixed" initial="exact" description="Fuselage drag area CD*A along body z">
       <Real unit="m2" min="0.0" max="100.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 56 -->
     <ScalarVariable name="rotor_model" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="Rotor load model: 1 quadratic (T = k_thrust*Omega^2, Q = k_torque*Omega^2), 2 load map (interpolated in loadmap_file, C1 cubic), 3 blade-element model solved at every evaluation (slow)">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 57 -->
     <ScalarVariable name="six_component_loads" valueReference="214" causality="parameter" variability="fixed" initial="exact" description="Use all six rotor loads (true) or the paper&apos;s four: thrust, H-force, torque, rolling moment (false)">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 58 -->
     <ScalarVariable name="k_thrust" valueReference="215" causality="parameter" variability="fixed" initial="exact" description="Quadratic thrust coefficient (rotor_model = 1)">
       <Real unit="N.s2/rad2" min="1e-12" max="1.0" start="5.251441325496528e-5"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 59 -->
     <ScalarVariable name="k_torque" valueReference="216" causality="parameter" variability="fixed" initial="exact" description="Quadratic torque coefficient (rotor_model = 1)">
       <Real unit="N.m.s2/rad2" min="0.0" max="1.0" start="9.640108333333333e-7"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 60 -->
     <ScalarVariable name="loadmap_file" valueReference="217" causality="parameter" variability="fixed" initial="exact" description="Load-map file, relative to the FMU&apos;s resources directory (rotor_model = 2 and 3): binary (loadmap_15x4.bin, the default) or JSON (loadmap_15x4.json, the same map)">
       <String start="loadmap_15x4.bin"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 61 -->
     <ScalarVariable name="x0" valueReference="220" causality="parameter" variability="fixed" initial="exact" description="Initial position north (NED)">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 62 -->
     <ScalarVariable name="y0" valueReference="221" causality="parameter" variability="fixed" initial="exact" description="Initial position east (NED)">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 63 -->
     <ScalarVariable name="z0" valueReference="222" causality="parameter" variability="fixed" initial="exact" description="Initial position down (NED; -altitude)">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 64 -->
     <ScalarVariable name="trim_speed" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="Horizontal speed over the ground of the trimmed flight the model is linearized about">
       <Real unit="m/s" min="0.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 65 -->
     <ScalarVariable name="trim_climb_rate" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="Rate of climb of the trimmed flight (positive up)">
       <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 66 -->
     <ScalarVariable name="trim_track" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="Track over the ground of the trimmed flight, from north towards east; the nose points along it">
       <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0.0"/>
     </ScalarVariable>
@@ -345,38 +357,38 @@
       <Unknown index="39" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="3" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="4" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="6" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="7" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="8" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="10" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="11" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="12" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="14" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="15" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="16" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="20" dependencies="58"/>
-      <Unknown index="21" dependencies="59"/>
-      <Unknown index="22" dependencies="60"/>
-      <Unknown index="23" dependencies="60"/>
-      <Unknown index="24" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="25" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="26" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="27" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="28" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="29" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="30" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="31" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="32" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="33" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="34" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="35" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="36" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="37" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="38" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
-      <Unknown index="39" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 61 62 63"/>
+      <Unknown index="2" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="3" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="4" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="6" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="7" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="8" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="10" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="11" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="12" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="14" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="15" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="16" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="20" dependencies="61"/>
+      <Unknown index="21" dependencies="62"/>
+      <Unknown index="22" dependencies="63"/>
+      <Unknown index="23" dependencies="63"/>
+      <Unknown index="24" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="25" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="26" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="27" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="28" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="29" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="30" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="31" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="32" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="33" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="34" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="35" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="36" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="37" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="38" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
+      <Unknown index="39" dependencies="1 5 9 13 17 18 19 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -585,7 +585,7 @@ fn ranges() -> Vec<(&'static str, &'static str, Option<f64>, Option<f64>)> {
 }
 
 /// The plant's ranges docs/ARCHITECTURE.md §5.3 states (mass 1 g…10 t,
-/// inertias 10⁻⁹…10⁴ kg·m², arm 1 mm…10 m, ρ 10⁻³…10 kg/m³, k_thrust
+/// inertias 10⁻⁹…10⁴ kg·m², arm 1 mm…10 m, rotor height 0…10 m, ρ 10⁻³…10 kg/m³, k_thrust
 /// 10⁻¹²…1, omega_max 1…10⁴ rad/s, max_step 1 µs…1 s, the initial
 /// velocities ±250 m/s and rates ±200 rad/s), against the rows.
 #[test]
@@ -595,6 +595,7 @@ fn the_plants_rows_carry_the_ranges_section_5_3_states() {
         ("Ixx", 1e-9, 1e4),
         ("Izz", 1e-9, 1e4),
         ("arm_length", 1e-3, 10.0),
+        ("rotor_height", 0.0, 10.0),
         ("rho", 1e-3, 10.0),
         ("k_thrust", 1e-12, 1.0),
         ("omega_max", 1.0, 1e4),

@@ -151,6 +151,42 @@ fn quadratic_hover_is_integrators_and_motor_lags() {
     );
 }
 
+/// A "+" vehicle (rotor 1 front, 2 right, 3 rear, 4 left, each at l):
+/// quadratic rotors, no drag, hover. The trim has four equal speeds (the
+/// moments cancel pairwise), and the roll and pitch effectiveness are those
+/// of rotors at l on the axes: a thrust T = k_T Ω² at r = (x, y, 0) gives
+/// the moment (−y T, x T, 0), so ∂ṗ/∂Ω_2 = −2 l k_T Ω/Ixx, ∂ṗ/∂Ω_4 =
+/// +2 l k_T Ω/Ixx, ∂q̇/∂Ω_1 = +2 l k_T Ω/Iyy, and rotors 1 and 3 do not
+/// roll. Tolerances: the trim's Newton stops at 1e-12, and central
+/// differences are exact for the quadratic thrust, so 1e-9 relative.
+#[test]
+fn a_plus_vehicle_trims_level_and_rolls_on_its_side_rotors() {
+    let mut m = quadratic_plant_without_drag();
+    m.parameters_mut().rotors.layout = quadrotor_plant::Layout::Plus;
+    let t = trim(&m, &FlightCondition::hover()).unwrap();
+    let o = t.omega();
+    for w in o {
+        assert!((w - o[0]).abs() < 1e-9 * o[0], "{o:?}");
+    }
+    let l = linearize(&m, &t).unwrap();
+    let p = m.parameters();
+    let (arm, k_t, [ixx, iyy, _]) = (p.rotors.arm_length, p.rotors.k_thrust, p.vehicle.inertia);
+    let e = 2.0 * arm * k_t * o[0];
+    let i = |n: &str| l.state_index(n).unwrap();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1e-3);
+    assert!(
+        close(l.a[(i("p"), i("omega_2"))], -e / ixx),
+        "{}",
+        l.a[(i("p"), i("omega_2"))]
+    );
+    assert!(close(l.a[(i("p"), i("omega_4"))], e / ixx));
+    assert!(close(l.a[(i("q"), i("omega_1"))], e / iyy));
+    assert!(close(l.a[(i("q"), i("omega_3"))], -e / iyy));
+    for (rate, rotor) in [("p", "omega_1"), ("p", "omega_3"), ("q", "omega_2"), ("q", "omega_4")] {
+        assert!(l.a[(i(rate), i(rotor))].abs() < 1e-9 * e / ixx, "{rate}/{rotor}");
+    }
+}
+
 /// With the map rotors the heave pole is λ = 4 (∂T/∂V_ax)(∂V_ax/∂w)/m =
 /// 4 (∂T/∂V_ax)/m (V_ax = −w: a descent makes air enter from below), the
 /// derivative taken from the map itself. 1 %: the map is interpolated

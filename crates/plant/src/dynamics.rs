@@ -39,7 +39,6 @@ use nalgebra::{Quaternion, Vector3};
 
 use super::airframe::{fuselage_drag, gravity_body};
 use super::contact::{ContactLoads, LandingGear};
-use super::geometry::SPIN;
 use super::motor::{clamp_command, lag_rates};
 use super::params::VehicleParams;
 use super::powertrain::{Electrical, Operating, PowertrainDerivative, PowertrainParams, PowertrainState, RotorFaults};
@@ -406,7 +405,14 @@ fn assemble(
     omega_dot: &[f64; 4],
 ) -> Loads {
     let vehicle = p.vehicle;
-    let moment = rotors.moment + rotor_inertia_moment(&s.rates, omega, omega_dot, vehicle.rotor_inertia);
+    let moment = rotors.moment
+        + rotor_inertia_moment(
+            &s.rates,
+            omega,
+            omega_dot,
+            vehicle.rotor_inertia,
+            &p.rotors.inputs.geometry().spin_signs(),
+        );
     let rho = p.rotors.inputs.rho;
     let aerodynamic = rotors.force + fuselage_drag(&(s.velocity - wind_b), rho, &vehicle.drag_area);
     let weight = gravity_body(q, vehicle.mass, vehicle.g);
@@ -431,14 +437,22 @@ fn assemble(
 /// inertial load, docs/ARCHITECTURE.md §2.1): the gyroscopic moment −ω_b × h_r
 /// of the spin momentum h_r = J_r (Σ s_i Ω_i) z_body, and the reaction of
 /// their spin-up −J_r (Σ s_i Ω̇_i) z_body, for body rates `rates` [rad/s],
-/// rotor speeds `omega` [rad/s], their rates `omega_dot` [rad/s²] and the
-/// spin inertia `j_r` of one rotor [kg·m²].
-pub fn rotor_inertia_moment(rates: &Vector3<f64>, omega: &[f64; 4], omega_dot: &[f64; 4], j_r: f64) -> Vector3<f64> {
+/// rotor speeds `omega` [rad/s], their rates `omega_dot` [rad/s²], the
+/// spin inertia `j_r` of one rotor [kg·m²] and the rotors' spin signs
+/// `spin` (s_i = +1 clockwise seen from above,
+/// [`crate::RotorLoadInputs::geometry`]).
+pub fn rotor_inertia_moment(
+    rates: &Vector3<f64>,
+    omega: &[f64; 4],
+    omega_dot: &[f64; 4],
+    j_r: f64,
+    spin: &[f64; 4],
+) -> Vector3<f64> {
     let mut spin_momentum = 0.0; // Σ s_i Ω_i [rad/s]
     let mut spin_accel = 0.0; // Σ s_i Ω̇_i [rad/s²]
     for i in 0..4 {
-        spin_momentum += SPIN[i].sign() * omega[i];
-        spin_accel += SPIN[i].sign() * omega_dot[i];
+        spin_momentum += spin[i] * omega[i];
+        spin_accel += spin[i] * omega_dot[i];
     }
     let h_r = Vector3::new(0.0, 0.0, j_r * spin_momentum);
     let mut m = -rates.cross(&h_r);
@@ -484,6 +498,23 @@ mod tests {
                 ..s
             })
         }
+    }
+
+    /// The gyroscopic moment −ω_b × h_r and the spin-up reaction follow
+    /// the spin signs: mirrored spins (every s_i negated) give the moment's
+    /// negative, exactly (each term is a product with s_i = ±1).
+    #[test]
+    fn mirrored_spins_negate_the_rotor_inertia_moment() {
+        let rates = Vector3::new(0.3, -0.2, 0.1);
+        let (omega, omega_dot) = ([610.0, 590.0, 605.0, 580.0], [10.0, -5.0, 3.0, 0.0]);
+        let paper = crate::geometry::RotorGeometry::of(crate::geometry::Layout::X, 0.3, 0.0, false);
+        let mirrored = crate::geometry::RotorGeometry::of(crate::geometry::Layout::X, 0.3, 0.0, true);
+        let a = rotor_inertia_moment(&rates, &omega, &omega_dot, 3.5e-4, &paper.spin_signs());
+        let b = rotor_inertia_moment(&rates, &omega, &omega_dot, 3.5e-4, &mirrored.spin_signs());
+        assert_eq!(a, -b);
+        // h_r = J_r (Σ s_i Ω_i) z_body, with Σ s_i Ω_i = 610 − 590 + 605 − 580 = 45 rad/s
+        let h = 3.5e-4 * 45.0;
+        assert!((a.x - (-rates.y * h)).abs() < 1e-15 && (a.y - rates.x * h).abs() < 1e-15);
     }
 
     fn hover(omega: f64) -> (PlantState, Inputs) {

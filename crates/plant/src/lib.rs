@@ -8,7 +8,8 @@
 //!   loads' inputs, the gear, the initial conditions) with units, defaults
 //!   and their sources.
 //! * `frames` — NED/FRD conventions, quaternion ⇄ ZYX Euler angles.
-//! * `geometry` — rotor positions and spin directions (x configuration).
+//! * `geometry` — rotor positions and spin directions ("x" or "+", the
+//!   rotors' height, the spin pattern).
 //! * `inflow` — per-rotor inflow from body velocity, rates and wind (eq. 4).
 //! * `rotor_models` — the rotor-model interface [`RotorModel`] and its
 //!   quadratic, load-map and blade-element implementations.
@@ -61,7 +62,7 @@ pub use dynamics::{
     Plant, PlantDerivative, PlantState,
 };
 pub use frames::{cos_inclination, euler_from_quaternion, quaternion_from_euler, wrap_angle};
-pub use geometry::{rotor_positions, Spin, SPIN};
+pub use geometry::{rotor_positions, Layout, RotorGeometry, Spin, SPIN};
 pub use inflow::{rotor_inflow, RotorInflow};
 pub use interface::PlantVariables;
 pub use params::{

@@ -42,7 +42,6 @@
 //!   reaches 19.9 m/s; with a bare-fuselage 0.05 m² it would reach 53 m/s.
 
 use crate::contact::LandingGear;
-use crate::geometry::rotor_positions;
 use crate::interface::{Kind, PARAMETERS};
 use crate::powertrain::PowertrainParams;
 use crate::rotor_loads::RotorLoadInputs;
@@ -203,7 +202,7 @@ impl Parameters {
         self.powertrain.battery.check_counts()?;
         let s = &self.rotors.surroundings;
         s.validate()?;
-        s.check_factors(&rotor_positions(self.rotors.arm_length))
+        s.check_factors(&self.rotors.geometry().positions)
     }
 
     /// Rotor speed at which the quadratic model hovers [rad/s].

@@ -18,7 +18,7 @@ use nalgebra::Vector3;
 
 use super::aero_data::RotorAero;
 use super::dynamics::{Events, Excursion, Fault};
-use super::geometry::{rotor_positions, SPIN};
+use super::geometry::{Layout, RotorGeometry};
 use super::inflow::rotor_inflow;
 use super::params::{DEFAULT_ARM_LENGTH, DEFAULT_K_THRUST, DEFAULT_K_TORQUE, SEA_LEVEL_DENSITY};
 use super::rigid_body::RigidBodyState;
@@ -27,13 +27,22 @@ use super::rotor_models::{QuadraticRotor, RotorModel, RotorModelKind};
 use super::surfaces::Surroundings;
 
 /// Everything a rotor-load evaluation reads besides its arguments, and the
-/// key of the memo (`RotorMemo`): the rotor geometry, the air, the
+/// key of the memo (`RotorMemo`): the rotor geometry (layout, arm,
+/// height, spins), the air, the
 /// quadratic model's coefficients, the rotor model, the load components and
 /// the surfaces near the rotors. Defaults and their sources: `params.rs`.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RotorLoadInputs {
+    /// The arrangement of the rotors, "x" or "+" (docs/ARCHITECTURE.md §1.3).
+    pub layout: Layout,
     /// Distance from the centre of mass to each rotor axis \[m\].
     pub arm_length: f64,
+    /// Height of the rotor planes above the centre of mass \[m\] (≥ 0: the
+    /// hubs at z = −h in body FRD).
+    pub rotor_height: f64,
+    /// The spins mirrored: rotor 1 counter-clockwise seen from above (true)
+    /// or clockwise, the paper's (false).
+    pub spin_mirrored: bool,
     /// Air density [kg/m³] (the fuselage drag reads it too).
     pub rho: f64,
     /// Quadratic thrust coefficient: T = k_T Ω² [N/(rad/s)²].
@@ -52,7 +61,10 @@ pub struct RotorLoadInputs {
 impl Default for RotorLoadInputs {
     fn default() -> Self {
         RotorLoadInputs {
+            layout: Layout::X,
             arm_length: DEFAULT_ARM_LENGTH,
+            rotor_height: 0.0,
+            spin_mirrored: false,
             rho: SEA_LEVEL_DENSITY,
             k_thrust: DEFAULT_K_THRUST,
             k_torque: DEFAULT_K_TORQUE,
@@ -74,6 +86,12 @@ pub struct Rotors<'a> {
 }
 
 impl RotorLoadInputs {
+    /// The rotors' hub positions and spins from `layout`, `arm_length`,
+    /// `rotor_height` and `spin_mirrored` (docs/ARCHITECTURE.md §1.3).
+    pub fn geometry(&self) -> RotorGeometry {
+        RotorGeometry::of(self.layout, self.arm_length, self.rotor_height, self.spin_mirrored)
+    }
+
     /// Run `f` with the rotor model `rotor_model` selects, made from these
     /// inputs and the load-map data `aero` alone (docs/ARCHITECTURE.md §2.3):
     /// [`QuadraticRotor`] from `k_thrust` and `k_torque`, the map, or the
@@ -129,7 +147,8 @@ pub fn rotor_loads_body(
     present: &[bool; 4],
 ) -> Result<(RotorTotals, Events), Fault> {
     let inputs = r.inputs;
-    let positions = rotor_positions(inputs.arm_length);
+    let geometry = inputs.geometry();
+    let positions = geometry.positions;
     let mut totals = RotorTotals {
         force: Vector3::zeros(),
         moment: Vector3::zeros(),
@@ -167,7 +186,7 @@ pub fn rotor_loads_body(
         if surfaces {
             sample.loads.thrust *= factors[i];
         }
-        let (f, m) = sample.loads.to_body(&inflow, SPIN[i], six);
+        let (f, m) = sample.loads.to_body(&inflow, geometry.spins[i], six);
         totals.force += f;
         totals.moment += m + positions[i].cross(&f);
         totals.thrust[i] = sample.loads.thrust;
@@ -275,5 +294,157 @@ impl RotorMemo {
     /// How many evaluations were taken from the memo.
     pub(crate) fn hits(&self) -> u64 {
         self.hits.get()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inflow::RotorInflow;
+    use crate::rotor::RotorLoads;
+    use crate::rotor_models::RotorSample;
+
+    /// Thrust k_T Ω², torque k_Q Ω² and a constant H-force `h_force` \[N\]
+    /// (the quadratic model has none): loads whose moments about the
+    /// centre of mass follow from r × F by hand.
+    struct WithHForce {
+        h_force: f64,
+    }
+
+    const K_T: f64 = 5e-5;
+    const K_Q: f64 = 1e-6;
+
+    impl RotorModel for WithHForce {
+        fn loads(&self, omega: f64, _: &RotorInflow, _: f64, _: bool) -> Result<RotorSample, String> {
+            Ok(RotorSample {
+                loads: RotorLoads {
+                    thrust: K_T * omega * omega,
+                    torque: K_Q * omega * omega,
+                    h_force: self.h_force,
+                    ..Default::default()
+                },
+                clamped: false,
+            })
+        }
+    }
+
+    fn totals(inputs: &RotorLoadInputs, h_force: f64, omega: [f64; 4], velocity: [f64; 3]) -> RotorTotals {
+        let model = WithHForce { h_force };
+        let mut s = RigidBodyState::at_rest();
+        s.velocity = Vector3::from(velocity);
+        let r = Rotors { inputs, model: &model };
+        rotor_loads_body(&r, &s, &omega, &Vector3::zeros(), &[true; 4])
+            .unwrap()
+            .0
+    }
+
+    fn plus() -> RotorLoadInputs {
+        RotorLoadInputs {
+            layout: Layout::Plus,
+            ..Default::default()
+        }
+    }
+
+    /// 1e-12 N·m: the sums of four products of order 1 N·m round at 1e-16
+    /// relative; the margin covers the differences of near-equal products.
+    const MOMENT: f64 = 1e-12;
+
+    /// "+" with equal rotor speeds: the thrusts' moments cancel pairwise
+    /// (r_1 = −r_3, r_2 = −r_4) and so do the torques (two of each spin):
+    /// a "+" vehicle trims at hover with equal speeds, thrust 4 k_T Ω².
+    #[test]
+    fn plus_hovers_with_equal_rotor_speeds() {
+        let t = totals(&plus(), 0.0, [600.0; 4], [0.0; 3]);
+        assert!(t.moment.norm() < MOMENT, "{}", t.moment);
+        assert_eq!(t.force, Vector3::new(0.0, 0.0, -4.0 * K_T * 600.0 * 600.0));
+    }
+
+    /// "+": a thrust difference ΔT between rotors 4 (left, y = −l) and 2
+    /// (right, y = +l) rolls the body with L = l·ΔT: r × F for F = −T z_body
+    /// at r = (x, y, 0) is (−y T, x T, 0), so L = −l T_2 + l T_4. Rotors 1
+    /// and 3 (on the x axis) add no rolling moment, and the pair 2/4 no
+    /// pitching moment.
+    #[test]
+    fn plus_rolls_on_rotors_2_and_4_only_with_moment_l_delta_t() {
+        let inputs = plus();
+        let l = inputs.arm_length;
+        let (w, dw) = (600.0, 30.0);
+        let t = totals(&inputs, 0.0, [w, w - dw, w, w + dw], [0.0; 3]);
+        let delta_t = K_T * ((w + dw).powi(2) - (w - dw).powi(2));
+        assert!((t.moment.x - l * delta_t).abs() < MOMENT, "{}", t.moment);
+        assert!(t.moment.y.abs() < MOMENT, "{}", t.moment);
+        // rotors 1 and 3 alone: pitch l·(T_1 − T_3), no roll
+        let t = totals(&inputs, 0.0, [w + dw, w, w - dw, w], [0.0; 3]);
+        assert!((t.moment.y - l * delta_t).abs() < MOMENT, "{}", t.moment);
+        assert!(t.moment.x.abs() < MOMENT, "{}", t.moment);
+    }
+
+    /// The reaction of rotor i's torque is −s_i Q_i z_body: speeding up the
+    /// clockwise pair (1, 3) yaws the body negatively with the paper's
+    /// spins and positively with the mirrored ones, by the same amount.
+    #[test]
+    fn mirrored_spins_reverse_the_yaw_moment_of_a_speed_difference() {
+        for layout in [Layout::X, Layout::Plus] {
+            let paper = RotorLoadInputs {
+                layout,
+                ..Default::default()
+            };
+            let mirrored = RotorLoadInputs {
+                spin_mirrored: true,
+                ..paper
+            };
+            let omega = [620.0, 580.0, 620.0, 580.0];
+            let n = 2.0 * K_Q * (620.0f64.powi(2) - 580.0f64.powi(2));
+            let a = totals(&paper, 0.0, omega, [0.0; 3]).moment.z;
+            let b = totals(&mirrored, 0.0, omega, [0.0; 3]).moment.z;
+            assert!((a + n).abs() < MOMENT, "{layout:?}: {a} vs {}", -n);
+            assert!((b - n).abs() < MOMENT, "{layout:?}: {b} vs {n}");
+        }
+    }
+
+    /// Hubs h above the centre of mass (r_i = (x_i, y_i, −h)) and an
+    /// in-plane force F = (F_x, F_y, 0) on each: r × F = (h F_y, −h F_x,
+    /// x F_y − y F_x), so the pitching moment is M = −h Σ F_x. Flying
+    /// forward (u > 0) the H-force points aft, F_x = −H: M = +4 h H, nose
+    /// up (a drag above the centre of mass). The thrusts add nothing at
+    /// equal speeds, and h enters nowhere else.
+    #[test]
+    fn an_h_force_above_the_centre_of_mass_pitches_with_minus_h_sum() {
+        let h_force = 0.8;
+        let base = totals(&RotorLoadInputs::default(), h_force, [600.0; 4], [5.0, 0.0, 0.0]);
+        for layout in [Layout::X, Layout::Plus] {
+            let h = 0.07;
+            let inputs = RotorLoadInputs {
+                layout,
+                rotor_height: h,
+                ..Default::default()
+            };
+            let t = totals(&inputs, h_force, [600.0; 4], [5.0, 0.0, 0.0]);
+            let sum_fx = t.force.x;
+            assert!((sum_fx + 4.0 * h_force).abs() < 1e-15, "{}", t.force);
+            assert!((t.moment.y - (-h * sum_fx)).abs() < MOMENT, "{layout:?}: {}", t.moment);
+            assert!(t.moment.y > 0.0);
+            assert!(t.moment.x.abs() < MOMENT && (t.moment.z - base.moment.z).abs() < MOMENT);
+        }
+        // and in the plane of the centre of mass none
+        assert!(base.moment.y.abs() < MOMENT, "{}", base.moment);
+    }
+
+    /// The geometry is part of the memo's key: a changed layout, height or
+    /// spin pattern is another key.
+    #[test]
+    fn the_geometry_is_in_the_memos_key() {
+        let a = RotorLoadInputs::default();
+        for b in [
+            plus(),
+            RotorLoadInputs { rotor_height: 0.1, ..a },
+            RotorLoadInputs {
+                spin_mirrored: true,
+                ..a
+            },
+        ] {
+            assert_ne!(a, b);
+            assert_ne!(a.geometry(), b.geometry());
+        }
     }
 }

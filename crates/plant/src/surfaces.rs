@@ -63,10 +63,12 @@ pub const MIN_Z_OVER_R: f64 = 0.5;
 pub const MAX_FACTOR: f64 = 10.0;
 
 /// The distances of the multirotor model for rotor hubs at `rotors` (body
-/// axes \[m\], x configuration): d = |r_1 − r_2| between adjacent rotors
-/// and b = |r_1|, the rotor–body distance (the arm) \[m\].
+/// axes \[m\], "x" or "+": in both adjacent rotors are √2·l apart, the
+/// diagonal ones 2l): d = |r_1 − r_2| between adjacent rotors and
+/// b = |(r_1)_xy|, the rotor–body distance in the rotor plane (the arm;
+/// the hubs' common height does not enter) \[m\].
 fn spacing(rotors: &[Vector3<f64>; 4]) -> (f64, f64) {
-    ((rotors[0] - rotors[1]).norm(), rotors[0].norm())
+    ((rotors[0] - rotors[1]).norm(), rotors[0].xy().norm())
 }
 
 /// Which surface-effect model multiplies the rotor thrust.

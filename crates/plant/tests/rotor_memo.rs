@@ -210,9 +210,17 @@ fn every_parameter_changed_between_steps_never_meets_a_stale_memo() {
         }
     }
     assert_eq!(reached, rotor_inputs, "a rotor-load input that changed no step");
-    // the rotor loads read the arm, the air, the rotor model, the surfaces;
-    // not the mass, the gear or the internal step
-    for name in ["arm_length", "rho", "rotor_model", "ceiling_k2"] {
+    // the rotor loads read the geometry, the air, the rotor model, the
+    // surfaces; not the mass, the gear or the internal step
+    for name in [
+        "arm_length",
+        "layout",
+        "rotor_height",
+        "spin_mirrored",
+        "rho",
+        "rotor_model",
+        "ceiling_k2",
+    ] {
         assert!(rotor_inputs.contains(name), "{name} {rotor_inputs:?}");
     }
     for name in ["mass", "gear_radius", "max_step", "loadmap_file"] {

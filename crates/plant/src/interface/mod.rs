@@ -9,8 +9,8 @@
 //!
 //! Value references: inputs 1–7 (8–19: the rotor faults), outputs 100–132
 //! (133–144: the powertrain's), parameters 200–251 (232–251: the surfaces
-//! and the landing gear, docs/ARCHITECTURE.md §2.6–2.7) and 252–263 (the
-//! powertrain, §2.8).
+//! and the landing gear, docs/ARCHITECTURE.md §2.6–2.7), 252–263 (the
+//! powertrain, §2.8) and 264–266 (the rotor layout, height and spins, §1.3).
 
 use std::sync::OnceLock;
 

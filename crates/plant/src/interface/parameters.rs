@@ -25,6 +25,7 @@ use fmi_export::variables::{row, Access, Causality, Dependencies, Initial, Varia
 
 use super::PlantVariables;
 use crate::aero_data::LOADMAP_FILE;
+use crate::geometry::Layout;
 use crate::params::Parameters;
 use crate::powertrain::BatteryParams;
 use crate::quadrotor::{MAX_RATE, MAX_SPEED};
@@ -99,7 +100,7 @@ pub enum Kind {
         get: fn(&Parameters) -> f64,
     },
     /// An Integer code of one of the model's enumerations (`rotor_model`,
-    /// `surface_effects`), with its range.
+    /// `surface_effects`, `layout`), with its range.
     Code {
         /// Smallest and largest code.
         range: (i32, i32),
@@ -311,6 +312,20 @@ parameters! {
     real arm_length 204 {
         "m", [1e-3, 10.0], ROTOR | LINEAR, (rotors.arm_length),
         "Distance from the centre of mass to each rotor axis"
+    }
+    // The rotor geometry (geometry::RotorGeometry, computed from these and
+    // arm_length; docs/ARCHITECTURE.md §1.3).
+    code layout 264 {
+        Layout, [1, 2], ROTOR | LINEAR, (rotors.layout),
+        "Rotor layout: 1 x (the paper's: rotor 1 front-right, 2 rear-right, 3 rear-left, 4 front-left), 2 + (rotor 1 front, 2 right, 3 rear, 4 left), each rotor arm_length from the centre of mass"
+    }
+    real rotor_height 265 {
+        "m", [0.0, 10.0], ROTOR | LINEAR, (rotors.rotor_height),
+        "Height of the rotor planes above the centre of mass (the hubs at z = -rotor_height in body axes)"
+    }
+    switch spin_mirrored 266 {
+        ROTOR | LINEAR, (rotors.spin_mirrored),
+        "Spin pattern: false the paper's (rotors 1 and 3 clockwise seen from above, 2 and 4 counter-clockwise), true mirrored (rotor 1 counter-clockwise)"
     }
     real rotor_inertia 205 {
         "kg.m2", [0.0, 1.0], LINEAR | POWER, (vehicle.rotor_inertia),
