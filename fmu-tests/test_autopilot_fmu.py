@@ -34,7 +34,7 @@ SPEC_OUTPUTS = {
 SPEC_PARAMETERS = ["omega_hover", "w_omega", "omega_min", "omega_max", "max_tilt", "enhanced_altitude", "k_gamma",
                    "enhanced_azimuth", "k_wf", "washout_time_constant", "enhanced_velocity",
                    "thrust_model_radius", "thrust_model_c_ax", "thrust_model_c_ax2", "thrust_model_c_ip2",
-                   "thrust_model_c_axip2", "thrust_model_c_ip4"]
+                   "thrust_model_c_axip2", "thrust_model_c_ip4", "layout", "spin_mirrored"]
 
 
 # ------------------------------------------------------------ the archive ----
@@ -66,6 +66,7 @@ def test_spec_interface(ap_md):
     for name in SPEC_PARAMETERS + gains:
         assert v[name].causality == "parameter" and v[name].variability == "tunable", name
     assert v["enhanced_altitude"].type == "Boolean" and v["enhanced_azimuth"].type == "Boolean"
+    assert v["layout"].type == "Integer" and v["spin_mirrored"].type == "Boolean"
     for x in ap_md.modelVariables:
         assert x.description, x.name
         if x.type == "Real":

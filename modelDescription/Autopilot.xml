@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{0e3ac3b8-10ea-568b-b6a4-277acfea3afb}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{2be9b703-4a05-5b6d-b247-fc8ed57e6af6}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -326,6 +326,14 @@
       <Real unit="1" start="-72.24525"/>
     </ScalarVariable>
     <!-- index 69 -->
+    <ScalarVariable name="layout" valueReference="241" causality="parameter" variability="tunable" initial="exact" description="Rotor layout of the mixer (eq. 7): 1 x (the paper&apos;s: rotor 1 front-right, 2 rear-right, 3 rear-left, 4 front-left), 2 + (rotor 1 front, 2 right, 3 rear, 4 left; roll on rotors 2 and 4, pitch on 1 and 3, weight 0.33*sqrt(2): the moment per unit u_Phi, u_Theta of x)">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="spin_mirrored" valueReference="242" causality="parameter" variability="tunable" initial="exact" description="Spin pattern of the rotors: false the paper&apos;s (rotors 1 and 3 clockwise seen from above), true mirrored (rotor 1 counter-clockwise): the mixer&apos;s yaw column negated">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 71 -->
     <ScalarVariable name="washout_time_constant" valueReference="230" causality="parameter" variability="tunable" initial="exact" description="Time constant tau of the washout filter WoF(s) = tau s / (tau s + 1)">
       <Real unit="s" min="0.0" start="0.1"/>
     </ScalarVariable>

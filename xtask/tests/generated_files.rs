@@ -297,6 +297,8 @@ const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
         ("thrust_model_c_ip2", Parameter, Some("1")),
         ("thrust_model_c_axip2", Parameter, Some("1")),
         ("thrust_model_c_ip4", Parameter, Some("1")),
+        ("layout", Parameter, None),
+        ("spin_mirrored", Parameter, None),
     ]
 };
 
@@ -417,7 +419,9 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
             | Access::Enumeration {
                 get, set: Some(set), ..
             } => {
-                let x = 1 - get(&m);
+                // a neighbouring code: down from the top of the range, else up
+                let x = get(&m);
+                let x = if knob.max == Some(f64::from(x)) { x - 1 } else { x + 1 };
                 set(&mut m, x)
             }
             _ => continue,

@@ -41,7 +41,7 @@ use std::path::Path;
 use super::attitude_control::{pd, YawControl};
 use super::enhancements::{delta_omega_gamma, kinematic_yaw_rate, AzimuthCoupling};
 use super::flight_level::FlightLevel;
-use super::mixer::{Mixer, PITCH, ROLL, YAW};
+use super::mixer::{Mixer, Rows};
 use super::params::AutopilotParams;
 use super::pid::Pid;
 use super::rotor_inflow::delta_omega_velocity;
@@ -311,7 +311,9 @@ impl Autopilot {
         );
 
         // Control Signal Formation.
+        let rows = Rows::of(p.layout, p.spin_mirrored);
         let mix = Mixer::form(
+            &rows,
             p.omega_hover,
             p.w_omega,
             collective,
@@ -325,10 +327,10 @@ impl Autopilot {
         // Anti-windup and the state update.
         let cyc = 1.0 - p.w_omega;
         let sens_collective = [p.w_omega; 4];
-        let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * YAW[i]);
+        let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * rows.yaw[i]);
         // I_u raises a_u, lowers Θ_D, lowers u_Θ; I_v raises Φ_D and u_Φ.
-        let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * PITCH[i]);
-        let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * ROLL[i]);
+        let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * rows.pitch[i]);
+        let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * rows.roll[i]);
         let allow_w = mix.allows(&sens_collective, fl.pid.integral_increment);
         let allow_psi = mix.allows(&sens_yaw, yaw.unlimited.integral_increment);
         let velocity_mode = op.mode == Mode::Velocity;

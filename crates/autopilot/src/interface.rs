@@ -3,7 +3,7 @@
 //! are generated.
 //!
 //! Value references: measured inputs 1–10, operator inputs 11–17, outputs
-//! 100–112, parameters 200–238. Every parameter is `tunable` (gains,
+//! 100–112, parameters 200–242. Every parameter is `tunable` (gains,
 //! limits and switches can be changed during a run; the next fmi2DoStep
 //! uses them). Setters refuse a value that is out of range on its own
 //! (bounds in the table, checked by the export layer, and the setters'
@@ -13,6 +13,7 @@
 use std::sync::OnceLock;
 
 use super::autopilot::{Autopilot, Mode};
+use super::mixer::Layout;
 use fmi_export::fmi2::model_description::{DefaultExperiment, UnitDefinition};
 use fmi_export::variables::{row, Access, Causality, Variability, Variable, VariableTable};
 use fmi_export::Interface;
@@ -623,6 +624,28 @@ fn variables() -> Vec<Variable<A>> {
         "Thrust model: coefficient of the advance ratio to the fourth power",
         c_ip4
     );
+    v.push(row::integer_parameter(
+        "layout",
+        241,
+        Variability::Tunable,
+        (Some(1.0), Some(2.0)),
+        "Rotor layout of the mixer (eq. 7): 1 x (the paper's: rotor 1 front-right, 2 rear-right, 3 rear-left, 4 front-left), 2 + (rotor 1 front, 2 right, 3 rear, 4 left; roll on rotors 2 and 4, pitch on 1 and 3, weight 0.33*sqrt(2): the moment per unit u_Phi, u_Theta of x)",
+        |m| m.params.layout as i32,
+        |m, x| {
+            m.params.layout = Layout::from_code(x)?;
+            Ok(())
+        },
+    ));
+    v.push(boolean(
+        "spin_mirrored",
+        242,
+        "Spin pattern of the rotors: false the paper's (rotors 1 and 3 clockwise seen from above), true mirrored (rotor 1 counter-clockwise): the mixer's yaw column negated",
+        |m| m.params.spin_mirrored,
+        |m, x| {
+            m.params.spin_mirrored = x;
+            Ok(())
+        },
+    ));
     gain!(
         "washout_time_constant",
         230,

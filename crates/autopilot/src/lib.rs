@@ -37,6 +37,7 @@ mod washout;
 
 pub use autopilot::{Autopilot, Measurements, Mode, OperatorInputs, Outputs};
 pub use interface::DOCUMENTATION_HTML;
+pub use mixer::Layout;
 pub use params::AutopilotParams;
 pub use pid::PidGains;
 pub use rotor_inflow::ThrustModel;

@@ -44,6 +44,7 @@
 //! crossovers and margins. Thrust drops with axial inflow in a climb (the
 //! map): the margins leave room for that, and `omega_hover` is a parameter.
 
+use super::mixer::Layout;
 use super::pid::PidGains;
 use super::rotor_inflow::ThrustModel;
 
@@ -144,6 +145,14 @@ pub struct AutopilotParams {
     /// to the default load map (a test in xtask checks that they equal the
     /// command's output to its printed precision).
     pub thrust_model: ThrustModel,
+    /// The rotor layout the mixer's roll and pitch columns are for
+    /// (docs/ARCHITECTURE.md §1.3, §4.3). Default "x", the paper's. The "+"
+    /// columns have the "x" columns' moment per unit u_Φ, u_Θ, so the
+    /// gains above hold for both.
+    pub layout: Layout,
+    /// The spins mirrored (rotor 1 counter-clockwise seen from above): the
+    /// yaw column negated. Default false, the paper's spins.
+    pub spin_mirrored: bool,
 }
 
 /// The default thrust-model coefficients: the output of
@@ -203,6 +212,8 @@ impl Default for AutopilotParams {
             washout_time_constant: 0.1,
             enhanced_velocity: false,
             thrust_model: DEFAULT_THRUST_MODEL,
+            layout: Layout::X,
+            spin_mirrored: false,
         }
     }
 }
