@@ -374,11 +374,84 @@ pub(crate) enum SetPhase {
     Running,
 }
 
+impl SetPhase {
+    /// Every phase.
+    const ALL: [SetPhase; 3] = [
+        SetPhase::BeforeInitialization,
+        SetPhase::Initialization,
+        SetPhase::Running,
+    ];
+
+    /// This phase's bit in [`RealRow::phases`].
+    #[inline]
+    pub(crate) fn bit(self) -> u8 {
+        1 << self as u8
+    }
+}
+
+/// What fmi2SetReal and fmi2GetReal need of a Real row, derived from it
+/// once, when the table is built (docs/ARCHITECTURE.md §5.4): the
+/// accessors, the phases in which the variable may be set, and its range
+/// as two finite bounds, so that one range check `lo <= x <= hi` says that
+/// a value is finite (NaN fails both comparisons, ±∞ lies outside
+/// [−MAX, MAX]) and within the declared `[min, max]`.
+pub(crate) struct RealRow<M> {
+    /// The getter.
+    pub(crate) get: fn(&M) -> f64,
+    /// The setter (`None`: not settable; then [`RealRow::phases`] is 0).
+    pub(crate) set: Option<Setter<M, f64>>,
+    /// `min`, or −[`f64::MAX`].
+    pub(crate) lo: f64,
+    /// `max`, or [`f64::MAX`].
+    pub(crate) hi: f64,
+    /// [`SetPhase::bit`] of each phase in which
+    /// [`Variable::set_forbidden`] allows a set.
+    pub(crate) phases: u8,
+}
+
+impl<M> RealRow<M> {
+    /// The row of `v`, if it is a Real.
+    fn of(v: &Variable<M>) -> Option<RealRow<M>> {
+        let Access::Real { get, set } = v.access else {
+            return None;
+        };
+        let phases = SetPhase::ALL
+            .into_iter()
+            .filter(|&p| set.is_some() && v.set_forbidden(p).is_none())
+            .fold(0, |bits, p| bits | p.bit());
+        Some(RealRow {
+            get,
+            set,
+            lo: v.min.map_or(-f64::MAX, |a| a.max(-f64::MAX)),
+            hi: v.max.map_or(f64::MAX, |b| b.min(f64::MAX)),
+            phases,
+        })
+    }
+
+    /// May `x` be set in the phase whose bit is `phase`: is the variable
+    /// settable then, and is `x` finite and within its range? One test of
+    /// the bits and one range check; `false` sends the call to the general
+    /// path, which finds and names the fault.
+    #[inline]
+    pub(crate) fn accepts(&self, phase: u8, x: f64) -> bool {
+        self.phases & phase != 0 && self.lo <= x && x <= self.hi
+    }
+}
+
 /// A model's table with a value-reference index.
 pub struct VariableTable<M: 'static> {
     variables: Vec<Variable<M>>,
     by_vr: VrIndex,
+    /// [`RealRow`] of each Real (`None`: no Real there): by value
+    /// reference when the references are below [`REALS_BY_VR_LIMIT`] (one
+    /// index, no search), else by row.
+    reals: Vec<Option<RealRow<M>>>,
+    reals_by_vr: bool,
 }
+
+/// The largest value reference for which [`VariableTable`] keeps its Real
+/// rows in an array indexed by the reference itself (160 KiB at most).
+const REALS_BY_VR_LIMIT: u32 = 1 << 12;
 
 /// Value reference → row, for the lookup every fmi2Get*/fmi2Set* value
 /// makes (docs/ARCHITECTURE.md §5.4): a direct array when the references
@@ -442,7 +515,23 @@ impl<M> VariableTable<M> {
         for v in &variables {
             assert!(names.insert(v.name), "duplicate variable name {}", v.name);
         }
-        let table = VariableTable { variables, by_vr };
+        let max_vr = variables.iter().map(|v| v.vr).max().unwrap_or(0);
+        let reals_by_vr = max_vr < REALS_BY_VR_LIMIT;
+        let reals = if reals_by_vr {
+            let mut reals: Vec<Option<RealRow<M>>> = (0..=max_vr).map(|_| None).collect();
+            for v in &variables {
+                reals[v.vr as usize] = RealRow::of(v);
+            }
+            reals
+        } else {
+            variables.iter().map(RealRow::of).collect()
+        };
+        let table = VariableTable {
+            variables,
+            by_vr,
+            reals,
+            reals_by_vr,
+        };
         let types = table.enumeration_types();
         for (i, t) in types.iter().enumerate() {
             assert!(!t.items.is_empty(), "enumeration type {} has no item", t.name);
@@ -474,6 +563,18 @@ impl<M> VariableTable<M> {
     /// Look up by value reference.
     pub fn by_vr(&self, vr: u32) -> Option<&Variable<M>> {
         self.by_vr.row(vr).map(|i| &self.variables[i])
+    }
+
+    /// The precomputed Real row of `vr`: `None` for an unknown reference or
+    /// a variable of another type (the general path then says which).
+    #[inline]
+    pub(crate) fn real_row(&self, vr: u32) -> Option<&RealRow<M>> {
+        let i = if self.reals_by_vr {
+            vr as usize
+        } else {
+            self.by_vr.row(vr)?
+        };
+        self.reals.get(i)?.as_ref()
     }
 
     /// Look up by name.
