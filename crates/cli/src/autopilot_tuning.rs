@@ -25,13 +25,24 @@
 //! limits follow the vehicle (its hover speed and motor limit), and the
 //! flight-velocity coupling's thrust model is fitted to the vehicle's map
 //! ([`crate::fit_rotor`]).
+//!
+//! The vehicle's geometry: the mixer is set for its layout and spins
+//! (`layout`, `spin_mirrored`; docs/ARCHITECTURE.md §1.3, §4.3). The "+"
+//! mixer's weight 0.33·√2 on its two rotors at l gives the roll (pitch)
+//! moment per unit u_Φ (u_Θ) of the "x" mixer's four rotors at l/√2, so
+//! the effectiveness above (with l the arm length) holds for both layouts;
+//! mirrored spins negate the yaw column and so keep the yaw loop's sign and
+//! gain. Rotor planes above the centre of mass (`rotor_height`) change no
+//! hover slope: the H-forces whose moment arm they are vanish in hover, so
+//! they enter the flights (and the report's linear model) and not the
+//! gains.
 
 use std::fmt::Write as _;
 
 use fmi_export::FmuModel;
 use quadrotor_autopilot::Autopilot;
 
-use crate::closed_loop::{get_real, set_real};
+use crate::closed_loop::{get_real, set_by_name, set_real, Value};
 use crate::vehicle_build::VehiclePlant;
 
 /// The paper's vehicle, as the autopilot's defaults are tuned for it: the
@@ -103,6 +114,10 @@ pub struct Tuning {
     pub thrust_fit: (f64, f64),
     /// The vehicle's motor lag against the paper's \[s\].
     pub motor_time_constant: (f64, f64),
+    /// The mixer's layout, the autopilot's Integer `layout` (1 "x", 2 "+").
+    pub layout: i32,
+    /// The mixer's spin pattern, the autopilot's Boolean `spin_mirrored`.
+    pub spin_mirrored: bool,
 }
 
 /// The autopilot parameters scaled with each loop's effectiveness.
@@ -197,18 +212,49 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
             quadrotor_plant::VehicleParams::default().motor_time_constant,
             v.motors.time_constant,
         ),
+        layout: v.airframe.layout.code(),
+        spin_mirrored: v.airframe.spin.mirrored(),
     };
     t.autopilot()?; // the values pass the autopilot's own checks
     Ok(t)
 }
 
 impl Tuning {
+    /// The mixer's parameters that differ from the defaults ("x", the
+    /// paper's spins): `layout` and `spin_mirrored`, in the table's order,
+    /// as (name, value, its TOML form, its SSP form).
+    pub fn mixer(&self) -> Vec<(&'static str, Value, String, String)> {
+        let mut m = Vec::new();
+        if self.layout != 1 {
+            let l = self.layout;
+            m.push((
+                "layout",
+                Value::Integer(l),
+                l.to_string(),
+                format!("<ssv:Integer value=\"{l}\"/>"),
+            ));
+        }
+        if self.spin_mirrored {
+            let b = self.spin_mirrored;
+            m.push((
+                "spin_mirrored",
+                Value::Boolean(b),
+                b.to_string(),
+                format!("<ssv:Boolean value=\"{b}\"/>"),
+            ));
+        }
+        m
+    }
+
     /// The autopilot with the tuned values (through its table's setters and
     /// ranges).
     pub fn autopilot(&self) -> Result<Autopilot, String> {
         let mut a = Autopilot::default();
         for (n, x) in &self.values {
             set_real(&mut a, n, *x)?;
+        }
+        for (n, x, _, _) in self.mixer() {
+            set_by_name(&mut a, n, x)?;
         }
         Autopilot::interface()
             .table
@@ -237,6 +283,9 @@ impl Tuning {
                 fmi_export::fmi2::model_description::real(*x)
             );
         }
+        for (n, _, _, ssv) in self.mixer() {
+            let _ = writeln!(s, "    <ssv:Parameter name=\"{n}\">{ssv}</ssv:Parameter>");
+        }
         s.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
         s
     }
@@ -245,10 +294,18 @@ impl Tuning {
     pub fn start_table(&self) -> String {
         let mut s =
             String::from("# the autopilot tuned for the vehicle: its [fmu.start] values in a scenario\n[fmu.start]\n");
+        self.write_values(&mut s);
+        s
+    }
+
+    /// The values as `name = value` lines of a `[fmu.start]` table.
+    fn write_values(&self, s: &mut String) {
         for (n, x) in &self.values {
             let _ = writeln!(s, "{n} = {x:?}");
         }
-        s
+        for (n, _, toml, _) in self.mixer() {
+            let _ = writeln!(s, "{n} = {toml}");
+        }
     }
 
     /// The evaluation manoeuvre of docs/ARCHITECTURE.md §6 made to fit the
@@ -281,9 +338,7 @@ impl Tuning {
             dir = if autopilot_fmu { "DIR (the directory of this file)" } else { "DIR (holding the vehicle's FMU and Autopilot.fmu)" },
         );
         if !autopilot_fmu {
-            for (n, x) in &self.values {
-                let _ = writeln!(s, "{n} = {x:?}");
-            }
+            self.write_values(&mut s);
         }
         let _ = write!(
             s,
@@ -324,9 +379,7 @@ impl Tuning {
              [[fmu]]\ninstance = \"plant\"\nfile = \"{vehicle}.fmu\"\n[fmu.start]\nz0 = -20.0\n\n\
              [[fmu]]\ninstance = \"autopilot\"\nfile = \"{autopilot}\"\n[fmu.start]\nmode = 0\n"
         );
-        for (n, x) in &self.values {
-            let _ = writeln!(s, "{n} = {x:?}");
-        }
+        self.write_values(&mut s);
         s.push_str(
             "\n[connections]\nby_name = [[\"plant\", \"autopilot\"], [\"autopilot\", \"plant\"]]\n\n\
              [[input]]\nvariable = \"autopilot.u_ref\"\npoints = [[0.0, 0.0], [10.0, 0.0], [10.0, 2.0]]\n\n\

@@ -117,8 +117,10 @@ pub fn load_map(v: &Vehicle, progress: &(dyn Fn(usize, usize) + Sync)) -> Result
     rotor_aero::loadmap::generate(&v.rotor, &v.envelope, REFERENCE_DENSITY, progress)
 }
 
-/// The plant of `v` on the map `map_file`: the vehicle's values set through
-/// the plant's variable table (its setters and ranges), the quadratic
+/// The plant of `v` on the map `map_file`: the vehicle's values (among them
+/// its rotor geometry: `layout`, `arm_length`, `rotor_height`,
+/// `spin_mirrored`) set through the plant's variable table (its setters and
+/// ranges), the quadratic
 /// model's coefficients from the map's hover point (both rotor models then
 /// agree exactly in hover, as the default plant's do).
 pub fn plant_of(v: Vehicle, map_file: LoadMapFile) -> Result<VehiclePlant, String> {
@@ -141,6 +143,7 @@ pub fn plant_of(v: Vehicle, map_file: LoadMapFile) -> Result<VehiclePlant, Strin
         ("Iyy", a.inertia[1]),
         ("Izz", a.inertia[2]),
         ("arm_length", a.arm_length),
+        ("rotor_height", a.rotor_height),
         ("rotor_inertia", m.rotor_inertia),
         ("motor_time_constant", m.time_constant),
         ("omega_max", m.max_speed),
@@ -169,7 +172,11 @@ pub fn plant_of(v: Vehicle, map_file: LoadMapFile) -> Result<VehiclePlant, Strin
             reals.push(("friction_coefficient", mu));
         }
     }
-    let mut others: Vec<(&str, Value)> = Vec::new();
+    // the rotor geometry (docs/ARCHITECTURE.md §1.3): layout and spins
+    let mut others: Vec<(&str, Value)> = vec![
+        ("layout", Value::Integer(a.layout.code())),
+        ("spin_mirrored", Value::Boolean(a.spin.mirrored())),
+    ];
     if let Some(p) = &v.powertrain {
         others.push(("powertrain", Value::Boolean(true)));
         reals.push(("motor_kt", p.kt));

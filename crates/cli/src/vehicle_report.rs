@@ -184,6 +184,9 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
         "mass": v.airframe.mass,
         "inertia": v.airframe.inertia,
         "arm_length": v.airframe.arm_length,
+        "layout": v.airframe.layout.code(),
+        "rotor_height": v.airframe.rotor_height,
+        "spin_mirrored": v.airframe.spin.mirrored(),
         "propeller": { "name": v.rotor.geometry.name, "source": v.rotor.geometry.source,
                        "diameter": 2.0 * v.rotor.geometry.radius, "blades": v.rotor.geometry.blades },
         "calibration": calibration_json,
@@ -229,7 +232,7 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
     let _ = writeln!(
         h,
         "<h2>Vehicle</h2><table><tr><th>mass</th><td>{:.4} kg{}</td></tr><tr><th>inertia</th><td>{:.4e}, {:.4e}, {:.4e} kg·m²</td></tr>\
-         <tr><th>arm</th><td>{:.3} m</td></tr><tr><th>propeller</th><td>{}, {} blades, {:.3} in ({})</td></tr>\
+         <tr><th>arm</th><td>{:.3} m</td></tr><tr><th>rotors</th><td>{} layout, planes {:.3} m above the centre of mass, rotor 1 {}</td></tr><tr><th>propeller</th><td>{}, {} blades, {:.3} in ({})</td></tr>\
          <tr><th>motor</th><td>{:.0} rad/s, lag {:.3} s</td></tr></table>",
         v.airframe.mass,
         if v.airframe.from_components { " (from the components)" } else { "" },
@@ -237,6 +240,12 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
         v.airframe.inertia[1],
         v.airframe.inertia[2],
         v.airframe.arm_length,
+        match v.airframe.layout {
+            vehicle::Layout::X => "\"x\"",
+            vehicle::Layout::Plus => "\"+\"",
+        },
+        v.airframe.rotor_height,
+        if v.airframe.spin.mirrored() { "counter-clockwise (mirrored spins)" } else { "clockwise (the paper's spins)" },
         esc(&v.rotor.geometry.name),
         v.rotor.geometry.blades,
         2.0 * v.rotor.geometry.radius / 0.0254,
@@ -281,6 +290,9 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
     );
     for (n, x) in &tuning.values {
         let _ = write!(h, "<tr><td>{n}</td><td>{x:.6}</td></tr>");
+    }
+    for (n, _, x, _) in tuning.mixer() {
+        let _ = write!(h, "<tr><td>{n}</td><td>{x}</td></tr>");
     }
     h.push_str("</table>\n<h3>Step specifications</h3><table><tr><th>flight</th><th>figures</th><th>met</th></tr>");
     for o in &specs {

@@ -157,12 +157,33 @@ fn mass_and_inertia_from_components() {
     assert!(s.contains("products of inertia"), "{s}");
 }
 
+/// "+", rotor planes above the centre of mass and mirrored spins resolve
+/// (the plant and the autopilot fly them, docs/ARCHITECTURE.md §1.3, §4.3);
+/// a negative height, an unknown layout and spins that do not alternate are
+/// refused at their field.
 #[test]
-fn the_layouts_the_plant_cannot_fly_yet_are_refused_plainly() {
-    let s = fault(&GOOD.replace("arm_length", "layout = \"+\"\narm_length"));
-    assert!(s.contains("frame.layout: the \"+\" layout is not supported"), "{s}");
-    let s = fault(&GOOD.replace("arm_length", "rotor_height = \"0.02 m\"\narm_length"));
-    assert!(s.contains("frame.rotor_height"), "{s}");
+fn the_plus_layout_a_rotor_height_and_mirrored_spins_resolve() {
+    let plus = GOOD.replace(
+        "arm_length",
+        "layout = \"+\"\nrotor_height = \"2 cm\"\nspin = [\"ccw\", \"cw\", \"ccw\", \"cw\"]\narm_length",
+    );
+    let v = parse(&plus).unwrap_or_else(|e| panic!("{e}"));
+    let a = &v.airframe;
+    assert_eq!(
+        (a.layout, a.spin),
+        (vehicle::Layout::Plus, vehicle::SpinPattern::Mirrored)
+    );
+    assert_eq!((a.layout.code(), a.spin.mirrored()), (2, true));
+    assert!((a.rotor_height - 0.02).abs() < 1e-15, "{}", a.rotor_height);
+    let d = parse(GOOD).unwrap();
+    assert_eq!((d.airframe.layout.code(), d.airframe.spin.mirrored()), (1, false));
+    assert_eq!(d.airframe.rotor_height, 0.0);
+    let s = fault(&GOOD.replace("arm_length", "rotor_height = \"-0.02 m\"\narm_length"));
+    assert!(s.contains("frame.rotor_height") && s.contains("negative"), "{s}");
+    let s = fault(&GOOD.replace("arm_length", "layout = \"h\"\narm_length"));
+    assert!(s.contains("frame.layout: 'h' is not a layout"), "{s}");
+    let s = fault(&GOOD.replace("arm_length", "spin = [\"cw\", \"cw\", \"ccw\", \"ccw\"]\narm_length"));
+    assert!(s.contains("frame.spin: the spins of rotors 1-4 must alternate"), "{s}");
 }
 
 fn tempdir() -> &'static Path {

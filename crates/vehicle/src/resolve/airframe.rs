@@ -11,14 +11,14 @@ pub(super) fn airframe(c: &Ctx, f: &Spanned<file::Frame>) -> R<Airframe> {
     let fr = f.get_ref();
     let layout = match fr.layout.as_ref().map(|l| (l.get_ref().as_str(), l.span())) {
         None | Some(("x", _)) => Layout::X,
-        Some(("+", span)) => {
+        Some(("+", _)) => Layout::Plus,
+        Some((other, span)) => {
             return c.err(
                 span,
                 "frame.layout",
-                "the \"+\" layout is not supported by this version of the plant and the autopilot (their mixer is the paper's \"x\")",
+                format!("'{other}' is not a layout: \"x\" or \"+\""),
             )
         }
-        Some((other, span)) => return c.err(span, "frame.layout", format!("'{other}' is not a layout: \"x\" or \"+\"")),
     };
     let Some(arm) = &fr.arm_length else {
         return c.err(
@@ -28,20 +28,13 @@ pub(super) fn airframe(c: &Ctx, f: &Spanned<file::Frame>) -> R<Airframe> {
         );
     };
     let arm_length = c.positive(arm, "frame.arm_length", Kind::Length)?;
+    // the hubs at z = −h in body FRD: h ≥ 0 (the plant's range)
     let rotor_height = fr
         .rotor_height
         .as_ref()
-        .map(|q| c.q(q, "frame.rotor_height", Kind::Length))
+        .map(|q| c.non_negative(q, "frame.rotor_height", Kind::Length))
         .transpose()?
         .unwrap_or(0.0);
-    if rotor_height != 0.0 {
-        let span = fr.rotor_height.as_ref().expect("given").span();
-        return c.err(
-            span,
-            "frame.rotor_height",
-            "a rotor plane off the centre of mass is not supported by this version of the plant (its rotors are in the body x-y plane): give 0 m or leave it out",
-        );
-    }
     let spin = match &fr.spin {
         None => SpinPattern::Paper,
         Some(s) => {
@@ -59,13 +52,6 @@ pub(super) fn airframe(c: &Ctx, f: &Spanned<file::Frame>) -> R<Airframe> {
             }
         }
     };
-    if spin == SpinPattern::Mirrored {
-        return c.err(
-            fr.spin.as_ref().expect("given").span(),
-            "frame.spin",
-            "mirrored spins are not supported by this version of the plant and the autopilot: give [\"cw\", \"ccw\", \"cw\", \"ccw\"] (rotor 1 front-right clockwise)",
-        );
-    }
     let (mass, inertia, from_components) = mass_properties(c, f)?;
     let drag_area = {
         let d = c.three(&fr.drag_areas, "frame.drag_areas", Kind::Area, false)?;

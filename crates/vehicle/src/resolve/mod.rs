@@ -40,8 +40,22 @@ use propeller::propeller;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Layout {
     /// Rotors on the diagonals: 1 front-right, 2 rear-right, 3 rear-left,
-    /// 4 front-left (docs/ARCHITECTURE.md §1.3).
+    /// 4 front-left (docs/ARCHITECTURE.md §1.3); the plant's and the
+    /// autopilot's `layout` = 1.
     X,
+    /// Rotors on the body axes: 1 front, 2 right, 3 rear, 4 left
+    /// (docs/ARCHITECTURE.md §1.3); `layout` = 2.
+    Plus,
+}
+
+impl Layout {
+    /// The plant's and the autopilot's Integer parameter `layout`.
+    pub fn code(self) -> i32 {
+        match self {
+            Layout::X => 1,
+            Layout::Plus => 2,
+        }
+    }
 }
 
 /// Spin of rotor 1 (the others alternate): the paper's is clockwise.
@@ -49,8 +63,16 @@ pub enum Layout {
 pub enum SpinPattern {
     /// 1 and 3 clockwise, 2 and 4 counter-clockwise seen from above.
     Paper,
-    /// The mirror: 1 and 3 counter-clockwise.
+    /// The mirror: 1 and 3 counter-clockwise (the plant's and the
+    /// autopilot's `spin_mirrored` = true).
     Mirrored,
+}
+
+impl SpinPattern {
+    /// The plant's and the autopilot's Boolean parameter `spin_mirrored`.
+    pub fn mirrored(self) -> bool {
+        self == SpinPattern::Mirrored
+    }
 }
 
 /// The airframe, in SI units.
@@ -60,7 +82,8 @@ pub struct Airframe {
     pub layout: Layout,
     /// Centre of mass to each rotor axis \[m\].
     pub arm_length: f64,
-    /// Rotor planes above the centre of mass \[m\].
+    /// Rotor planes above the centre of mass \[m\] (≥ 0; the hubs at
+    /// z = −h in body FRD).
     pub rotor_height: f64,
     /// The rotors' spins.
     pub spin: SpinPattern,
