@@ -411,7 +411,7 @@ fn assemble(
             omega,
             omega_dot,
             vehicle.rotor_inertia,
-            &p.rotors.inputs.geometry().spin_signs(),
+            &p.rotors.geometry.spin_signs(),
         );
     let rho = p.rotors.inputs.rho;
     let aerodynamic = rotors.force + fuselage_drag(&(s.velocity - wind_b), rho, &vehicle.drag_area);
@@ -540,7 +540,7 @@ mod tests {
     fn plant<'a>(vehicle: &'a VehicleParams, model: &'a dyn RotorModel) -> Plant<'a> {
         Plant {
             vehicle,
-            rotors: Rotors { inputs: &ROTORS, model },
+            rotors: Rotors::new(&ROTORS, model),
             gear: &NO_GEAR,
             powertrain: &NO_POWERTRAIN,
             memo: None,

@@ -75,14 +75,29 @@ impl Default for RotorLoadInputs {
     }
 }
 
-/// What one rotor-load evaluation reads besides its arguments: the inputs
-/// and the rotor model made from them (and the map).
+/// What one rotor-load evaluation reads besides its arguments: the inputs,
+/// the rotor geometry computed from them once ([`Rotors::new`]: per
+/// [`RotorLoadInputs::with_model`], not per evaluation) and the rotor
+/// model made from them (and the map).
 #[derive(Clone, Copy)]
 pub struct Rotors<'a> {
     /// The parameters of the rotor loads.
     pub inputs: &'a RotorLoadInputs,
+    /// `inputs.geometry()`.
+    pub geometry: RotorGeometry,
     /// The model of every rotor's loads (docs/ARCHITECTURE.md §2.3).
     pub model: &'a dyn RotorModel,
+}
+
+impl<'a> Rotors<'a> {
+    /// The rotors of `inputs` with `model`, their geometry computed.
+    pub fn new(inputs: &'a RotorLoadInputs, model: &'a dyn RotorModel) -> Rotors<'a> {
+        Rotors {
+            inputs,
+            geometry: inputs.geometry(),
+            model,
+        }
+    }
 }
 
 impl RotorLoadInputs {
@@ -112,7 +127,7 @@ impl RotorLoadInputs {
             (RotorModelKind::BladeElement, Some(a)) => a.bem().map_err(Fault::BladeElement)?,
             (_, None) => return Err(Fault::NoLoadMap),
         };
-        f(Rotors { inputs: self, model })
+        f(Rotors::new(self, model))
     }
 }
 
@@ -147,8 +162,8 @@ pub fn rotor_loads_body(
     present: &[bool; 4],
 ) -> Result<(RotorTotals, Events), Fault> {
     let inputs = r.inputs;
-    let geometry = inputs.geometry();
-    let positions = geometry.positions;
+    let geometry = &r.geometry;
+    let positions = &geometry.positions;
     let mut totals = RotorTotals {
         force: Vector3::zeros(),
         moment: Vector3::zeros(),
@@ -159,7 +174,7 @@ pub fn rotor_loads_body(
     let surroundings = &inputs.surroundings;
     let surfaces = surroundings.active();
     let factors = if surfaces {
-        let (k, clamp) = surroundings.thrust_factors(&s.position, &s.unit_attitude(), &positions);
+        let (k, clamp) = surroundings.thrust_factors(&s.position, &s.unit_attitude(), positions);
         events.surface_clamp = clamp;
         k
     } else {
@@ -332,7 +347,7 @@ mod tests {
         let model = WithHForce { h_force };
         let mut s = RigidBodyState::at_rest();
         s.velocity = Vector3::from(velocity);
-        let r = Rotors { inputs, model: &model };
+        let r = Rotors::new(inputs, &model);
         rotor_loads_body(&r, &s, &omega, &Vector3::zeros(), &[true; 4])
             .unwrap()
             .0
