@@ -201,6 +201,7 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
         "linear_model_modes": m.iter().map(|x| serde_json::json!({"name": x.name, "re": x.re, "im": x.im})).collect::<Vec<_>>(),
         "autopilot": {
             "values": tuning.values.iter().map(|(n, x)| serde_json::json!({"name": n, "value": x})).collect::<Vec<_>>(),
+            "mixer": { "layout": tuning.layout, "spin_mirrored": tuning.spin_mirrored },
             "effectiveness_ratio": { "roll": pe.roll / me.roll, "pitch": pe.pitch / me.pitch, "yaw": pe.yaw / me.yaw, "climb": pe.climb / me.climb },
             "thrust_model_fit": { "max": tuning.thrust_fit.0, "rms": tuning.thrust_fit.1 },
             "motor_time_constant": { "paper": tuning.motor_time_constant.0, "vehicle": tuning.motor_time_constant.1 },

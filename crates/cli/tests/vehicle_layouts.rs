@@ -118,6 +118,10 @@ fn a_plus_vehicle_with_rotor_height_and_mirrored_spins_builds_and_its_tuned_pair
             &serde_json::json!(true)
         )
     );
+    assert_eq!(
+        json["autopilot"]["mixer"],
+        serde_json::json!({"layout": 2, "spin_mirrored": true})
+    );
     for o in &r.specifications {
         println!("{}: {} ({})", o.name, o.figures, if o.met { "met" } else { "MISSED" });
     }
