@@ -299,6 +299,8 @@ const SPEC_AUTOPILOT: &[(&str, Causality, Option<&str>)] = {
         ("thrust_model_c_ip2", Parameter, Some("1")),
         ("thrust_model_c_axip2", Parameter, Some("1")),
         ("thrust_model_c_ip4", Parameter, Some("1")),
+        ("layout", Parameter, None),
+        ("spin_mirrored", Parameter, None),
     ]
 };
 
@@ -421,7 +423,9 @@ fn autopilot_initial_dependencies_cover_what_really_changes() {
             | Access::Enumeration {
                 get, set: Some(set), ..
             } => {
-                let x = 1 - get(&m);
+                // a neighbouring code: down from the top of the range, else up
+                let x = get(&m);
+                let x = if knob.max == Some(f64::from(x)) { x - 1 } else { x + 1 };
                 set(&mut m, x)
             }
             _ => continue,
@@ -591,7 +595,7 @@ fn ranges() -> Vec<(&'static str, &'static str, Option<f64>, Option<f64>)> {
 }
 
 /// The plant's ranges docs/ARCHITECTURE.md §5.3 states (mass 1 g…10 t,
-/// inertias 10⁻⁹…10⁴ kg·m², arm 1 mm…10 m, ρ 10⁻³…10 kg/m³, k_thrust
+/// inertias 10⁻⁹…10⁴ kg·m², arm 1 mm…10 m, rotor height 0…10 m, ρ 10⁻³…10 kg/m³, k_thrust
 /// 10⁻¹²…1, omega_max 1…10⁴ rad/s, max_step 1 µs…1 s, the initial
 /// velocities ±250 m/s and rates ±200 rad/s), against the rows.
 #[test]
@@ -601,6 +605,7 @@ fn the_plants_rows_carry_the_ranges_section_5_3_states() {
         ("Ixx", 1e-9, 1e4),
         ("Izz", 1e-9, 1e4),
         ("arm_length", 1e-3, 10.0),
+        ("rotor_height", 0.0, 10.0),
         ("rho", 1e-3, 10.0),
         ("k_thrust", 1e-12, 1.0),
         ("omega_max", 1.0, 1e4),

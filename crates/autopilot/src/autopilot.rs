@@ -41,7 +41,7 @@ use std::path::Path;
 use super::attitude_control::{pd, YawControl};
 use super::enhancements::{delta_omega_gamma_of, kinematic_yaw_rate, AzimuthCoupling};
 use super::flight_level::FlightLevel;
-use super::mixer::{Mixer, PITCH, ROLL, YAW};
+use super::mixer::{Mixer, Rows};
 use super::params::AutopilotParams;
 use super::pid::Pid;
 use super::rotor_inflow::delta_omega_velocity;
@@ -362,7 +362,9 @@ impl Autopilot {
         );
 
         // Control Signal Formation.
+        let rows = Rows::of(p.layout, p.spin_mirrored);
         let mix = Mixer::form(
+            &rows,
             p.omega_hover,
             p.w_omega,
             collective,
@@ -381,10 +383,10 @@ impl Autopilot {
         let (allow_w, allow_psi, allow_u, allow_v) = if mix.constrains() {
             let cyc = 1.0 - p.w_omega;
             let sens_collective = [p.w_omega; 4];
-            let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * YAW[i]);
+            let sens_yaw: [f64; 4] = std::array::from_fn(|i| cyc * rows.yaw[i]);
             // I_u raises a_u, lowers Θ_D, lowers u_Θ; I_v raises Φ_D and u_Φ.
-            let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * PITCH[i]);
-            let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * ROLL[i]);
+            let sens_u: [f64; 4] = std::array::from_fn(|i| -cyc * p.pitch.kp * rows.pitch[i]);
+            let sens_v: [f64; 4] = std::array::from_fn(|i| cyc * p.roll.kp * rows.roll[i]);
             (
                 mix.allows(&sens_collective, fl.pid.integral_increment),
                 mix.allows(&sens_yaw, yaw.unlimited.integral_increment),
