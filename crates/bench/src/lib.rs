@@ -109,12 +109,12 @@ pub const INSTRUCTIONS: [InstructionFigure; 5] = [
     },
     InstructionFigure {
         label: PLANT_STEP,
-        committed: 22_083.0,
+        committed: 22_282.0,
         target: None,
     },
     InstructionFigure {
         label: AUTOPILOT_STEP,
-        committed: 2_231.0,
+        committed: 2_271.0,
         target: Some(1_000.0),
     },
     InstructionFigure {
