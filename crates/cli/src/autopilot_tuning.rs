@@ -21,7 +21,10 @@
 //! rest of the loop (the motor lag, the sample time) is the same; the
 //! report states the vehicle's motor lag against the paper's. The outer
 //! loops (velocity, altitude) act through attitude and climb-rate demands
-//! whose response the inner loops keep: their gains stay. The command
+//! whose response the inner loops keep: their gains stay. Where the
+//! vehicle's motors are faster than the paper's, the attitude and yaw
+//! loops are made faster with them ([`bandwidth_scale`]): the same loop,
+//! motor lag included, on a shorter time axis. The command
 //! limits follow the vehicle (its hover speed and motor limit), and the
 //! flight-velocity coupling's thrust model is fitted to the vehicle's map
 //! ([`crate::fit_rotor`]).
@@ -114,17 +117,50 @@ pub struct Tuning {
     pub thrust_fit: (f64, f64),
     /// The vehicle's motor lag against the paper's \[s\].
     pub motor_time_constant: (f64, f64),
+    /// The attitude and yaw loops' bandwidth scale ([`bandwidth_scale`]).
+    pub bandwidth_scale: f64,
     /// The mixer's layout, the autopilot's Integer `layout` (1 "x", 2 "+").
     pub layout: i32,
     /// The mixer's spin pattern, the autopilot's Boolean `spin_mirrored`.
     pub spin_mirrored: bool,
 }
 
-/// The autopilot parameters scaled with each loop's effectiveness.
-const ROLL: [&str; 2] = ["kp_phi", "kd_phi"];
-const PITCH: [&str; 2] = ["kp_theta", "kd_theta"];
-const YAW: [&str; 4] = ["kp_psi", "ki_psi", "kd_psi", "k_wf"];
-const CLIMB: [&str; 3] = ["kp_w", "ki_w", "kd_w"];
+/// The autopilot parameters scaled with each loop's effectiveness, each
+/// with the power of the bandwidth scale a ([`bandwidth_scale`]) that
+/// moves its loop's frequencies by a: a PID on a double integrator b/s²
+/// gives L(s) = b (k_d s² + k_p s + k_i)/s³, and L(s/a) is the loop with
+/// k_d·a, k_p·a², k_i·a³. The attitude loops (PD) and the yaw loop (PID)
+/// take it; the azimuth enhancement's `k_wf` is a feed-forward (no loop),
+/// the climb loop keeps the paper's frequencies.
+const ROLL: [(&str, i32); 2] = [("kp_phi", 2), ("kd_phi", 1)];
+const PITCH: [(&str, i32); 2] = [("kp_theta", 2), ("kd_theta", 1)];
+const YAW: [(&str, i32); 4] = [("kp_psi", 2), ("ki_psi", 3), ("kd_psi", 1), ("k_wf", 0)];
+const CLIMB: [(&str, i32); 3] = [("kp_w", 0), ("ki_w", 0), ("kd_w", 0)];
+
+/// The largest bandwidth scale [`bandwidth_scale`] gives: the derivative
+/// filter and the 1 ms sample time add phase in proportion to the
+/// crossover, and 3 (the micro example's motors, 0.01 s) is the largest
+/// scale the step specifications were flown with.
+pub const MAX_BANDWIDTH_SCALE: f64 = 3.0;
+
+/// The factor a by which the attitude and yaw loops' frequencies follow
+/// the vehicle's motors: τ_paper/τ_vehicle, at least 1 and at most
+/// [`MAX_BANDWIDTH_SCALE`] (docs/ARCHITECTURE.md §4.8). With the motor lag
+/// 1/(τ s + 1) in the loop, L(s/a) is then the paper's loop, motor
+/// included, on a time axis shortened by a: the same margins at a
+/// crossover a times the paper's. Faster motors need it: a disturbance
+/// gives a small vehicle an angular acceleration many times the paper's
+/// for the same share of the hover speed (the micro example: yaw 14×), and
+/// at the paper's crossover the deviation grows with it (the micro's yaw
+/// and speed ran away in the rotor disturbance with a = 1). A slower motor
+/// (or one without lag, τ = 0) keeps the paper's loops: a = 1.
+pub fn bandwidth_scale(tau_paper: f64, tau_vehicle: f64) -> f64 {
+    if tau_vehicle > 0.0 {
+        (tau_paper / tau_vehicle).clamp(1.0, MAX_BANDWIDTH_SCALE)
+    } else {
+        1.0
+    }
+}
 
 /// `x` to 4 significant digits: a gain needs no more, and the paper's own
 /// vehicle (whose mass and hover torque are written to 7 digits) gets the
@@ -155,6 +191,11 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
         hover_torque,
     );
     let defaults = Autopilot::default();
+    let tau = (
+        quadrotor_plant::VehicleParams::default().motor_time_constant,
+        v.motors.time_constant,
+    );
+    let a = bandwidth_scale(tau.0, tau.1);
     let mut values: Vec<(String, f64)> = Vec::new();
     let mut push = |name: &str, x: f64| values.push((name.to_owned(), x));
     for (names, ratio) in [
@@ -163,8 +204,8 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
         (&YAW[..], paper.yaw / mine.yaw),
         (&CLIMB[..], paper.climb / mine.climb),
     ] {
-        for n in names {
-            push(n, significant(get_real(&defaults, n)? * ratio));
+        for &(n, power) in names {
+            push(n, significant(get_real(&defaults, n)? * ratio * a.powi(power)));
         }
     }
     let omega_hover = (vp.omega_hover * 10.0).round() / 10.0;
@@ -208,10 +249,8 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
         values: ordered,
         effectiveness: (paper, mine),
         thrust_fit: (max, rms),
-        motor_time_constant: (
-            quadrotor_plant::VehicleParams::default().motor_time_constant,
-            v.motors.time_constant,
-        ),
+        motor_time_constant: tau,
+        bandwidth_scale: a,
         layout: v.airframe.layout.code(),
         spin_mirrored: v.airframe.spin.mirrored(),
     };
@@ -386,5 +425,26 @@ impl Tuning {
              [output]\nvariables = [\"plant.altitude\", \"plant.v_n\", \"plant.psi\", \"plant.phi\", \"plant.theta\"]\ncsv_interval = 0.01\n",
         );
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bandwidth scale follows τ_paper/τ_vehicle between 1 and its
+    /// cap; a motor without lag keeps the paper's loops.
+    #[test]
+    fn the_bandwidth_scale_follows_faster_motors_only() {
+        assert_eq!(bandwidth_scale(0.03, 0.03), 1.0);
+        assert_eq!(bandwidth_scale(0.03, 0.015), 2.0);
+        assert_eq!(bandwidth_scale(0.03, 0.01), 3.0);
+        assert_eq!(bandwidth_scale(0.03, 0.005), MAX_BANDWIDTH_SCALE);
+        assert_eq!(
+            bandwidth_scale(0.03, 0.04),
+            1.0,
+            "a slower motor keeps the paper's loops"
+        );
+        assert_eq!(bandwidth_scale(0.03, 0.0), 1.0, "no lag: the paper's loops");
     }
 }

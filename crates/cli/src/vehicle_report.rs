@@ -205,6 +205,7 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
             "effectiveness_ratio": { "roll": pe.roll / me.roll, "pitch": pe.pitch / me.pitch, "yaw": pe.yaw / me.yaw, "climb": pe.climb / me.climb },
             "thrust_model_fit": { "max": tuning.thrust_fit.0, "rms": tuning.thrust_fit.1 },
             "motor_time_constant": { "paper": tuning.motor_time_constant.0, "vehicle": tuning.motor_time_constant.1 },
+            "bandwidth_scale": tuning.bandwidth_scale,
         },
         "specifications": specs.iter().map(|o| serde_json::json!({
             "flight": o.name, "met": o.met, "figures": o.figures,
@@ -279,13 +280,14 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
     let _ = writeln!(h, "<h2>Linear model at hover</h2><pre>{}</pre>", esc(&mode_text));
     let _ = write!(
         h,
-        "<h2>Autopilot</h2><p>Gains scaled by the control effectiveness of the paper's vehicle over this one's (roll {:.3}, pitch {:.3}, yaw {:.3}, climb {:.3}); motor lag {:.3} s against the paper's {:.3} s; thrust model fitted to the map (max {:.1} %, rms {:.2} % over the evaluation region).</p><table><tr><th>parameter</th><th>value</th></tr>",
+        "<h2>Autopilot</h2><p>Gains scaled by the control effectiveness of the paper's vehicle over this one's (roll {:.3}, pitch {:.3}, yaw {:.3}, climb {:.3}); motor lag {:.3} s against the paper's {:.3} s, so the attitude and yaw loops' frequencies scaled by {:.2}; thrust model fitted to the map (max {:.1} %, rms {:.2} % over the evaluation region).</p><table><tr><th>parameter</th><th>value</th></tr>",
         pe.roll / me.roll,
         pe.pitch / me.pitch,
         pe.yaw / me.yaw,
         pe.climb / me.climb,
         tuning.motor_time_constant.1,
         tuning.motor_time_constant.0,
+        tuning.bandwidth_scale,
         100.0 * tuning.thrust_fit.0,
         100.0 * tuning.thrust_fit.1
     );

@@ -125,33 +125,9 @@ fn every_tuned_autopilot_meets_the_step_specifications() {
     for stem in EXAMPLES {
         for (flight, met, figures) in specifications(stem) {
             println!("{stem}: {flight}: {figures} ({})", if met { "met" } else { "MISSED" });
-            if stem == "micro_apc4.2x4" && flight == "rotor disturbance" {
-                continue; // a strict expected failure of its own, below
-            }
             assert!(met, "{stem}: {flight}: {figures}");
         }
     }
-}
-
-/// A strict expected failure: the micro vehicle's tuned autopilot does not
-/// reject a rotor running 6.7 % of the hover speed fast (measured: the yaw
-/// runs away, 79.5° and 16 m/s after 10 s). The tuning keeps the paper's
-/// loop shapes (crossovers, margins), but the same share of the hover
-/// speed gives the micro a yaw acceleration 14× the paper's (its hover
-/// torque over its yaw inertia, 35 against 2.4 rad/s², times the share):
-/// at the paper's yaw crossover the loop cannot hold that; a micro
-/// vehicle's loops need the higher crossovers its fast motors allow
-/// (docs/ARCHITECTURE.md §4.8).
-#[test]
-fn the_micro_vehicle_does_not_yet_reject_the_rotor_disturbance() {
-    let (_, met, figures) = specifications("micro_apc4.2x4")
-        .into_iter()
-        .find(|s| s.0 == "rotor disturbance")
-        .unwrap();
-    assert!(
-        !met,
-        "the micro vehicle now rejects the disturbance ({figures}): make this an ordinary specification"
-    );
 }
 
 /// Calibrated on static data only, the advance-ratio sweeps predicted for
