@@ -178,7 +178,7 @@ def test_every_enhancement_cuts_the_disturbances_of_the_evaluation_manoeuvre_wit
     (no rotor at its limit, no excursion from its map), and the enhancements
     cut the altitude and azimuth disturbances at least 3-fold, the factor
     this project's azimuth target asks of the paper's vehicle (measured: ISE_h
-    6.3-50x, ISE_psi 3.1-4.6x across the five)."""
+    6.3-50x, ISE_psi 4.0-6.2x across the five)."""
     stem, _, _ = vehicle
     d = VEHICLES / stem
     scenario = next(d.glob("*_evaluation.toml"))
