@@ -56,7 +56,7 @@ const ALLOWED: &[(&str, &[&str])] = &[
     // a signal source like the manoeuvre: knows the plant's input names only
     ("quadrotor-wind", &["fmi-export"]),
     // a vehicle file, read: the propeller model it describes, not the plant
-    ("quadrotor-vehicle", &["rotor-aero"]),
+    ("quadrotor-vehicle", &["flight-conventions", "rotor-aero"]),
     // the master knows no model: any FMI 2.0 Co-Simulation FMU
     ("cosim", &["flight-conventions", "fmi-export"]),
     // the user's command line: above the models and the master

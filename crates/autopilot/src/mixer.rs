@@ -50,24 +50,7 @@ pub(crate) const PLUS_WEIGHT: f64 = 0.33 * std::f64::consts::SQRT_2;
 
 /// The arrangement of the rotors the mixer is for (`layout`; numbering of
 /// docs/ARCHITECTURE.md §1.3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Layout {
-    /// 1: "x", the paper's (rotor 1 front-right, 2 rear-right, 3 rear-left, 4 front-left).
-    X = 1,
-    /// 2: "+" (rotor 1 front, 2 right, 3 rear, 4 left).
-    Plus = 2,
-}
-
-impl Layout {
-    /// From the Integer parameter, or why not.
-    pub fn from_code(code: i32) -> Result<Self, String> {
-        match code {
-            1 => Ok(Layout::X),
-            2 => Ok(Layout::Plus),
-            _ => Err(format!("layout = {code} is not a rotor layout (1 \"x\", 2 \"+\")")),
-        }
-    }
-}
+pub use conventions::Layout;
 
 /// The columns of eq. 7 for one vehicle: Ω_C = u_Φ·roll + u_Θ·pitch +
 /// u_Ψ·yaw [rad/s].

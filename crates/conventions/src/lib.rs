@@ -8,13 +8,49 @@
 //! schedule of points becomes a signal, for the co-simulation master's input
 //! series and for Manoeuvre.fmu, which must give the same value at the same
 //! time. And [`wiring`]: the names the plant, the autopilot and the wind
-//! are wired by.
+//! are wired by. And [`Layout`]: the rotor arrangement the plant's
+//! geometry, the autopilot's mixer and the vehicle file share, with its
+//! code in their `layout` parameters.
 #![warn(missing_docs)]
 
 pub mod series;
 pub mod wiring;
 
 use std::f64::consts::PI;
+
+/// The arrangement of the four rotors (docs/ARCHITECTURE.md §1.3): the
+/// plant's and the autopilot's Integer parameter `layout` ([`Layout::code`])
+/// and the vehicle file's `frame.layout`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Layout {
+    /// 1: "x", the paper's: rotors on the diagonals, 1 front-right, 2
+    /// rear-right, 3 rear-left, 4 front-left.
+    X = 1,
+    /// 2: "+": rotors on the body axes, 1 front, 2 right, 3 rear, 4 left.
+    Plus = 2,
+}
+
+impl Layout {
+    /// The Integer parameter `layout`: 1 "x", 2 "+".
+    pub fn code(self) -> i32 {
+        self as i32
+    }
+
+    /// From the Integer parameter `layout`, or why not.
+    ///
+    /// ```
+    /// use conventions::Layout;
+    /// assert_eq!(Layout::from_code(Layout::Plus.code()), Ok(Layout::Plus));
+    /// assert!(Layout::from_code(3).unwrap_err().contains("layout = 3"));
+    /// ```
+    pub fn from_code(code: i32) -> Result<Self, String> {
+        match code {
+            1 => Ok(Layout::X),
+            2 => Ok(Layout::Plus),
+            _ => Err(format!("layout = {code} is not a rotor layout (1 \"x\", 2 \"+\")")),
+        }
+    }
+}
 
 /// An angle \[rad\] wrapped to the half-open interval (−π, π].
 ///

@@ -56,35 +56,17 @@ pub const SPIN: [Spin; 4] = [
     Spin::CounterClockwise,
 ];
 
-/// The arrangement of the four rotors (`layout`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-pub enum Layout {
-    /// 1: "x", the paper's: rotors on the diagonals, rotor 1 front-right.
-    X = 1,
-    /// 2: "+": rotors on the body axes, rotor 1 ahead.
-    Plus = 2,
-}
+pub use conventions::Layout;
 
-impl Layout {
-    /// From the Integer parameter, or why not.
-    pub fn from_code(code: i32) -> Result<Self, String> {
-        match code {
-            1 => Ok(Layout::X),
-            2 => Ok(Layout::Plus),
-            _ => Err(format!("layout = {code} is not a rotor layout (1 \"x\", 2 \"+\")")),
-        }
-    }
-
-    /// Unit direction of rotors 1–4 from the centre in the body x–y plane
-    /// (times the factor that makes it unit: 1/√2 for "x").
-    fn directions(self) -> ([[f64; 2]; 4], f64) {
-        match self {
-            Layout::X => (
-                [[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]],
-                std::f64::consts::FRAC_1_SQRT_2,
-            ),
-            Layout::Plus => ([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]], 1.0),
-        }
+/// Unit direction of rotors 1–4 of `layout` from the centre in the body
+/// x–y plane (times the factor that makes it unit: 1/√2 for "x").
+fn directions(layout: Layout) -> ([[f64; 2]; 4], f64) {
+    match layout {
+        Layout::X => (
+            [[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]],
+            std::f64::consts::FRAC_1_SQRT_2,
+        ),
+        Layout::Plus => ([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]], 1.0),
     }
 }
 
@@ -102,7 +84,7 @@ impl RotorGeometry {
     /// `h` \[m\] above the centre of mass, and the paper's spins or their
     /// mirror image (module table).
     pub fn of(layout: Layout, l: f64, h: f64, spin_mirrored: bool) -> RotorGeometry {
-        let (dirs, k) = layout.directions();
+        let (dirs, k) = directions(layout);
         let a = l * k;
         // 0.0 − h: +0.0 for h = +0.0, so that the paper's vehicle has the
         // very bits of a hub in the plane of the centre of mass

@@ -36,27 +36,9 @@ pub use envelope::envelope_scale;
 pub use powertrain::Powertrain;
 use propeller::propeller;
 
-/// The frame's layout.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Layout {
-    /// Rotors on the diagonals: 1 front-right, 2 rear-right, 3 rear-left,
-    /// 4 front-left (docs/ARCHITECTURE.md §1.3); the plant's and the
-    /// autopilot's `layout` = 1.
-    X,
-    /// Rotors on the body axes: 1 front, 2 right, 3 rear, 4 left
-    /// (docs/ARCHITECTURE.md §1.3); `layout` = 2.
-    Plus,
-}
-
-impl Layout {
-    /// The plant's and the autopilot's Integer parameter `layout`.
-    pub fn code(self) -> i32 {
-        match self {
-            Layout::X => 1,
-            Layout::Plus => 2,
-        }
-    }
-}
+/// The frame's layout: the plant's and the autopilot's (`layout` =
+/// [`Layout::code`]).
+pub use conventions::Layout;
 
 /// Spin of rotor 1 (the others alternate): the paper's is clockwise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
