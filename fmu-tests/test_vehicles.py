@@ -198,3 +198,25 @@ def test_every_enhancement_cuts_the_disturbances_of_the_evaluation_manoeuvre_wit
     (hb, pb), (he, pe) = figures["basic"], figures["enhanced"]
     print(f"{stem}: ISE_h {hb:.4g} -> {he:.4g} ({hb / he:.1f}x), ISE_psi {pb:.3g} -> {pe:.3g} ({pb / pe:.1f}x)")
     assert hb / he >= 3.0 and pb / pe >= 3.0
+
+
+def test_the_demo_of_a_vehicle_draws_its_frame_on_the_replay_page(tmp_path):
+    """`demo --vehicle DIR` flies the evaluation on the vehicle's FMUs and
+    draws the vehicle's frame (its arm length and rotor radius, the start
+    values of its FMU: examples/vehicles/micro_apc4.2x4.toml's 0.075 m and
+    the APC 4.2x4's 2.1 in) on the replay page; the frame travels in
+    vehicle.json beside the CSVs, so `replay --from` writes the same page."""
+    import json
+    import re
+    out = tmp_path / "demo"
+    cli("demo", "--vehicle", str(VEHICLES / "micro_apc4.2x4"), "--out", str(out))
+    frame = json.loads((out / "vehicle.json").read_text())
+    assert frame == {"arm_length": 0.075, "rotor_radius": pytest.approx(2.1 * 0.0254), "layout": 1}
+    page = (out / "replay.html").read_text()
+    data = json.loads(re.search(r'<script type="application/json" id="replay-data">(.*?)</script>', page,
+                                re.S).group(1))
+    assert data["vehicle"]["arm_length"] == 0.075
+    assert data["vehicle"]["rotor_radius"] == pytest.approx(2.1 * 0.0254)
+    again = tmp_path / "again.html"
+    cli("replay", "--from", str(out), "--out", str(again))
+    assert again.read_bytes() == (out / "replay.html").read_bytes()

@@ -163,8 +163,15 @@ pub fn run_vehicle(fmu_dir: &Path, out: &Path, vehicle: Option<&Path>) -> Result
     let fmu_dir = crate::fmu_dir_with(fmu_dir, &["Quadrotor", "Autopilot"])?;
     crate::create_dir(out)?;
     let mut base = evaluation()?;
+    let mut frame = crate::replay::Frame::default();
     if let Some(v) = vehicle {
-        crate::vehicle_use::apply(&mut base, &crate::vehicle_use::locate(v, &fmu_dir)?)?;
+        let built = crate::vehicle_use::locate(v, &fmu_dir)?;
+        frame = crate::replay::Frame::of_fmu(&built.plant)?;
+        crate::vehicle_use::apply(&mut base, &built)?;
+        frame.write_to(out)?;
+    } else if out.join(crate::replay::FRAME_FILE).is_file() {
+        // a demo of another vehicle wrote here before: the page is the paper's now
+        std::fs::remove_file(out.join(crate::replay::FRAME_FILE)).map_err(|e| e.to_string())?;
     }
     let steps = base.steps().map_err(|e| e.to_string())?;
     let bar = indicatif::ProgressBar::new(steps * Variant::ALL.len() as u64);
@@ -220,6 +227,7 @@ pub fn run_vehicle(fmu_dir: &Path, out: &Path, vehicle: Option<&Path>) -> Result
     };
     let page_bytes = crate::replay::write_page(
         &out.join("replay.html"),
+        &frame,
         loadmap(false)?,
         loadmap(true)?,
         &crate::replay::table_html(

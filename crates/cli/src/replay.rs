@@ -2,7 +2,8 @@
 //! page, `target/demo/replay.html`.
 //!
 //! The page shows the basic and the enhanced autopilot (load-map rotors)
-//! side by side in two 3-D views — an "x" frame with its four rotor disks
+//! side by side in two 3-D views — the flown vehicle's frame ("x" or "+",
+//! its arm length and rotor radius: [`Frame`]) with its four rotor disks
 //! at the recorded attitude and position, its path, a ground grid — with a
 //! time slider and play/pause that move both, the paper's Figs. 15–20 as
 //! interactive plots (hover readout, a cursor at the slider's time, a click
@@ -23,7 +24,7 @@
 //!
 //! ```json
 //! { "spacing": 0.02,                          // s between rows
-//!   "vehicle": { "arm_length": 0.3, "rotor_radius": 0.1905 },   // m
+//!   "vehicle": { "arm_length": 0.3, "rotor_radius": 0.1905 },   // m; "layout": 2 for "+"
 //!   "flights": [ { "name": "basic", "label": "Basic autopilot", "source": "evaluation_basic_loadmap.csv",
 //!                  "columns": { "t": [...], "x": [...], ... } }, ... ] }
 //! ```
@@ -45,6 +46,84 @@ pub(crate) const SPACING: f64 = 0.02;
 /// Tip radius of the rotor disks drawn \[m\]: the 15-inch propellers of the
 /// plant (`rotor_aero::paper_15x4`, R = 0.1905 m).
 pub(crate) const ROTOR_RADIUS: f64 = 0.1905;
+
+/// The frame drawn: the flown plant's rotor geometry (docs/ARCHITECTURE.md
+/// §1.3). The default is the paper's vehicle; a vehicle's FMU gives its own
+/// ([`Frame::of_fmu`]), and `demo` writes it beside its CSVs
+/// (`vehicle.json`, [`FRAME_FILE`]) for `replay --from`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct Frame {
+    /// Hub distance from the centre of mass \[m\] (`arm_length`).
+    pub(crate) arm_length: f64,
+    /// Rotor tip radius \[m\] (`rotor_radius`).
+    pub(crate) rotor_radius: f64,
+    /// Rotor layout (`layout`): 1 "x" (rotor 1 front-right), 2 "+" (rotor 1
+    /// front).
+    pub(crate) layout: i32,
+}
+
+/// The file in a demo's output directory that holds the [`Frame`] it flew.
+pub(crate) const FRAME_FILE: &str = "vehicle.json";
+
+impl Default for Frame {
+    fn default() -> Frame {
+        Frame {
+            arm_length: quadrotor_plant::RotorLoadInputs::default().arm_length,
+            rotor_radius: ROTOR_RADIUS,
+            layout: conventions::Layout::X.code(),
+        }
+    }
+}
+
+impl Frame {
+    /// The start values of `arm_length`, `rotor_radius` and `layout` in the
+    /// modelDescription of the plant FMU `fmu` (a vehicle's, as `vehicle
+    /// build` writes them).
+    pub(crate) fn of_fmu(fmu: &Path) -> Result<Frame, String> {
+        let archive = cosim::FmuArchive::open(fmu).map_err(|e| e.to_string())?;
+        let start = |name: &str| {
+            archive
+                .model
+                .variable(name)
+                .and_then(|v| v.start.as_deref())
+                .ok_or_else(|| format!("{}: no start value of {name}", fmu.display()))
+        };
+        let real = |name: &str| {
+            start(name)?
+                .parse::<f64>()
+                .map_err(|e| format!("{}: {name}: {e}", fmu.display()))
+        };
+        let layout = start("layout")?
+            .parse::<i32>()
+            .map_err(|e| format!("{}: layout: {e}", fmu.display()))?;
+        conventions::Layout::from_code(layout).map_err(|e| format!("{}: layout: {e}", fmu.display()))?;
+        Ok(Frame {
+            arm_length: real("arm_length")?,
+            rotor_radius: real("rotor_radius")?,
+            layout,
+        })
+    }
+
+    /// The frame a demo wrote into `dir` ([`FRAME_FILE`]); the paper's
+    /// where there is none (a demo of the default plant).
+    pub(crate) fn read_from(dir: &Path) -> Result<Frame, String> {
+        let path = dir.join(FRAME_FILE);
+        if !path.is_file() {
+            return Ok(Frame::default());
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// Write the frame into `dir` ([`FRAME_FILE`]).
+    pub(crate) fn write_to(&self, dir: &Path) -> Result<(), String> {
+        let path = dir.join(FRAME_FILE);
+        let mut text = serde_json::to_string_pretty(self).expect("numbers serialize");
+        text.push('\n');
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+    }
+}
 
 const TEMPLATE: &str = include_str!("replay/replay.html");
 const SCRIPT: &str = include_str!("replay/replay.js");
@@ -152,15 +231,17 @@ fn json_string(s: &str) -> String {
 
 /// The page's data (JSON, see the module docs): every flight's [`COLUMNS`]
 /// at the rows [`decimate`] keeps.
-pub(crate) fn data_json(flights: &[Flight], spacing: f64) -> Result<String, String> {
-    let params = quadrotor_plant::RotorLoadInputs::default();
+pub(crate) fn data_json(flights: &[Flight], frame: &Frame, spacing: f64) -> Result<String, String> {
     let mut out = String::new();
     out.push_str("{\"spacing\":");
     number(&mut out, spacing, 6);
     out.push_str(",\"vehicle\":{\"arm_length\":");
-    number(&mut out, params.arm_length, 6);
+    number(&mut out, frame.arm_length, 6);
     out.push_str(",\"rotor_radius\":");
-    number(&mut out, ROTOR_RADIUS, 6);
+    number(&mut out, frame.rotor_radius, 6);
+    if frame.layout != conventions::Layout::X.code() {
+        let _ = write!(out, ",\"layout\":{}", frame.layout);
+    }
     out.push_str("},\"flights\":[");
     for (i, f) in flights.iter().enumerate() {
         let r = f.recording;
@@ -269,9 +350,9 @@ pub(crate) fn table_html(runs: &[(Variant, Metrics)], source: &str) -> String {
 
 /// The whole page: the template with the style, the data, the table and
 /// the script in place.
-pub(crate) fn page(flights: &[Flight], table: &str) -> Result<String, String> {
+pub(crate) fn page(flights: &[Flight], frame: &Frame, table: &str) -> Result<String, String> {
     // "</" inside a <script> would end it: JSON allows "\/" for "/"
-    let data = data_json(flights, SPACING)?.replace("</", "<\\/");
+    let data = data_json(flights, frame, SPACING)?.replace("</", "<\\/");
     let sources: Vec<String> = flights.iter().map(|f| escape_html(f.source)).collect();
     let mut html = TEMPLATE.to_string();
     for (placeholder, value) in [
@@ -291,7 +372,13 @@ pub(crate) fn page(flights: &[Flight], table: &str) -> Result<String, String> {
 
 /// Write the page for the basic and the enhanced flight (load-map rotors)
 /// to `out`; returns its size in bytes.
-pub(crate) fn write_page(out: &Path, basic: &Recording, enhanced: &Recording, table: &str) -> Result<usize, String> {
+pub(crate) fn write_page(
+    out: &Path,
+    frame: &Frame,
+    basic: &Recording,
+    enhanced: &Recording,
+    table: &str,
+) -> Result<usize, String> {
     let flights = [
         Flight {
             name: "basic",
@@ -306,7 +393,7 @@ pub(crate) fn write_page(out: &Path, basic: &Recording, enhanced: &Recording, ta
             recording: enhanced,
         },
     ];
-    let html = page(&flights, table)?;
+    let html = page(&flights, frame, table)?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
@@ -416,7 +503,7 @@ pub fn replay(args: ReplayArgs) -> Result<(), String> {
              the demo integrates every 1 ms point).",
         )
     };
-    let bytes = write_page(&out, basic, enhanced, &table)?;
+    let bytes = write_page(&out, &Frame::read_from(&from)?, basic, enhanced, &table)?;
     println!("wrote {} ({:.0} kB)", out.display(), bytes as f64 / 1e3);
     Ok(())
 }
@@ -500,6 +587,38 @@ mod tests {
     }
 
     #[test]
+    fn the_page_draws_the_frame_it_is_given() {
+        let (a, b) = (recording(0.01, 0.7), recording(0.01, 0.5));
+        let dir = tempfile::tempdir().unwrap();
+        // no vehicle.json: the paper's "x" frame, and no layout key
+        assert_eq!(Frame::read_from(dir.path()).unwrap(), Frame::default());
+        let plus = Frame {
+            arm_length: 0.225,
+            rotor_radius: 0.127,
+            layout: 2,
+        };
+        plus.write_to(dir.path()).unwrap();
+        assert_eq!(Frame::read_from(dir.path()).unwrap(), plus);
+        let out = dir.path().join("page.html");
+        write_page(&out, &plus, &a, &b, "").unwrap();
+        let data = embedded_json(&std::fs::read_to_string(&out).unwrap());
+        assert_eq!(
+            data["vehicle"],
+            serde_json::json!({"arm_length": 0.225, "rotor_radius": 0.127, "layout": 2})
+        );
+        write_page(&out, &Frame::default(), &a, &b, "").unwrap();
+        let data = embedded_json(&std::fs::read_to_string(&out).unwrap());
+        assert_eq!(
+            data["vehicle"],
+            serde_json::json!({"arm_length": 0.3, "rotor_radius": 0.1905})
+        );
+        // a misspelt key is refused, naming the file
+        std::fs::write(dir.path().join(FRAME_FILE), r#"{"arm_lenght": 1}"#).unwrap();
+        let e = Frame::read_from(dir.path()).unwrap_err();
+        assert!(e.contains("vehicle.json") && e.contains("arm_lenght"), "{e}");
+    }
+
+    #[test]
     fn the_page_embeds_the_flights_as_json() {
         let (a, b) = (recording(0.01, 0.7), recording(0.01, 0.5));
         let table = table_html(&[(Variant::ALL[0], Metrics::of(&a).unwrap())], "note");
@@ -549,7 +668,7 @@ mod tests {
     fn write_page_string(a: &Recording, b: &Recording, table: &str) -> String {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("replay.html");
-        let n = write_page(&out, a, b, table).unwrap();
+        let n = write_page(&out, &Frame::default(), a, b, table).unwrap();
         let html = std::fs::read_to_string(&out).unwrap();
         assert_eq!(n, html.len());
         html

@@ -4,8 +4,8 @@
 //! in-process at 1 ms with the default load map and the default gains,
 //! meet the specifications the paper's pair meets
 //! (`quadrotor_fmu::specifications`: hover, 5 m/s steps, 90° azimuth step),
-//! all but one: the "+" pair misses the rotor disturbance's speed limit
-//! (a strict expected failure below, with its cause). The "+" mixer's
+//! the "+" pair's rotor disturbance with the tuning's larger integral
+//! error scale (below, with the cause, and the paper's scale missing it). The "+" mixer's
 //! weight 0.33·√2 gives the roll and pitch moment per unit u_Φ, u_Θ of the
 //! "x" mixer, so the gains tuned for "x" hold unchanged.
 //!
@@ -14,6 +14,7 @@
 //! reversed, and the azimuth step fails.
 
 use quadrotor_autopilot::Autopilot;
+use quadrotor_fmu::autopilot_tuning::PLUS_ERROR_SCALE;
 use quadrotor_fmu::closed_loop::{set_by_name, set_real, Value};
 use quadrotor_fmu::specifications::{azimuth_step, hover, rotor_disturbance, velocity_step, Outcome, Pair};
 use quadrotor_plant::Quadrotor;
@@ -76,25 +77,28 @@ fn value(o: &Outcome, name: &str) -> f64 {
     o.values.iter().find(|v| v.0 == name).expect("the figure").1
 }
 
-/// A strict expected failure: the "+" pair does not bring the speed below
-/// 5 cm/s within 10 s of the rotor disturbance (measured: 7.8 cm/s; the
-/// altitude and azimuth are held, 0.35 mm and 0.03°). The cause is the
-/// velocity loops' adaptive integral k_i/(1 + (e/e_a)²), which acts per
-/// axis: rotor 1 of "x" is on a diagonal, its disturbance drifts the
-/// vehicle on both axes with 1/√2 of the error each, where rotor 1 of "+"
-/// is on the x axis and puts the whole error on one, whose integral then
-/// fades more (1.74 m/s peak either way; 0.006 m/s for "x" at 11 s). With
+/// The rotor disturbance on "+" needs the tuning's larger integral error
+/// scale (`autopilot_tuning::PLUS_ERROR_SCALE`, √2). With the paper's
+/// e_a = 1 m/s the "+" pair does not bring the speed below 5 cm/s within
+/// 10 s (7.8 cm/s; the altitude and azimuth are held, 0.35 mm and 0.03°):
+/// the velocity loops' adaptive integral k_i/(1 + (e/e_a)²) acts per
+/// axis, rotor 1 of "x" is on a diagonal and drifts the vehicle on both
+/// axes with 1/√2 of the error each, where rotor 1 of "+" is on the x axis
+/// and puts the whole error on one, whose integral then fades more. With
 /// the integral linear (e_a = 1000 m/s) the two layouts' flights have the
-/// same speed to 1 mm/s: the mixer is not the cause, and the gains of the
-/// velocity loops, which fly "x" and "+" alike on the body axes, are not
-/// changed for it.
+/// same speed to 1 mm/s, so the mixer is not the cause; with e_a·√2 the
+/// "+" loop fades as the "x" loops do, and the specification is met
+/// (0.56 cm/s, as "x").
 #[test]
-fn a_plus_pair_misses_the_rotor_disturbances_speed_limit_by_the_adaptive_integral() {
+fn a_plus_pair_meets_the_rotor_disturbance_with_the_tuned_error_scale() {
+    let tuned = disturbed(2, PLUS_ERROR_SCALE);
+    println!("+, e_a·√2, rotor disturbance: {}", tuned.figures);
+    assert!(tuned.met, "{}", tuned.figures);
     let plus = disturbed(2, 1.0);
-    println!("+, rotor disturbance: {}", plus.figures);
+    println!("+, e_a = 1 m/s, rotor disturbance: {}", plus.figures);
     assert!(
         !plus.met && value(&plus, "speed") > 0.05,
-        "the \"+\" pair now meets the rotor disturbance ({}): make it an ordinary specification",
+        "the \"+\" pair with the paper's e_a now meets the rotor disturbance ({}): the tuning's √2 is no longer needed",
         plus.figures
     );
     // altitude within 1 cm and azimuth within 0.1° all the same
@@ -106,6 +110,14 @@ fn a_plus_pair_misses_the_rotor_disturbances_speed_limit_by_the_adaptive_integra
     let x = disturbed(1, 1.0);
     println!("x, rotor disturbance: {}", x.figures);
     assert!(x.met, "{}", x.figures);
+    // the tuned "+" drifts as "x" does: the same fading for the same drift
+    // (within 1 mm/s, the linear integral's agreement below)
+    assert!(
+        (value(&tuned, "speed") - value(&x, "speed")).abs() < 1e-3,
+        "{} vs {}",
+        tuned.figures,
+        x.figures
+    );
     let (plus_linear, x_linear) = (disturbed(2, 1e3), disturbed(1, 1e3));
     println!("integral linear: +: {}; x: {}", plus_linear.figures, x_linear.figures);
     let (a, b) = (value(&plus_linear, "speed"), value(&x_linear, "speed"));

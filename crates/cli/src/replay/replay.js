@@ -273,10 +273,15 @@
     strokePolyline(ctx, cf, [here, [s.x, s.y, 0]], "rgba(80, 80, 80, 0.5)", 1, [3, 4]);
   }
 
-  /** Rotor hubs in body axes [m] (docs/ARCHITECTURE.md §1.3): 1 front-right,
-   *  2 rear-right, 3 rear-left, 4 front-left. */
+  /** Rotor hubs in body axes [m] (docs/ARCHITECTURE.md §1.3): "x" (layout 1,
+   *  the default) 1 front-right, 2 rear-right, 3 rear-left, 4 front-left;
+   *  "+" (layout 2) 1 front, 2 right, 3 rear, 4 left. */
   function hubs() {
-    const a = DATA.vehicle.arm_length / Math.SQRT2;
+    const l = DATA.vehicle.arm_length;
+    if (DATA.vehicle.layout === 2) {
+      return [[l, 0, 0], [0, l, 0], [-l, 0, 0], [0, -l, 0]];
+    }
+    const a = l / Math.SQRT2;
     return [[a, a, 0], [-a, a, 0], [-a, -a, 0], [a, -a, 0]];
   }
 
