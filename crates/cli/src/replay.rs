@@ -3,7 +3,7 @@
 //!
 //! The page shows the basic and the enhanced autopilot (load-map rotors)
 //! side by side in two 3-D views — the flown vehicle's frame ("x" or "+",
-//! its arm length and rotor radius: [`Frame`]) with its four rotor disks
+//! its arm length and rotor radius: `Frame`) with its four rotor disks
 //! at the recorded attitude and position, its path, a ground grid — with a
 //! time slider and play/pause that move both, the paper's Figs. 15–20 as
 //! interactive plots (hover readout, a cursor at the slider's time, a click
