@@ -14,7 +14,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use quadrotor_linear::{linearize, mode_table, modes, trim, FlightCondition};
+use quadrotor_linear::{linearize, mode_table, trim, FlightCondition};
 use quadrotor_plant::{Quadrotor, RotorAero, RotorModelKind};
 
 /// `quadrotor-fmu linearize`.
@@ -122,8 +122,8 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
     plant.parameters_mut().rotors.rotor_model = kind;
     let t = trim(&plant, &condition)?;
     let l = linearize(&plant, &t)?;
-    let state_names: Vec<String> = l.states.iter().map(|s| s.name.clone()).collect();
-    let m = modes(&l.a, &state_names);
+    // with the powertrain, B tells the motors' closed loop from their pole
+    let m = l.modes();
 
     println!("Trim: {condition}, rotor model {kind:?}");
     let e = t.euler();

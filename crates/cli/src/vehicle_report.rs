@@ -50,7 +50,7 @@
 
 use std::fmt::Write as _;
 
-use quadrotor_linear::{linearize, mode_table, modes, trim, FlightCondition};
+use quadrotor_linear::{linearize, mode_table, trim, FlightCondition};
 use rotor_aero::{predict_sweeps, BladeElementRotor, RotorCondition, StaticPoint, Sweep, SweepPoint};
 use vehicle::{CalibrationOutcome, Fitted};
 
@@ -167,8 +167,7 @@ pub fn report(vp: &VehiclePlant, tuning: &Tuning, map_seconds: f64) -> Result<Re
     // linear model at hover
     let t = trim(&vp.plant, &FlightCondition::hover())?;
     let l = linearize(&vp.plant, &t)?;
-    let names: Vec<String> = l.states.iter().map(|s| s.name.clone()).collect();
-    let m = modes(&l.a, &names);
+    let m = l.modes();
     let mode_text = mode_table(&m);
     // the tuned autopilot's steps
     let autopilot = tuning.autopilot()?;

@@ -7,15 +7,17 @@
 //!   level flight, climb, steady wind) and its text form (`hover`,
 //!   `level:15`, `climb:2`).
 //! * `state` — the linear model's state (position, body velocity, Euler
-//!   angles, body rates, rotor speeds), inputs and outputs, and the
-//!   nonlinear derivative written in those coordinates ([`Coordinates`]).
+//!   angles, body rates, rotor speeds; with the powertrain the speed
+//!   controllers' integrals, the battery's RC voltage and state of charge),
+//!   inputs and outputs, and the nonlinear derivative written in those
+//!   coordinates ([`Coordinates`]).
 //! * `trim` — attitude and rotor speeds that balance forces and moments
 //!   ([`trim()`]: Newton's method on the plant's own derivative).
 //! * `linearize` — A, B, C, D by central differences ([`linearize()`]), with
 //!   a check that halving every step changes nothing beyond a stated
 //!   tolerance.
 //! * `modes` — eigenvalues and eigenvectors of A, frequency, damping and a
-//!   name in words for each mode ([`modes()`]).
+//!   name in words for each mode ([`modes()`], [`LinearModel::modes`]).
 //! * `fmu` — QuadrotorLinear.fmu's model ([`QuadrotorLinear`]): the trim and
 //!   linearization computed at initialization, exact steps, Quadrotor.fmu's
 //!   variables.

@@ -4,8 +4,15 @@
 //!
 //! **Steps.** Each variable gets its own step, 10⁻⁴ of a scale of its kind
 //! (1 m, 1 m/s, 0.1 rad, 0.1 rad/s, 100 rad/s for rotor speeds and
-//! commands, 1 m/s for the wind): small enough that the truncation error
-//! (∝ h²) is negligible, large enough that rounding (∝ ε/h) is, too.
+//! commands, 1 m/s for the wind; with the powertrain 1 V for the
+//! controllers' integrals and the RC voltage, 0.01 for the state of
+//! charge): small enough that the truncation error (∝ h²) is negligible,
+//! large enough that rounding (∝ ε/h) is, too. The state of charge is read
+//! through the open-circuit curve clamped to [0, 1] (§2.8.3): at a full
+//! pack, s = 1, a central difference would straddle the clamp and halve
+//! the slope, so within a step of 1 its column is the one-sided
+//! second-order difference (3 f(s) − 4 f(s − h) + f(s − 2h))/(2h), the
+//! slope of a discharging pack.
 //! **Check.** Every matrix is computed again with all steps halved; the
 //! largest change of an entry,
 //! relative to its row's largest response, is reported and must stay below
@@ -17,7 +24,8 @@ use nalgebra::DMatrix;
 use quadrotor_plant::Quadrotor;
 use serde::Serialize;
 
-use crate::state::{Coordinates, INPUTS};
+use crate::modes::{modes_with, Mode};
+use crate::state::{Coordinates, INPUTS, SOC, STATES};
 use crate::trim::Trim;
 
 /// Largest change of an entry when the steps are halved, relative to the
@@ -65,6 +73,13 @@ pub struct LinearModel {
     pub inputs: Vec<Signal>,
     /// Outputs (Quadrotor.fmu's Real outputs) with their trim values.
     pub outputs: Vec<Signal>,
+    /// ẋ at the trim, f(x_trim, u_trim), in the units of the states per
+    /// second: the ground velocity in the position rows, the state of
+    /// charge's discharge ṡ₀ = −i/Q \[1/s\] in its row (the powertrain's
+    /// one state not at rest in a trim), zero to the trim's tolerance
+    /// elsewhere. QuadrotorLinear.fmu integrates the position rows and the
+    /// state of charge's row of it as a constant drift.
+    pub f0: Vec<f64>,
     /// ∂f/∂x.
     pub a: DMatrix<f64>,
     /// ∂f/∂u.
@@ -82,7 +97,9 @@ fn state_step(k: usize, scale: f64) -> f64 {
     let s = match k {
         0..=5 => 1.0,
         6..=11 => 0.1,
-        _ => 100.0,
+        12..=15 => 100.0,
+        SOC => 0.01,
+        _ => 1.0,
     };
     1e-4 * s * scale
 }
@@ -108,6 +125,22 @@ fn jacobians(c: &Coordinates<'_>, x0: &[f64], u0: &[f64; 7], scale: f64) -> Resu
     let (mut b, mut d) = (DMatrix::zeros(n, 7), DMatrix::zeros(ny, 7));
     for k in 0..n {
         let h = state_step(k, scale);
+        if c.powertrain() && k == SOC && x0[k] + h > 1.0 {
+            // one-sided, below the clamp of the open-circuit curve at s = 1
+            let (mut x1, mut x2) = (x0.to_vec(), x0.to_vec());
+            x1[k] -= h;
+            x2[k] -= 2.0 * h;
+            let f = [c.derivative(x0, u0)?, c.derivative(&x1, u0)?, c.derivative(&x2, u0)?];
+            let g = [c.output(x0, u0)?, c.output(&x1, u0)?, c.output(&x2, u0)?];
+            let back = |v: &[Vec<f64>; 3], i: usize| (3.0 * v[0][i] - 4.0 * v[1][i] + v[2][i]) / (2.0 * h);
+            for i in 0..n {
+                a[(i, k)] = back(&f, i);
+            }
+            for i in 0..ny {
+                cm[(i, k)] = back(&g, i);
+            }
+            continue;
+        }
         let (mut xp, mut xm) = (x0.to_vec(), x0.to_vec());
         xp[k] += h;
         xm[k] -= h;
@@ -225,6 +258,7 @@ pub fn linearize(plant: &Quadrotor, trim: &Trim) -> Result<LinearModel, String> 
         trim,
     };
     Ok(LinearModel {
+        f0: c.derivative(x0, u0)?,
         trim: trim.clone(),
         states: c.states().iter().zip(x0).map(|(s, &v)| signal(s, v)).collect(),
         inputs: INPUTS.iter().zip(u0).map(|(s, &v)| signal(s, v)).collect(),
@@ -246,6 +280,16 @@ pub fn linearize(plant: &Quadrotor, trim: &Trim) -> Result<LinearModel, String> 
 }
 
 impl LinearModel {
+    /// The modes of A ([`crate::modes()`]); with the powertrain its motor
+    /// poles are named apart (`motor lag` at −1/τ, `motor electrical
+    /// pole`), −1/τ read from B as ∂Ω̇_1/∂Ω_cmd,1 = K_p K_t/(R J) = 1/τ
+    /// (C.4).
+    pub fn modes(&self) -> Vec<Mode> {
+        let names: Vec<String> = self.states.iter().map(|s| s.name.clone()).collect();
+        let lag = (self.a.nrows() == STATES.len()).then(|| -self.b[(12, 0)]);
+        modes_with(&self.a, &names, lag)
+    }
+
     /// Index of the state `name`.
     pub fn state_index(&self, name: &str) -> Option<usize> {
         self.states.iter().position(|s| s.name == name)

@@ -5,11 +5,26 @@
 //! eigenvector from inverse iteration on (A − λ̃ I) in complex arithmetic,
 //! λ̃ a hair off λ. A mode is named after the group of states that carries
 //! most of its eigenvector — horizontal translation (x, y, u, v), heave
-//! (z, w), roll (φ, p), pitch (θ, q), yaw (ψ, r), the motors (Ω_1…Ω_4) —
-//! each component measured against a scale of its kind (1 m, 1 m/s,
-//! 0.1 rad, 0.1 rad/s, 10 rad/s), and after the eigenvalue's kind: an
-//! integrator (λ = 0), a subsidence (real, negative), a divergence (real,
-//! positive) or an oscillation (a complex pair; one entry per pair).
+//! (z, w), roll (φ, p), pitch (θ, q), yaw (ψ, r), the motors (Ω_1…Ω_4);
+//! with the powertrain the speed controllers (ξ_1…ξ_4), the battery's RC
+//! pair (v₁) and its state of charge (s) — each component measured against
+//! a scale of its kind (1 m, 1 m/s, 0.1 rad, 0.1 rad/s, 10 rad/s, 1 V, 1 V,
+//! 0.01), and after the eigenvalue's kind: an integrator (λ = 0), a
+//! subsidence (real, negative), a divergence (real, positive) or an
+//! oscillation (a complex pair; one entry per pair).
+//!
+//! **Powertrain** (docs/ARCHITECTURE.md §12.5). Each rotor's motor and PI
+//! speed controller give two real poles: the designed closed loop −1/τ
+//! (`motor lag`, as the lag model's) and the motor's own electrical pole
+//! −a = −(K_t²/R + ∂Q/∂Ω)/J, which the PI's zero at −K_i/K_p cancels in
+//! Ω/Ω_cmd (the mode is not excited by the command, but it is in A:
+//! `motor electrical pole`). A alone cannot tell the two apart (the pair's
+//! block is symmetric in them), so [`modes`] names both `motor
+//! subsidence`; `LinearModel::modes` knows −1/τ from B (∂Ω̇/∂Ω_cmd = 1/τ)
+//! and names them. The battery gives `battery RC subsidence`, near
+//! −1/(R₁,pack C₁,pack), and the state of charge's mode, near 0: a small
+//! divergence, because the controllers draw constant power, so a lower
+//! open-circuit voltage draws more current.
 
 use nalgebra::{Complex, DMatrix, DVector};
 use serde::Serialize;
@@ -38,14 +53,20 @@ pub struct Mode {
     pub participation: Vec<(String, f64)>,
 }
 
-const GROUPS: [(&str, &[usize]); 6] = [
+const GROUPS: [(&str, &[usize]); 9] = [
     ("horizontal translation", &[0, 1, 3, 4]),
     ("heave", &[2, 5]),
     ("roll", &[6, 9]),
     ("pitch", &[7, 10]),
     ("yaw", &[8, 11]),
     ("motor", &[12, 13, 14, 15]),
+    ("speed controller", &[16, 17, 18, 19]),
+    ("battery RC", &[20]),
+    ("state of charge", &[21]),
 ];
+
+/// The groups of a rotor's motor and its speed controller, named together.
+const MOTOR_FAMILY: [&str; 2] = ["motor", "speed controller"];
 
 use crate::state::typical_size as scale;
 
@@ -88,10 +109,52 @@ fn phrase(state: usize) -> &'static str {
         "roll rate",
         "pitch rate",
         "yaw rate",
+        "rotor speed",
+        "rotor speed",
+        "rotor speed",
+        "rotor speed",
+        "speed controller integral",
+        "speed controller integral",
+        "speed controller integral",
+        "speed controller integral",
+        "battery RC voltage",
+        "state of charge",
     ]
     .get(state)
     .copied()
     .unwrap_or("rotor speed")
+}
+
+/// What the powertrain's motor poles are: the designed closed loop −1/τ
+/// and the motor's electrical pole −a it cancels \[1/s\], when known.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct MotorPoles {
+    lag: f64,
+    electrical: f64,
+}
+
+impl MotorPoles {
+    /// From A with the powertrain's states and the closed-loop pole
+    /// `lag` = −1/τ: rotor 1's (Ω_1, ξ_1) block has the eigenvalues −1/τ
+    /// and −a, whose product is its determinant.
+    pub(crate) fn of(a: &DMatrix<f64>, lag: f64) -> MotorPoles {
+        let (w, x) = (12, 16);
+        let det = a[(w, w)] * a[(x, x)] - a[(w, x)] * a[(x, w)];
+        MotorPoles {
+            lag,
+            electrical: det / lag,
+        }
+    }
+}
+
+/// The name of a powertrain mode carried by the motors and controllers, a
+/// real subsidence at `re`.
+fn motor_name(re: f64, poles: Option<MotorPoles>) -> &'static str {
+    match poles {
+        Some(p) if (re - p.lag).abs() <= (re - p.electrical).abs() => "motor lag",
+        Some(_) => "motor electrical pole",
+        None => "motor subsidence",
+    }
 }
 
 /// The mode's name from its eigenvalue, the shares of the state groups
@@ -102,10 +165,14 @@ fn name_of(
     groups: &[(&str, f64)],
     dominant: usize,
     motor_pole: Option<f64>,
+    powertrain: Option<Option<MotorPoles>>,
 ) -> String {
     let (first, share) = groups[0];
     if lambda.norm() < zero {
         return format!("{} (integrator)", phrase(dominant));
+    }
+    if let Some(poles) = powertrain {
+        return powertrain_name(lambda, zero, groups, poles);
     }
     let kind = if lambda.im.abs() > zero {
         if lambda.re > zero {
@@ -130,6 +197,113 @@ fn name_of(
     match second {
         Some(&(second, s2)) if s2 > 0.25 && s2 > 0.4 * share.max(motor_share) => format!("{base}, with {second}"),
         _ => base,
+    }
+}
+
+/// [`name_of`] for a model with the powertrain: a mode carried mostly by
+/// the motors and their controllers together is named by [`motor_name`],
+/// the others as without it.
+fn powertrain_name(lambda: Complex<f64>, zero: f64, groups: &[(&str, f64)], poles: Option<MotorPoles>) -> String {
+    let family: f64 = groups.iter().filter(|g| MOTOR_FAMILY.contains(&g.0)).map(|g| g.1).sum();
+    let (first, share) = groups[0];
+    let kind = if lambda.im.abs() > zero {
+        if lambda.re > zero {
+            "unstable oscillation"
+        } else {
+            "oscillation"
+        }
+    } else if lambda.re > 0.0 {
+        "divergence"
+    } else {
+        "subsidence"
+    };
+    // as the lag model: at a motor pole (1e-6) with 5 % of the vector on
+    // the motors and controllers; near one (2 %: the map rotors' ∂Q/∂Ω is
+    // not quite the 2Q/Ω of the gains, and the rotors feel the body) with
+    // 20 %; or mostly theirs
+    let within = |tol: f64| {
+        poles.is_some_and(|p| {
+            lambda.im == 0.0
+                && [p.lag, p.electrical]
+                    .iter()
+                    .any(|&m| (lambda.re - m).abs() <= tol * m.abs())
+        })
+    };
+    let motor =
+        kind == "subsidence" && ((within(1e-6) && family >= 0.05) || (within(0.02) && family >= 0.2) || family > 0.5);
+    let (base, main_share) = if motor {
+        (motor_name(lambda.re, poles).to_owned(), family)
+    } else {
+        (format!("{first} {kind}"), share)
+    };
+    let second = groups
+        .iter()
+        .find(|g| g.0 != first && !(motor && MOTOR_FAMILY.contains(&g.0)));
+    match second {
+        Some(&(second, s2)) if s2 > 0.25 && s2 > 0.4 * main_share => format!("{base}, with {second}"),
+        _ => base,
+    }
+}
+
+/// The battery's block of A when nothing else reads its states (the
+/// controllers unsaturated: their voltages do not depend on the bus): A is
+/// block lower-triangular, the battery's modes are those of its 2×2 block
+/// A_bb (with no vehicle component) and a vehicle mode v_t of the leading
+/// block A_tt carries the battery's response v_b = (λ I − A_bb)⁻¹ A_bt v_t.
+/// A repeated eigenvalue's generalized eigenspace is then taken of A_tt
+/// alone: with the battery's slow poles (10⁻⁴–10⁻² 1/s) inside, the
+/// null space of (A − λI)^k of [`eigenspace`] for the twelve integrators
+/// of hover would take in their directions too (λ^k is below rounding).
+struct Battery {
+    /// Index of its first state (v₁; then s).
+    at: usize,
+    /// Its eigenvalues.
+    poles: Vec<Complex<f64>>,
+}
+
+impl Battery {
+    fn of(a: &DMatrix<f64>) -> Option<Battery> {
+        let at = crate::state::V_RC;
+        let n = a.nrows();
+        let reads = (0..at).any(|i| (at..n).any(|j| a[(i, j)] != 0.0));
+        if reads {
+            return None;
+        }
+        let block = a.view((at, at), (n - at, n - at)).clone_owned();
+        Some(Battery {
+            at,
+            poles: block.complex_eigenvalues().iter().copied().collect(),
+        })
+    }
+
+    /// The `k` vectors of the cluster at `lambda`.
+    fn vectors(
+        &self,
+        a: &DMatrix<f64>,
+        lambda: Complex<f64>,
+        k: usize,
+        same: &dyn Fn(Complex<f64>, Complex<f64>) -> bool,
+    ) -> Vec<DVector<Complex<f64>>> {
+        let kb = self.poles.iter().filter(|&&p| p.im >= 0.0 && same(p, lambda)).count();
+        let kt = k.saturating_sub(kb);
+        let mut out = vec![eigenvector(a, lambda); kb.min(k)];
+        if kt > 1 && lambda.im == 0.0 {
+            let (n, at) = (a.nrows(), self.at);
+            let top = a.view((0, 0), (at, at)).clone_owned();
+            let a_bt = a.view((at, 0), (n - at, at)).clone_owned();
+            let a_bb = a.view((at, at), (n - at, n - at)).clone_owned();
+            let shifted = DMatrix::identity(n - at, n - at) * lambda.re - a_bb;
+            let lu = shifted.lu();
+            for v in eigenspace(&top, lambda.re, kt) {
+                let vb = lu.solve(&(&a_bt * &v)).unwrap_or_else(|| DVector::zeros(n - at));
+                out.push(DVector::from_fn(n, |r, _| {
+                    Complex::new(if r < at { v[r] } else { vb[r - at] }, 0.0)
+                }));
+            }
+        } else {
+            out.extend(std::iter::repeat_n(eigenvector(a, lambda), kt));
+        }
+        out
     }
 }
 
@@ -174,13 +348,23 @@ fn eigenspace(a: &DMatrix<f64>, lambda: f64, k: usize) -> Vec<DVector<f64>> {
     out
 }
 
-/// The modes of `a` whose states are `names` (the first 12 or 16 of
-/// [`crate::state::STATES`]), slowest first.
+/// The modes of `a` whose states are `names` (the first 12, 16 or 22 of
+/// [`crate::state::STATES`]), slowest first. With the powertrain's states
+/// the motors' two poles are both named `motor subsidence` (see the module
+/// docs; `LinearModel::modes` names them apart).
 pub fn modes(a: &DMatrix<f64>, names: &[String]) -> Vec<Mode> {
+    modes_with(a, names, None)
+}
+
+/// [`modes`], with the powertrain's designed motor pole −1/τ \[1/s\] when
+/// known.
+pub(crate) fn modes_with(a: &DMatrix<f64>, names: &[String], lag: Option<f64>) -> Vec<Mode> {
     let zero = ZERO * (1.0 + a.norm());
     // the motors' lag −1/τ: the diagonal of the rotor-speed rows
     let motor_pole = (a.nrows() == 16).then(|| a[(12, 12)]).filter(|&m| m < 0.0);
+    let powertrain = (a.nrows() == crate::state::STATES.len()).then(|| lag.map(|l| MotorPoles::of(a, l)));
     let eigenvalues: Vec<Complex<f64>> = a.clone().complex_eigenvalues().iter().copied().collect();
+    let downstream = powertrain.and_then(|_| Battery::of(a));
     // clusters of (numerically) equal eigenvalues; one entry per complex pair
     let same = |x: Complex<f64>, y: Complex<f64>| (x - y).norm() <= 1e-6 * (1.0 + x.norm()) + zero;
     let mut clusters: Vec<(Complex<f64>, usize)> = Vec::new();
@@ -196,23 +380,30 @@ pub fn modes(a: &DMatrix<f64>, names: &[String]) -> Vec<Mode> {
     }
     let mut out = Vec::new();
     for (lambda, k) in clusters {
-        let vectors: Vec<DVector<Complex<f64>>> = if lambda.im == 0.0 && k > 1 {
-            eigenspace(a, lambda.re, k)
+        let vectors: Vec<DVector<Complex<f64>>> = match &downstream {
+            Some(d) => d.vectors(a, lambda, k, &same),
+            None if lambda.im == 0.0 && k > 1 => eigenspace(a, lambda.re, k)
                 .into_iter()
                 .map(|v| v.map(|x| Complex::new(x, 0.0)))
-                .collect()
-        } else {
-            vec![eigenvector(a, lambda); k]
+                .collect(),
+            None => vec![eigenvector(a, lambda); k],
         };
         for v in vectors {
-            out.push(mode(lambda, &v, names, zero, motor_pole));
+            out.push(mode(lambda, &v, names, zero, motor_pole, powertrain));
         }
     }
     out.sort_by(|x, y| x.frequency.total_cmp(&y.frequency).then(x.name.cmp(&y.name)));
     out
 }
 
-fn mode(lambda: Complex<f64>, v: &DVector<Complex<f64>>, names: &[String], zero: f64, motor_pole: Option<f64>) -> Mode {
+fn mode(
+    lambda: Complex<f64>,
+    v: &DVector<Complex<f64>>,
+    names: &[String],
+    zero: f64,
+    motor_pole: Option<f64>,
+    powertrain: Option<Option<MotorPoles>>,
+) -> Mode {
     let n = v.len();
     let weights: Vec<f64> = (0..n).map(|k| (v[k] / scale(k)).norm_sqr()).collect();
     let total: f64 = weights.iter().sum::<f64>().max(f64::MIN_POSITIVE);
@@ -235,7 +426,7 @@ fn mode(lambda: Complex<f64>, v: &DVector<Complex<f64>>, names: &[String], zero:
     let frequency = lambda.norm();
     let integrator = frequency < zero;
     Mode {
-        name: name_of(lambda, zero, &groups, dominant, motor_pole),
+        name: name_of(lambda, zero, &groups, dominant, motor_pole, powertrain),
         re: lambda.re,
         im: lambda.im,
         frequency,

@@ -11,6 +11,16 @@
 //! condition far from hover is reached by continuation from hover in
 //! steps of at most 2.5 m/s. Residuals are reported relative to the weight
 //! m·g and to the trim's mean rotor shaft torque.
+//!
+//! With the powertrain (docs/ARCHITECTURE.md §2.8) the unknowns are the
+//! same: at each iterate the speed controllers' integrals ξ_i are the
+//! voltages that hold Ω_i against the rotor's shaft torque (the plant's
+//! initialization, `PowertrainParams::initial_state`), so that Ω̇_i = 0 and
+//! ξ̇_i = K_i (Ω_cmd,i − Ω_i) = 0; the state of charge is `initial_soc`; the
+//! RC voltage, which no balance reads, is set at the end to its steady
+//! value v₁ = R₁,pack i for the trim's pack current (v̇₁ = 0). The trim is
+//! then an equilibrium of every state but the state of charge, which
+//! drifts at ṡ = −i/Q.
 
 use nalgebra::{DMatrix, DVector};
 use quadrotor_plant::{quaternion_from_euler, Quadrotor};
@@ -66,16 +76,26 @@ fn point(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64]) -> (Vec<f64>, [
     let mut x = vec![
         p0[0], p0[1], p0[2], v_b.x, v_b.y, v_b.z, z[0], z[1], cond.track, 0.0, 0.0, 0.0,
     ];
-    if c.n_states() == 16 {
+    if c.n_states() >= 16 {
         x.extend_from_slice(&z[2..6]);
     }
     let w = cond.wind_ned;
     (x, [z[2], z[3], z[4], z[5], w[0], w[1], w[2]])
 }
 
+/// [`point`] with the powertrain's states: the controllers' integrals that
+/// hold the speeds (Ω̇ = 0, so the spin-up reaction moment vanishes as with
+/// the lag) and the state of charge at `initial_soc`; v₁ as it is (0, or
+/// its steady value once [`Coordinates::settle_rc`] set it).
+fn powered_point(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64]) -> Result<(Vec<f64>, [f64; 7]), String> {
+    let (mut x, u) = point(c, cond, z);
+    c.set_controllers(&mut x, &u)?;
+    Ok((x, u))
+}
+
 /// The six balance residuals at z: m·v̇ / (m g) and I·ω̇ / torque scale.
 fn residual(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64], torque_scale: f64) -> Result<DVector<f64>, String> {
-    let (x, u) = point(c, cond, z);
+    let (x, u) = powered_point(c, cond, z)?;
     let d = c.derivative(&x, &u)?;
     let p = &c.plant().parameters().vehicle;
     let weight = p.mass * p.g;
@@ -91,7 +111,7 @@ fn residual(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64], torque_scale
 
 /// Mean |shaft torque| of the four rotors at z [N·m].
 fn mean_torque(c: &Coordinates<'_>, cond: &FlightCondition, z: &[f64]) -> Result<f64, String> {
-    let (x, u) = point(c, cond, z);
+    let (x, u) = powered_point(c, cond, z)?;
     let y = c.output(&x, &u)?;
     let names = Coordinates::outputs();
     let sum: f64 = names
@@ -184,10 +204,17 @@ fn speed_fault(condition: &FlightCondition, z: &[f64], omega_max: f64) -> Option
 /// Trim `plant` (parameters, rotor model, loaded map) for `condition`.
 /// An error when the condition cannot be trimmed: a rotor speed beyond
 /// `omega_max` or below 0, a rotor outside the load map's envelope, or no
-/// convergence — the message says which and where.
+/// convergence — the message says which and where; or when the powertrain
+/// is on without a motor time constant or a rotor inertia.
 pub fn trim(plant: &Quadrotor, condition: &FlightCondition) -> Result<Trim, String> {
     let c = Coordinates::new(plant);
     let p = &plant.parameters().vehicle;
+    // the powertrain's controllers need a time constant, its torque
+    // balance a spin inertia (the plant's initialization checks the same)
+    plant
+        .parameters()
+        .powertrain
+        .validate(p.motor_time_constant, p.rotor_inertia)?;
     let mut z = vec![0.0, 0.0];
     z.extend([plant.parameters().quadratic_hover_omega(); 4]);
     let n = ((condition.ground_speed.abs().max(condition.climb_rate.abs())
@@ -217,7 +244,8 @@ pub fn trim(plant: &Quadrotor, condition: &FlightCondition) -> Result<Trim, Stri
             return Err(e);
         }
     }
-    let (x, u) = point(&c, condition, &z);
+    let (mut x, u) = powered_point(&c, condition, &z)?;
+    c.settle_rc(&mut x, &u)?;
     if let Some(e) = c.excursion(&x, &u)? {
         return Err(format!("{condition} cannot be trimmed inside the load map: {e}"));
     }

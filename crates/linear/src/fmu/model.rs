@@ -11,9 +11,11 @@
 //! speeds are the trim's (so Quadrotor.fmu's `u0 … r0` do not exist here).
 //!
 //! **Step.** The state is the deviation Δx from the trim (16 numbers; 12 for
-//! ideal motors). Its rate is Δẋ = f₀ + A Δx + B Δu, where f₀, the state's
-//! rate in trim, is the ground velocity in the position rows and zero
-//! elsewhere (a trim of level flight or climb moves). With the inputs held
+//! ideal motors; 22 with the powertrain, `crate::Coordinates`). Its rate is
+//! Δẋ = f₀ + A Δx + B Δu, where f₀, the state's rate in trim, is the
+//! ground velocity in the position rows, the discharge ṡ₀ = −i/Q in the
+//! state of charge's row (with the powertrain) and zero elsewhere (a trim
+//! of level flight or climb moves). With the inputs held
 //! over the step, as the plant holds them, the step is exact
 //! ([`Discrete`], f₀ as one more input held at 1); Δu = u − u_trim, the
 //! rotor commands first clamped to [0, `omega_max`] like the plant's. The outputs
@@ -78,7 +80,8 @@ pub struct Linearization {
     /// Trim, matrices, names, units (what `quadrotor-fmu linearize` writes).
     pub model: LinearModel,
     /// [B f₀]: B and the state's rate at the trim f₀ = f(x_trim, u_trim),
-    /// the drift of the position at the trim's ground velocity (every other
+    /// the drift of the position at the trim's ground velocity and, with the
+    /// powertrain, the discharge of the state of charge (every other
     /// rate is zero in trim), as one more input held at 1.
     b_drift: nalgebra::DMatrix<f64>,
     /// The outputs that are states: (field, state index, y_trim).
@@ -121,6 +124,10 @@ impl Linearization {
         let v = model.trim.condition.velocity_ned();
         for k in 0..3 {
             b_drift[(k, 7)] = v[k];
+        }
+        // the powertrain's state of charge discharges at the trim
+        if let Some(s) = model.state_index("soc") {
+            b_drift[(s, 7)] = model.f0[s];
         }
         Ok(Linearization {
             b_drift,
@@ -331,7 +338,7 @@ impl QuadrotorLinear {
                 ));
             }
         }
-        for (s, d) in states.skip(12) {
+        for (s, d) in states.skip(12).take(4) {
             if d.abs() > FAR_ROTOR * s.trim {
                 return Some(format!(
                     "{} is {d:.1} rad/s from its trim speed {:.1} rad/s (more than {:.0} %)",

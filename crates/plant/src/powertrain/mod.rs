@@ -302,10 +302,12 @@ impl PowertrainParams {
     }
 
     /// The states at initialization: each controller's integral at the
-    /// voltage that holds the initial speed `omega` against the rotor
-    /// model's torque `load` (so the vehicle starts in trim, as with the
-    /// lag), the pack at `initial_soc`, v₁ = 0, nothing drawn.
-    pub(crate) fn initial_state(&self, omega: &[f64; 4], load: &[f64; 4]) -> PowertrainState {
+    /// voltage that holds the initial speed `omega` \[rad/s\] against the
+    /// rotor model's shaft torque `load` \[N·m\] (so the vehicle starts in
+    /// trim, as with the lag), the pack at `initial_soc`, v₁ = 0, nothing
+    /// drawn. The linear model's trim sets its controller integrals here
+    /// too.
+    pub fn initial_state(&self, omega: &[f64; 4], load: &[f64; 4]) -> PowertrainState {
         PowertrainState {
             integral: std::array::from_fn(|i| self.motor.steady_voltage(omega[i], load[i])),
             soc: self.battery.initial_soc,
