@@ -217,28 +217,29 @@ fn powertrain_name(lambda: Complex<f64>, zero: f64, groups: &[(&str, f64)], pole
     } else {
         "subsidence"
     };
-    // as the lag model: at a motor pole (1e-6) with 5 % of the vector on
-    // the motors and controllers; near one (2 %: the map rotors' ∂Q/∂Ω is
+    // as the lag model: near a motor pole (2 %: the map rotors' ∂Q/∂Ω is
     // not quite the 2Q/Ω of the gains, and the rotors feel the body) with
-    // 20 %; or mostly theirs
-    let within = |tol: f64| {
-        poles.is_some_and(|p| {
-            lambda.im == 0.0
-                && [p.lag, p.electrical]
-                    .iter()
-                    .any(|&m| (lambda.re - m).abs() <= tol * m.abs())
-        })
-    };
-    let motor =
-        kind == "subsidence" && ((within(1e-6) && family >= 0.05) || (within(0.02) && family >= 0.2) || family > 0.5);
+    // 5 % of the vector on the motors and controllers (a differential
+    // pair's vector is mostly the body rate it drives), or mostly theirs
+    let near = poles.is_some_and(|p| {
+        lambda.im == 0.0
+            && [p.lag, p.electrical]
+                .iter()
+                .any(|&m| (lambda.re - m).abs() <= 0.02 * m.abs())
+    });
+    let motor = kind == "subsidence" && ((near && family >= 0.05) || family > 0.5);
     let (base, main_share) = if motor {
         (motor_name(lambda.re, poles).to_owned(), family)
     } else {
         (format!("{first} {kind}"), share)
     };
-    let second = groups
-        .iter()
-        .find(|g| g.0 != first && !(motor && MOTOR_FAMILY.contains(&g.0)));
+    let second = groups.iter().find(|g| {
+        if motor {
+            !MOTOR_FAMILY.contains(&g.0)
+        } else {
+            g.0 != first
+        }
+    });
     match second {
         Some(&(second, s2)) if s2 > 0.25 && s2 > 0.4 * main_share => format!("{base}, with {second}"),
         _ => base,

@@ -229,7 +229,8 @@ fn the_battery_rc_pole_is_the_packs_time_constant_under_constant_power() {
 /// command exactly), so the rigid body's modes move a little: each of the
 /// lag model's rigid-body eigenvalues (its motor lags aside) has one of the
 /// powertrain's within 2 % of its magnitude plus 1e-6 1/s (measured:
-/// below 0.1 %; the integrators are exact).
+/// 0.18 %; the integrators are exact); and the table names four motor lags
+/// and four electrical poles.
 #[test]
 fn the_rigid_body_modes_are_the_lag_models() {
     let lag = hover(&map_plant());
@@ -249,7 +250,13 @@ fn the_rigid_body_modes_are_the_lag_models() {
     }
     println!("largest relative shift of a rigid-body eigenvalue: {worst:.2e}");
     println!("lag model:\n{}", mode_table(&lag.modes()));
-    println!("powertrain:\n{}", mode_table(&pt.modes()));
+    let named = pt.modes();
+    let table = mode_table(&named);
+    println!("powertrain:\n{table}");
+    // the names hold with the map's ∂Q/∂Ω as well (2 % of the poles)
+    for name in ["motor lag", "motor electrical pole"] {
+        assert_eq!(named.iter().filter(|m| m.name.starts_with(name)).count(), 4, "{table}");
+    }
 }
 
 /// QuadrotorLinear.fmu follows the model's 22 states and integrates the
