@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{43d1afcf-2c74-5846-a862-e6f666d18fce}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c&apos;s, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Quadrotor" guid="{e3bb3844-1f42-5db0-8792-9024cb3ff9f9}" description="6-DOF nonlinear quadrotor (x configuration, 15x4 in propellers) after Bibik et al., WUT: per-rotor inflow from body rates and wind, first-order motors, RK4" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt). The embedded load map records third-party data, with their sources in its metadata: airfoil polars (for the default map qprop.c&apos;s, Copyright (c) 2025 Andrea Pavan, MIT License) and propeller geometry and calibration derived from the UIUC Propeller Database (no licence stated; cite UIUC); see data/PROVENANCE.md of the repository" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -518,40 +518,40 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="motor_kt" valueReference="253" causality="parameter" variability="fixed" initial="exact" description="Motor torque constant Kt = back-EMF constant, 60/(2 pi Kv) for Kv in rpm/V (default: the KDE2814XF-775, Kv = 775 rpm/V)">
-      <Real unit="N.m/A" min="1e-6" max="10.0" start="0.012321673013566091"/>
+    <ScalarVariable name="motor_kt" valueReference="253" causality="parameter" variability="fixed" initial="exact" description="Motor torque constant Kt = back-EMF constant, 60/(2 pi Kv) for Kv in rpm/V (default: the T-Motor AT4130 KV300, Kv = 300 rpm/V)">
+      <Real unit="N.m/A" min="1e-6" max="10.0" start="0.03183098861837907"/>
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="motor_resistance" valueReference="254" causality="parameter" variability="fixed" initial="exact" description="Motor winding resistance, with the speed controller&apos;s">
-      <Real unit="Ohm" min="1e-6" max="100.0" start="0.1"/>
+      <Real unit="Ohm" min="1e-6" max="100.0" start="0.032"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="motor_no_load_current" valueReference="255" causality="parameter" variability="fixed" initial="exact" description="Motor no-load current I0: the shaft loses Kt*I0 to friction and iron losses">
-      <Real unit="A" min="0.0" max="1000.0" start="0.31"/>
+      <Real unit="A" min="0.0" max="1000.0" start="1.8"/>
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="battery_cells_series" valueReference="256" causality="parameter" variability="fixed" initial="exact" description="Battery cells in series">
-      <Integer min="1" max="100" start="6"/>
+      <Integer min="1" max="100" start="12"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="battery_cells_parallel" valueReference="257" causality="parameter" variability="fixed" initial="exact" description="Battery strings of cells in parallel">
-      <Integer min="1" max="1000" start="12"/>
+      <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable name="battery_cell_capacity" valueReference="258" causality="parameter" variability="fixed" initial="exact" description="Capacity of one cell (1 mAh = 3.6 A.s)">
-      <Real unit="A.s" min="0.001" max="10000000.0" start="3060.0"/>
+      <Real unit="A.s" min="0.001" max="10000000.0" start="21600.0"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="battery_cell_r0" valueReference="259" causality="parameter" variability="fixed" initial="exact" description="Series resistance of one cell">
-      <Real unit="Ohm" min="0.0" max="10.0" start="0.07446"/>
+      <Real unit="Ohm" min="0.0" max="10.0" start="0.00217"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="battery_cell_r1" valueReference="260" causality="parameter" variability="fixed" initial="exact" description="Resistance of one cell&apos;s RC pair (0: none)">
-      <Real unit="Ohm" min="0.0" max="10.0" start="0.04669"/>
+      <Real unit="Ohm" min="0.0" max="10.0" start="0.00136"/>
     </ScalarVariable>
     <!-- index 116 -->
     <ScalarVariable name="battery_cell_c1" valueReference="261" causality="parameter" variability="fixed" initial="exact" description="Capacitance of one cell&apos;s RC pair">
-      <Real unit="F" min="1e-6" max="1000000000.0" start="703.6"/>
+      <Real unit="F" min="1e-6" max="1000000000.0" start="24200.0"/>
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="battery_cell_cutoff" valueReference="262" causality="parameter" variability="fixed" initial="exact" description="Cut-off voltage per cell: the speed controllers draw no more power than holds the battery voltage at cells_series times this">

@@ -368,6 +368,40 @@ pub fn set_by_name<M: FmuModel>(model: &mut M, name: &str, value: Value) -> Resu
     r.map_err(|e| format!("{}: {name}: {e}", M::MODEL_IDENTIFIER))
 }
 
+/// Set a non-String variable of `M` by name from a TOML value (a
+/// command line's `--set`): a Real takes a float or an integer, an Integer
+/// or Enumeration an integer, a Boolean `true`/`false`; anything else is
+/// refused naming the variable and its type.
+pub fn set_toml<M: FmuModel>(model: &mut M, name: &str, value: &toml::Value) -> Result<(), String> {
+    let v = M::interface()
+        .table
+        .by_name(name)
+        .ok_or_else(|| format!("{}: no variable named '{name}'", M::MODEL_IDENTIFIER))?;
+    let typed = match (&v.access, value) {
+        (Access::Real { .. }, toml::Value::Float(x)) => Value::Real(*x),
+        (Access::Real { .. }, toml::Value::Integer(x)) => Value::Real(*x as f64),
+        (Access::Integer { .. } | Access::Enumeration { .. }, toml::Value::Integer(x)) => {
+            Value::Integer(i32::try_from(*x).map_err(|_| format!("{name}: {x} is not a 32-bit integer"))?)
+        }
+        (Access::Boolean { .. }, toml::Value::Boolean(b)) => Value::Boolean(*b),
+        (a, x) => {
+            return Err(format!(
+                "{}: {name} is {} and cannot take a {}",
+                M::MODEL_IDENTIFIER,
+                match a {
+                    Access::Real { .. } => "a Real",
+                    Access::Integer { .. } => "an Integer",
+                    Access::Enumeration { .. } => "an Enumeration",
+                    Access::Boolean { .. } => "a Boolean",
+                    _ => "a String",
+                },
+                x.type_str()
+            ))
+        }
+    };
+    set_by_name(model, name, typed)
+}
+
 /// The comparison table of the evaluation (basic vs enhanced) as text.
 pub fn report(basic: &ManoeuvreResult, enhanced: &ManoeuvreResult) -> String {
     let deg = 180.0 / std::f64::consts::PI;

@@ -14,6 +14,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use fmi_export::FmuModel;
 use quadrotor_linear::{linearize, mode_table, trim, FlightCondition};
 use quadrotor_plant::{Quadrotor, RotorAero, RotorModelKind};
 
@@ -53,6 +54,11 @@ pub struct LinearizeArgs {
     /// comparison flies QuadrotorLinear.fmu, which is the default vehicle's).
     #[arg(long, conflicts_with_all = ["map", "compare"])]
     vehicle: Option<PathBuf>,
+    /// A start value of the plant, plant.variable=VALUE or variable=VALUE (TOML syntax for the
+    /// value: `--set plant.powertrain=true`, `--set mass=8.2`); repeatable, applied after the
+    /// vehicle's values (not with --compare, which flies the FMUs' own values).
+    #[arg(long, conflicts_with = "compare")]
+    set: Vec<String>,
 }
 
 impl LinearizeArgs {
@@ -69,6 +75,7 @@ impl LinearizeArgs {
             fmu_dir: fmu_dir.to_path_buf(),
             compare: None,
             vehicle: None,
+            set: Vec::new(),
         }
     }
 }
@@ -120,6 +127,20 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
         }
     };
     plant.parameters_mut().rotors.rotor_model = kind;
+    for s in &args.set {
+        let usage = || format!("--set {s}: takes plant.variable=VALUE or variable=VALUE");
+        let (target, value) = s.split_once('=').ok_or_else(usage)?;
+        let name = target.strip_prefix("plant.").unwrap_or(target);
+        let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
+            .map_err(|e| format!("--set {s}: {e}"))?
+            .remove("v")
+            .ok_or_else(usage)?;
+        crate::closed_loop::set_toml(&mut plant, name, &value).map_err(|e| format!("--set {s}: {e}"))?;
+    }
+    Quadrotor::interface()
+        .table
+        .check_values(&plant)
+        .map_err(|e| format!("--set: the plant: {e}"))?;
     let t = trim(&plant, &condition)?;
     let l = linearize(&plant, &t)?;
     // with the powertrain, B tells the motors' closed loop from their pole

@@ -8,7 +8,7 @@ use cosim::Scenario;
 
 /// (name, text) of every built-in scenario: the files of
 /// `examples/scenarios/`, the one source of both.
-pub(crate) const BUILTIN: [(&str, &str); 9] = [
+pub(crate) const BUILTIN: [(&str, &str); 10] = [
     (
         "evaluation",
         include_str!("../../../examples/scenarios/evaluation.toml"),
@@ -41,6 +41,10 @@ pub(crate) const BUILTIN: [(&str, &str); 9] = [
     (
         "hover_turbulence",
         include_str!("../../../examples/scenarios/hover_turbulence.toml"),
+    ),
+    (
+        "hover_to_cut_off",
+        include_str!("../../../examples/scenarios/hover_to_cut_off.toml"),
     ),
 ];
 

@@ -1,6 +1,6 @@
 //! The powertrain (docs/ARCHITECTURE.md §2.8) in closed loop with the
 //! paper's autopilot, in-process at 1 ms: rotor 1 losing its propeller in
-//! hover, and the evaluation manoeuvre on a full and on a 30 % pack. The
+//! hover, and the evaluation manoeuvre on a full and on emptier packs. The
 //! figures are printed and recorded in docs/RESULTS.md §14.
 
 use quadrotor_autopilot::Autopilot;
@@ -66,21 +66,28 @@ fn rotor_1_failing_in_hover_is_not_survived_by_the_papers_autopilot() {
 }
 
 /// The evaluation manoeuvre (45° for 10 s, docs/ARCHITECTURE.md §6) with
-/// the powertrain on, on a full pack and on one at 30 %. What happens with
-/// the default powertrain (the bench's KDE2814XF-775, small for this
-/// 7.7 kg vehicle: 28.5 A per motor in hover): from about 3.3 s the tilted
-/// vehicle needs more than the pack gives above its cut-off voltage; all
-/// four controllers then run at the cut-off's limit, the four rotors turn
-/// at the same speed, and the paper's autopilot (whose mixer does not put
-/// the attitude before the collective) has no attitude authority left: the
-/// inclination stays near 61° after the references return to 0, and the
-/// vehicle sinks for the rest of the run. The 30 % pack (E_oc 3.75 V
-/// against 4.10 V per cell) gives less and loses more height. The lag
-/// model flies the same manoeuvre within 1.1 m.
+/// the powertrain on, on a full pack and on emptier ones. The manoeuvre
+/// holds the rotors near 1120–1135 rad/s for 8 s (60° of inclination at up
+/// to 20 m/s, the rotors' axial inflow large). The default powertrain
+/// (T-Motor AT4130 KV300 on a 12S 6000 mAh pack, §2.8.5) gives that on a
+/// full pack and down to a 15 % charge: the flight is the lag model's (the
+/// PI's closed loop is the lag, C.4) to a millimetre. At 10 % the pack's
+/// voltage under the manoeuvre's current no longer reaches the back-EMF of
+/// 1130 rad/s: the controllers saturate for part of the hold and the
+/// vehicle sinks a few metres; at 5 % all four are held for most of the
+/// run, the four rotors turn at one speed, and the paper's autopilot
+/// (whose mixer does not put the attitude before the collective) loses
+/// the attitude and the height.
 #[test]
-fn the_manoeuvre_on_a_full_and_on_a_30_percent_pack() {
+fn the_manoeuvre_on_a_full_and_on_emptier_packs() {
+    let lag = run_manoeuvre(plant(false), Autopilot::default(), false, H).unwrap();
+    println!(
+        "manoeuvre, lag model: max |dh| = {:.3} m, ISE_h = {:.3} m2 s",
+        lag.max_altitude_error, lag.ise_altitude
+    );
+    assert!(lag.max_altitude_error < 1.2, "{}", lag.max_altitude_error);
     let mut figures = Vec::new();
-    for soc in [1.0, 0.3] {
+    for soc in [1.0, 0.3, 0.1, 0.05] {
         let mut q = plant(true);
         set_real(&mut q, "battery_initial_soc", soc).unwrap();
         let r = run_manoeuvre(q, Autopilot::default(), false, H).unwrap();
@@ -93,15 +100,16 @@ fn the_manoeuvre_on_a_full_and_on_a_30_percent_pack() {
         );
         figures.push(r);
     }
-    let lag = run_manoeuvre(plant(false), Autopilot::default(), false, H).unwrap();
-    println!(
-        "manoeuvre, lag model: max |dh| = {:.3} m, ISE_h = {:.3} m2 s",
-        lag.max_altitude_error, lag.ise_altitude
-    );
-    // the emptier pack loses more height; both far more than the lag model
-    assert!(figures[1].max_altitude_error > figures[0].max_altitude_error);
-    assert!(figures[0].max_altitude_error > 50.0 * lag.max_altitude_error);
-    assert!(lag.max_altitude_error < 1.2, "{}", lag.max_altitude_error);
+    // full and 30 %: unsaturated, the lag model's flight (to 1 cm: the
+    // PI's closed loop is the lag exactly only for Q ∝ Ω², C.4)
+    for r in &figures[..2] {
+        assert_eq!(r.saturated_fraction, 0.0);
+        assert!((r.max_altitude_error - lag.max_altitude_error).abs() < 0.01);
+    }
+    // 10 %: saturated for part of the hold, metres lost; 5 %: the height
+    // lost by the tens of metres
+    assert!(figures[2].saturated_fraction > 0.0 && figures[2].max_altitude_error > 2.0 * lag.max_altitude_error);
+    assert!(figures[3].max_altitude_error > 10.0 * figures[2].max_altitude_error);
 }
 
 /// A vehicle file's `[powertrain]` section reaches the vehicle's plant

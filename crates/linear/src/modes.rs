@@ -277,33 +277,35 @@ impl Battery {
         })
     }
 
-    /// The `k` vectors of the cluster at `lambda`.
-    fn vectors(
-        &self,
-        a: &DMatrix<f64>,
-        lambda: Complex<f64>,
-        k: usize,
-        same: &dyn Fn(Complex<f64>, Complex<f64>) -> bool,
-    ) -> Vec<DVector<Complex<f64>>> {
-        let kb = self.poles.iter().filter(|&&p| p.im >= 0.0 && same(p, lambda)).count();
-        let kt = k.saturating_sub(kb);
-        let mut out = vec![eigenvector(a, lambda); kb.min(k)];
-        if kt > 1 && lambda.im == 0.0 {
-            let (n, at) = (a.nrows(), self.at);
-            let top = a.view((0, 0), (at, at)).clone_owned();
-            let a_bt = a.view((at, 0), (n - at, at)).clone_owned();
-            let a_bb = a.view((at, at), (n - at, n - at)).clone_owned();
-            let shifted = DMatrix::identity(n - at, n - at) * lambda.re - a_bb;
-            let lu = shifted.lu();
-            for v in eigenspace(&top, lambda.re, kt) {
-                let vb = lu.solve(&(&a_bt * &v)).unwrap_or_else(|| DVector::zeros(n - at));
-                out.push(DVector::from_fn(n, |r, _| {
-                    Complex::new(if r < at { v[r] } else { vb[r - at] }, 0.0)
-                }));
-            }
-        } else {
-            out.extend(std::iter::repeat_n(eigenvector(a, lambda), kt));
+    /// The `k` vectors of the cluster at `lambda`, an eigenvalue of the
+    /// battery's block (`battery`) or of the leading block.
+    fn vectors(&self, a: &DMatrix<f64>, lambda: Complex<f64>, k: usize, battery: bool) -> Vec<DVector<Complex<f64>>> {
+        if battery || k == 1 || lambda.im != 0.0 {
+            return vec![eigenvector(a, lambda); k];
         }
+        let (n, at) = (a.nrows(), self.at);
+        let top = a.view((0, 0), (at, at)).clone_owned();
+        let a_bt = a.view((at, 0), (n - at, at)).clone_owned();
+        let a_bb = a.view((at, at), (n - at, n - at)).clone_owned();
+        let shifted = DMatrix::identity(n - at, n - at) * lambda.re - a_bb;
+        let lu = shifted.lu();
+        eigenspace(&top, lambda.re, k)
+            .into_iter()
+            .map(|v| {
+                let vb = lu.solve(&(&a_bt * &v)).unwrap_or_else(|| DVector::zeros(n - at));
+                DVector::from_fn(n, |r, _| Complex::new(if r < at { v[r] } else { vb[r - at] }, 0.0))
+            })
+            .collect()
+    }
+
+    /// The eigenvalues of A: the leading block's (false) and the battery's
+    /// (true), kept apart so that no cluster mixes the two (the battery's
+    /// slow poles, 10⁻⁴ 1/s, are within the clustering's tolerance of the
+    /// hover integrators when A's norm is large).
+    fn eigenvalues(&self, a: &DMatrix<f64>) -> Vec<(Complex<f64>, bool)> {
+        let top = a.view((0, 0), (self.at, self.at)).clone_owned();
+        let mut out: Vec<(Complex<f64>, bool)> = top.complex_eigenvalues().iter().map(|&l| (l, false)).collect();
+        out.extend(self.poles.iter().map(|&l| (l, true)));
         out
     }
 }
@@ -364,25 +366,29 @@ pub(crate) fn modes_with(a: &DMatrix<f64>, names: &[String], lag: Option<f64>) -
     // the motors' lag −1/τ: the diagonal of the rotor-speed rows
     let motor_pole = (a.nrows() == 16).then(|| a[(12, 12)]).filter(|&m| m < 0.0);
     let powertrain = (a.nrows() == crate::state::STATES.len()).then(|| lag.map(|l| MotorPoles::of(a, l)));
-    let eigenvalues: Vec<Complex<f64>> = a.clone().complex_eigenvalues().iter().copied().collect();
     let downstream = powertrain.and_then(|_| Battery::of(a));
-    // clusters of (numerically) equal eigenvalues; one entry per complex pair
+    let eigenvalues: Vec<(Complex<f64>, bool)> = match &downstream {
+        Some(d) => d.eigenvalues(a),
+        None => a.clone().complex_eigenvalues().iter().map(|&l| (l, false)).collect(),
+    };
+    // clusters of (numerically) equal eigenvalues of one block; one entry
+    // per complex pair
     let same = |x: Complex<f64>, y: Complex<f64>| (x - y).norm() <= 1e-6 * (1.0 + x.norm()) + zero;
-    let mut clusters: Vec<(Complex<f64>, usize)> = Vec::new();
-    for &l in &eigenvalues {
+    let mut clusters: Vec<(Complex<f64>, usize, bool)> = Vec::new();
+    for &(l, battery) in &eigenvalues {
         if l.im < -zero {
             continue;
         }
         let l = if l.im.abs() <= zero { Complex::new(l.re, 0.0) } else { l };
-        match clusters.iter_mut().find(|c| same(c.0, l)) {
+        match clusters.iter_mut().find(|c| c.2 == battery && same(c.0, l)) {
             Some(c) => c.1 += 1,
-            None => clusters.push((l, 1)),
+            None => clusters.push((l, 1, battery)),
         }
     }
     let mut out = Vec::new();
-    for (lambda, k) in clusters {
+    for (lambda, k, battery) in clusters {
         let vectors: Vec<DVector<Complex<f64>>> = match &downstream {
-            Some(d) => d.vectors(a, lambda, k, &same),
+            Some(d) => d.vectors(a, lambda, k, battery),
             None if lambda.im == 0.0 && k > 1 => eigenspace(a, lambda.re, k)
                 .into_iter()
                 .map(|v| v.map(|x| Complex::new(x, 0.0)))

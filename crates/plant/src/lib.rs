@@ -71,7 +71,7 @@ pub use params::{
 };
 pub use powertrain::{
     cell_open_circuit_voltage, BatteryParams, Electrical, MotorParams, PowertrainDerivative, PowertrainParams,
-    PowertrainState, RotorFaults, DEFAULT_MOTOR_KV,
+    PowertrainState, RotorFaults, DEFAULT_MOTOR_KV, KDE2814XF_775_KV,
 };
 pub use quadrotor::{Outputs, Quadrotor, MAX_RATE, MAX_SPEED, MAX_SUBSTEPS};
 pub use rigid_body::{RigidBodyDerivative, RigidBodyState};

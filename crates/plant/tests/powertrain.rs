@@ -4,7 +4,7 @@
 
 use fmi_export::logging::MemoryLog;
 use fmi_export::FmuModel;
-use quadrotor_plant::{cell_open_circuit_voltage, PowertrainParams, Quadrotor, RotorModelKind};
+use quadrotor_plant::{cell_open_circuit_voltage, MotorParams, Quadrotor, RotorModelKind};
 
 mod common;
 
@@ -147,12 +147,13 @@ fn the_energy_drawn_is_the_electrical_power_plus_the_losses() {
 /// capacity × voltage / hover power, Q Ē/P with P the terminal power.
 ///
 /// Target: within 5 % of that estimate. Measured (quadratic rotors, 5 ms
-/// steps, the default 6S12P pack): 562 s against 719 s, −21.7 %. The
-/// model is not wrong for it: the pack's R₀ + R₁ = 61 mΩ (Chen &
-/// Rincón-Mora's 850 mAh cell, twelve in parallel) dissipate 15 % of the
-/// 1166 W at 53 A, and the cut-off at 3.0 V per cell under that load comes
-/// at a state of charge of 0.085. A strict expected failure: the test
-/// fails when the flight time comes within 5 % of the estimate.
+/// steps, the default 8S1P pack of 6000 mAh cells): 656.8 s against
+/// 686.9 s, −4.4 %: the pack's R₀ + R₁ = 29 mΩ dissipate 3.0 % of the
+/// chemistry's energy at about 33 A, and the cut-off at 3.0 V per cell
+/// under that load comes at a state of charge of 0.018, whose last 1.8 %
+/// of charge would have given 1.4 % more. The flight is
+/// shorter than the estimate by nature (losses, charge left), so the
+/// bound is one-sided below and the estimate an upper limit.
 #[test]
 fn hover_to_cut_off_against_capacity_times_voltage_over_hover_power() {
     let mut m = powered(|m| {
@@ -185,10 +186,10 @@ fn hover_to_cut_off_against_capacity_times_voltage_over_hover_power() {
         m.last_outputs().energy_used
     );
     assert!(
-        ratio < 0.95,
-        "flight time {t} s now within 5 % of the estimate {estimate} s: make this a passing test"
+        (0.95..1.0).contains(&ratio),
+        "flight time {t} s against the estimate {estimate} s: {:.1} %",
+        100.0 * (ratio - 1.0)
     );
-    assert!((0.75..0.82).contains(&ratio), "a regression: {ratio}");
     // What the flight time is made of: the chemistry's energy from the
     // initial to the cut-off state of charge, less the losses, is what the
     // terminals gave at the hover power (held by the PI to within its
@@ -266,29 +267,64 @@ fn faults_act_with_and_without_the_powertrain() {
             assert_eq!(out.motor_current[1], 0.0);
             // no aerodynamic load: rotor 1 still tracks its command, to 1 %
             // after 0.5 s (unloaded, the PI's zero no longer cancels the
-            // plant's pole, now at K_t²/(R J) = 4.3 s⁻¹: a slow tail), at
-            // almost no current
+            // plant's pole, now at K_t²/(R J): a slower tail), at the
+            // no-load current (M.2 with Q_aero = 0: i = I₀ + J Ω̇/K_t, the
+            // tail's Ω̇ a small fraction of I₀)
+            let pt = m.parameters().powertrain.motor;
             assert!((m.state().omega[0] - 600.0).abs() < 6.0, "{}", m.state().omega[0]);
-            assert!(out.motor_current[0] < 1.0, "{}", out.motor_current[0]);
+            assert!(
+                (out.motor_current[0] - pt.no_load_current).abs() < 0.01 * pt.no_load_current,
+                "{} A against I₀ = {} A",
+                out.motor_current[0],
+                pt.no_load_current
+            );
         }
     }
-    // A weakened motor commanded to full speed saturates lower.
-    let top = |f: f64, on: bool| {
+    // A weakened motor (torque constant and back-EMF × f). Without the
+    // powertrain, commanded to full speed it saturates lower (√f ·
+    // omega_max, §2.8.4). With it, it holds a speed the pack can give at
+    // 1/f the torque per ampere: the current for the same load is
+    // (Q/K_t + I₀)/f (M.2 in steady state: f K_t i = Q + K_t I₀, the
+    // no-load loss unchanged). (It is not speed-limited lower:
+    // its back-EMF is f times smaller, so where the pack's voltage, not a
+    // current limit, bounds the speed it may even turn faster, at a
+    // current no real controller would give; the model has no current
+    // limit.)
+    let run = |f: f64, on: bool, command: f64, steps: usize| {
         let mut m = Quadrotor::with_aero(common::default_aero());
         m.parameters_mut().powertrain.enabled = on;
         m.parameters_mut().rotors.rotor_model = RotorModelKind::Quadratic;
         m.exit_initialization(0.0, &mut MemoryLog::default()).unwrap();
-        m.inputs_mut().omega_cmd[0] = 1200.0;
+        m.inputs_mut().omega_cmd[0] = command;
         m.inputs_mut().faults.kt_factor[0] = f;
         let mut log = MemoryLog::default();
-        for k in 0..300 {
+        for k in 0..steps {
             m.do_step(k as f64 * 1e-3, 1e-3, &mut log).unwrap();
         }
-        m.state().omega[0]
+        (
+            m.state().omega[0],
+            m.last_outputs().motor_current[0],
+            m.last_outputs().torque[0],
+            m,
+        )
     };
-    for on in [false, true] {
-        let (healthy, weak) = (top(1.0, on), top(0.5, on));
-        assert!(weak < 0.9 * healthy, "powertrain {on}: {weak} vs {healthy} rad/s");
+    let (healthy, _, _, _) = run(1.0, false, 1200.0, 300);
+    let (weak, _, _, _) = run(0.5, false, 1200.0, 300);
+    assert!(weak < 0.9 * healthy, "lag model: {weak} vs {healthy} rad/s");
+    assert!((weak - 0.5f64.sqrt() * 1200.0).abs() < 1.0, "{weak} rad/s");
+    for f in [1.0, 0.5, 0.25] {
+        let (omega, current, torque, m) = run(f, true, 800.0, 2000);
+        let pt = m.parameters().powertrain.motor;
+        let expected = (torque / pt.kt + pt.no_load_current) / f;
+        // 2 s after the command (the PI is tuned for f = 1: with f < 1 its
+        // loop gain falls as f² and the approach is slower): the speed
+        // within 0.1 %, and the current of the steady state (M.2) to 1 %
+        // (what J Ω̇/(f K_t) of the remaining tail adds)
+        assert!((omega - 800.0).abs() < 0.8, "f = {f}: {omega} rad/s");
+        assert!(
+            (current / expected - 1.0).abs() < 0.01,
+            "f = {f}: {current} A against (Q/K_t + I₀)/f = {expected} A"
+        );
     }
 }
 
@@ -297,17 +333,19 @@ fn faults_act_with_and_without_the_powertrain() {
 /// KDE2814XF-775, Castle 35 A controller, 14x4.8 propeller, 3S pack):
 /// the model's pack current at each measured torque and speed, in steady
 /// state (i_m = Q/K_t + I₀, V_m = K_t Ω + R i_m, i = V_m i_m/V, M.1–M.3 and
-/// P.1), with the default motor constants (K_v 775 from the designation,
-/// I₀ from the 10x3.3 runs of the same bench at full throttle, R without
-/// a source) and the pack at the LiPo nominal 3 × 3.7 V (the bench did not
-/// record its voltage). Nothing is fitted to these rows.
+/// P.1), with the motor's datasheet constants
+/// (`MotorParams::kde2814xf_775`: K_v 775 rpm/V, R 69 mΩ, I₀ 0.5 A) and
+/// the pack at the LiPo nominal 3 × 3.7 V (the bench did not record its
+/// voltage). Nothing is fitted to these rows.
 ///
 /// Target: within 10 % over the measured range. Measured: it is not — the
-/// model draws 38 % less than measured at the lowest throttle and 13 %
-/// less above 5 A; the lossless averaged controller and a constant I₀ do
-/// not carry the part-throttle losses (switching, iron losses growing with
-/// speed) that dominate there. A strict expected failure: the test fails
-/// the day the model reaches the target, to be made a passing test then.
+/// model draws 31 % less than measured at the lowest throttle, 15 % less
+/// above 5 A and 30 % less at full throttle; the lossless averaged
+/// controller and a constant I₀ do not carry the part-throttle losses
+/// (switching, iron losses growing with speed) that dominate at low
+/// throttle, nor the 2200 mAh pack's sag under 13 A at the top (the model
+/// holds 11.1 V). A strict expected failure: the test fails the day the
+/// model reaches the target, to be made a passing test then.
 #[test]
 fn the_mit_bench_current_within_10_percent_is_not_reached() {
     let text = std::fs::read_to_string(concat!(
@@ -315,7 +353,7 @@ fn the_mit_bench_current_within_10_percent_is_not_reached() {
         "/../../data/static_bench_14x4.8_carbon_mitgfx/motor_14inch_prop.txt"
     ))
     .unwrap();
-    let motor = PowertrainParams::default().motor;
+    let motor = MotorParams::kde2814xf_775();
     let pack = 3.0 * 3.7;
     let (mut worst, mut worst_above_5a) = (0.0f64, 0.0f64);
     let mut rows = 0;
@@ -348,5 +386,5 @@ fn the_mit_bench_current_within_10_percent_is_not_reached() {
         100.0 * worst
     );
     // what the model does reach, so that a regression shows
-    assert!(worst < 0.40 && worst_above_5a < 0.14, "{worst} {worst_above_5a}");
+    assert!(worst < 0.33 && worst_above_5a < 0.16, "{worst} {worst_above_5a}");
 }

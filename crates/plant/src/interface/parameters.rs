@@ -467,7 +467,7 @@ parameters! {
     }
     real motor_kt 253 {
         "N.m/A", [1e-6, 10.0], POWER, (powertrain.motor.kt),
-        "Motor torque constant Kt = back-EMF constant, 60/(2 pi Kv) for Kv in rpm/V (default: the KDE2814XF-775, Kv = 775 rpm/V)"
+        "Motor torque constant Kt = back-EMF constant, 60/(2 pi Kv) for Kv in rpm/V (default: the T-Motor AT4130 KV300, Kv = 300 rpm/V)"
     }
     real motor_resistance 254 {
         "Ohm", [1e-6, 100.0], POWER, (powertrain.motor.resistance),

@@ -41,10 +41,28 @@ pub use motor::MotorParams;
 
 use battery::Source;
 
-/// Kv of the default motor, the KDE Direct KDE2814XF-775 of the MIT bench
-/// (`data/static_bench_14x4.8_carbon_mitgfx/`) \[rpm/V\]: the number in
-/// the motor's designation.
-pub const DEFAULT_MOTOR_KV: f64 = 775.0;
+/// Kv of the default motor, the T-Motor AT4130 KV300 (a 15–20 inch,
+/// 6–12S multirotor motor, rated 75 A: the class of the 7.7 kg vehicle's
+/// 15 inch rotors at the paper's 1200 rad/s limit) \[rpm/V\]: its
+/// designation and datasheet (docs/ARCHITECTURE.md §2.8.5).
+pub const DEFAULT_MOTOR_KV: f64 = 300.0;
+
+/// Kv of the KDE Direct KDE2814XF-775, the motor of the MIT static bench
+/// (`data/static_bench_14x4.8_carbon_mitgfx/`) \[rpm/V\].
+pub const KDE2814XF_775_KV: f64 = 775.0;
+
+impl MotorParams {
+    /// The KDE Direct KDE2814XF-775 from its datasheet (docs/ARCHITECTURE.md
+    /// §2.8.5): K_v 775 rpm/V, 69 mΩ, 0.5 A no-load (at 10 V). The MIT
+    /// bench's motor, which the bench check of the current uses.
+    pub fn kde2814xf_775() -> MotorParams {
+        MotorParams {
+            kt: 60.0 / (2.0 * std::f64::consts::PI * KDE2814XF_775_KV),
+            resistance: 0.069,
+            no_load_current: 0.5,
+        }
+    }
+}
 
 /// The faults of each rotor (inputs; docs/ARCHITECTURE.md §2.8.4), acting
 /// from the next step on, with or without the powertrain.
@@ -116,24 +134,24 @@ pub struct PowertrainParams {
 }
 
 impl Default for PowertrainParams {
-    /// The KDE2814XF-775 and a 6S12P pack of Chen & Rincón-Mora's cell
-    /// (docs/ARCHITECTURE.md §2.8.5 gives each value's source, or says it
-    /// has none).
+    /// The T-Motor AT4130 KV300 and a 12S1P pack of 6000 mAh cells (two
+    /// 6S 6000 mAh packs in series); docs/ARCHITECTURE.md §2.8.5 gives each
+    /// value's source.
     fn default() -> Self {
         PowertrainParams {
             enabled: false,
             motor: MotorParams {
                 kt: 60.0 / (2.0 * std::f64::consts::PI * DEFAULT_MOTOR_KV),
-                resistance: 0.1,
-                no_load_current: 0.31,
+                resistance: 0.032,
+                no_load_current: 1.8,
             },
             battery: BatteryParams {
-                series: 6,
-                parallel: 12,
-                cell_capacity: 0.85 * 3600.0,
-                cell_r0: 0.07446,
-                cell_r1: 0.04669,
-                cell_c1: 703.6,
+                series: 12,
+                parallel: 1,
+                cell_capacity: 6.0 * 3600.0,
+                cell_r0: 0.00217,
+                cell_r1: 0.00136,
+                cell_c1: 24200.0,
                 cell_cutoff: 3.0,
                 initial_soc: 1.0,
             },

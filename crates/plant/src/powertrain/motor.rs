@@ -23,7 +23,7 @@
 //! analytic check of `tests/powertrain.rs`.
 
 /// A brushless motor's constants (docs/ARCHITECTURE.md §2.8.1; defaults
-/// and sources in `powertrain::params`).
+/// and sources in docs/ARCHITECTURE.md §2.8.5).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MotorParams {
     /// Torque constant K_t = back-EMF constant K_e \[N·m/A = V·s/rad\].
