@@ -299,7 +299,9 @@ pub(crate) fn evaluate(p: &Plant<'_>, x: &PlantState, u: &Inputs) -> Result<Eval
     powered(p, x, u)
 }
 
-/// [`evaluate`] with the powertrain on.
+/// [`evaluate`] with the powertrain on (inlined: [`derivative`] drops its
+/// electrical outputs, which the compiler then need not store).
+#[inline(always)]
 fn powered(p: &Plant<'_>, x: &PlantState, u: &Inputs) -> Result<Evaluation, Fault> {
     let v = p.vehicle;
     let omega = x.omega;

@@ -262,7 +262,9 @@ pub(crate) struct Operating<'a> {
 impl PowertrainParams {
     /// The rotor accelerations Ω̇_i \[rad/s²\] (M.4), the states' rates and
     /// the electrical operating point, for spin inertia `inertia`
-    /// \[kg·m²\] and the controllers' time constant `tau` \[s\].
+    /// \[kg·m²\] and the controllers' time constant `tau` \[s\] (inlined
+    /// into the plant's derivative, which drops the electrical outputs).
+    #[inline(always)]
     pub(crate) fn rates(
         &self,
         inertia: f64,
