@@ -109,7 +109,7 @@ pub const INSTRUCTIONS: [InstructionFigure; 5] = [
     },
     InstructionFigure {
         label: PLANT_STEP,
-        committed: 22_282.0,
+        committed: 22_182.0,
         target: None,
     },
     InstructionFigure {
@@ -894,8 +894,14 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
             "{:<60} {:>10} {:>10} {:>9} {:>8}",
             "figure", "count", "committed", "target", "÷target"
         );
-        for row in rows.iter().filter(|r| r.mode != "instantiate" && r.count >= 1000) {
+        let mut counts = std::collections::BTreeMap::new();
+        for (k, row) in rows
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| r.mode != "instantiate" && r.count >= 1000)
+        {
             let count = row.instructions(&host, (2_000, 12_000))?;
+            counts.insert(k, count);
             let figure = INSTRUCTIONS.iter().find(|f| f.label == row.label);
             let committed = figure.map_or("-".to_owned(), |f| format!("{:.0}", f.committed));
             let target = figure.and_then(|f| f.target);
@@ -908,6 +914,15 @@ pub fn bench(args: BenchArgs) -> Result<(), String> {
                     count / t,
                     if count > t { " MISSED" } else { "" }
                 )),
+            );
+        }
+        // the powertrain's cost in instructions (the measure: the
+        // time ratio above moves with the machine's load)
+        if let (Some(on), Some(off)) = (counts.get(&powertrain_row), counts.get(&2)) {
+            let ratio = (on / off - 1.0) * 100.0;
+            println!(
+                "powertrain on / off (load-map step, instructions): {ratio:+.1} % (target: at most +15 %{})",
+                if ratio > 15.0 { ": MISSED" } else { "" }
             );
         }
     }

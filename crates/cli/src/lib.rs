@@ -19,6 +19,7 @@
 //! | [`sweep`] | grids and Monte Carlo sweeps of a scenario on all cores |
 //! | [`ssp`] | an SSP 1.0 archive of a scenario, its inputs played by Manoeuvre.fmu |
 //! | [`linearize`] | trim, linearization and modes of the plant |
+//! | [`powertrain_cmd`] | the evaluation manoeuvre on the electrical powertrain at several states of charge |
 //! | [`loadmap`] | the default load map and the rotor model's report against the measurements |
 //! | [`fit_rotor`] | the autopilot's thrust model fitted to a map |
 //! | [`vehicle_build`] | a vehicle file made into its own FMU, an autopilot tuned for it ([`autopilot_tuning`]) and a report ([`vehicle_report`]) |
@@ -46,6 +47,7 @@ pub mod fmu_package;
 pub mod linearize;
 pub mod loadmap;
 mod manoeuvre;
+pub mod powertrain_cmd;
 pub mod replay;
 pub mod scenarios;
 pub mod specifications;

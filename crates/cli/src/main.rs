@@ -4,7 +4,9 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use quadrotor_fmu::{cosim_cmd, demo, demo_confined, fit_rotor, linearize, loadmap, replay, ssp, sweep, vehicle_build};
+use quadrotor_fmu::{
+    cosim_cmd, demo, demo_confined, fit_rotor, linearize, loadmap, powertrain_cmd, replay, ssp, sweep, vehicle_build,
+};
 
 /// Fly the quadrotor FMUs: the paper's evaluation, any scenario or sweep through the
 /// co-simulation master, SSP archives, trim and linearization, the load map.
@@ -58,6 +60,10 @@ enum Command {
     /// Trim the plant for a flight condition and linearize it there: the trim, the mode table and
     /// the matrices A, B, C, D (JSON and CSV).
     Linearize(linearize::LinearizeArgs),
+    /// The evaluation manoeuvre on the electrical powertrain at several states of charge against
+    /// the lag model, through the packaged FMUs: where it saturates and the altitude lost (a
+    /// table, two figures, CSVs).
+    Powertrain(powertrain_cmd::PowertrainArgs),
     /// Generate the default load map (the 15x4 rotor's blade-element model over its envelope).
     Loadmap {
         /// The directory of the map and its fingerprint (it is regenerated only when the
@@ -99,6 +105,7 @@ fn main() -> ExitCode {
         Command::Sweep(args) => sweep::sweep(args),
         Command::Ssp(args) => ssp::ssp(args),
         Command::Linearize(args) => linearize::linearize_command(args),
+        Command::Powertrain(args) => powertrain_cmd::powertrain(args),
         Command::Loadmap { out } => loadmap::loadmap_cached(&out).map(|p| println!("{}", p.display())),
         Command::RotorReport => loadmap::rotor_report(),
         Command::FitAutopilotRotor(args) => fit_rotor::fit_autopilot_rotor(args),

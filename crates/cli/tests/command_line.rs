@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// The commands `--help` must list: every user command.
-const COMMANDS: [&str; 9] = [
+const COMMANDS: [&str; 10] = [
     "demo",
+    "powertrain",
     "replay",
     "cosim",
     "sweep",
@@ -132,6 +133,52 @@ fn demo_and_replay_write_the_table_the_figures_and_the_page() {
         std::fs::read(out.join("replay.html")).unwrap(),
         std::fs::read(cwd.path().join("again.html")).unwrap()
     );
+}
+
+/// `powertrain`: the evaluation on the lag model and on two packs through
+/// the packaged FMUs. The full pack flies as the lag model (max |Δh|
+/// within 1 cm: the speed controllers' closed loop is the lag, exactly for
+/// Q ∝ Ω²) and never reaches its cut-off; the 5 % pack reaches it in the
+/// hold (the manoeuvre starts its tilt at 2 s and holds to 14 s) and loses
+/// the height by tens of metres.
+#[test]
+fn powertrain_flies_the_evaluation_on_full_and_nearly_empty_packs() {
+    let fmus = fmu_dir();
+    let cwd = tempfile::tempdir().unwrap();
+    let printed = run(
+        cwd.path(),
+        &["powertrain", "--fmu-dir", &fmus, "--out", "p", "--charge", "1,0.05"],
+    );
+    assert!(printed.contains("| pack at 100 % |"), "{printed}");
+    let have = files(&cwd.path().join("p"));
+    for f in [
+        "powertrain.md",
+        "powertrain.json",
+        "powertrain_altitude.png",
+        "powertrain_voltage.png",
+        "powertrain_lag.csv",
+        "powertrain_1.csv",
+        "powertrain_0.05.csv",
+    ] {
+        assert!(have.contains(&f.to_owned()), "{f} missing from {have:?}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(cwd.path().join("p/powertrain.json")).unwrap()).unwrap();
+    let flights = json["flights"].as_array().unwrap();
+    let error = |k: usize| flights[k]["max_altitude_error"].as_f64().unwrap();
+    assert!((error(1) - error(0)).abs() < 0.01, "{json}");
+    assert!(flights[1]["cut_off_at"].is_null(), "{json}");
+    let cut = flights[2]["cut_off_at"].as_f64().unwrap();
+    assert!((2.0..14.0).contains(&cut), "{json}");
+    assert!(error(2) > 10.0, "{json}");
+    // a charge outside (0, 1] is refused by name
+    let out = binary()
+        .current_dir(cwd.path())
+        .args(["powertrain", "--fmu-dir", &fmus, "--charge", "1.5"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--charge: 1.5"));
 }
 
 #[test]

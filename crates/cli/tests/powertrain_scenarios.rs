@@ -71,13 +71,15 @@ fn rotor_1_failing_in_hover_is_not_survived_by_the_papers_autopilot() {
 /// to 20 m/s, the rotors' axial inflow large). The default powertrain
 /// (T-Motor AT4130 KV300 on a 12S 6000 mAh pack, §2.8.5) gives that on a
 /// full pack and down to a 15 % charge: the flight is the lag model's (the
-/// PI's closed loop is the lag, C.4) to a millimetre. At 10 % the pack's
-/// voltage under the manoeuvre's current no longer reaches the back-EMF of
-/// 1130 rad/s: the controllers saturate for part of the hold and the
-/// vehicle sinks a few metres; at 5 % all four are held for most of the
-/// run, the four rotors turn at one speed, and the paper's autopilot
-/// (whose mixer does not put the attitude before the collective) loses
-/// the attitude and the height.
+/// PI's closed loop is the lag, C.4) to a millimetre. At 10 % the pack
+/// gets through the manoeuvre, but its 75 kJ (8 % of the pack) bring it
+/// to the cut-off at 37.3 s, in the hover after it: the controllers are
+/// held there and the vehicle sinks (5.6 m by 40 s). At 5 % the cut-off
+/// comes at 7.0 s, in the hold: all four controllers are held, the four
+/// rotors turn at one speed, and the paper's autopilot (whose mixer does
+/// not put the attitude before the collective) loses the attitude and the
+/// height. (`quadrotor-fmu powertrain` flies the same through the
+/// packaged FMUs, with figures.)
 #[test]
 fn the_manoeuvre_on_a_full_and_on_emptier_packs() {
     let lag = run_manoeuvre(plant(false), Autopilot::default(), false, H).unwrap();
@@ -106,8 +108,8 @@ fn the_manoeuvre_on_a_full_and_on_emptier_packs() {
         assert_eq!(r.saturated_fraction, 0.0);
         assert!((r.max_altitude_error - lag.max_altitude_error).abs() < 0.01);
     }
-    // 10 %: saturated for part of the hold, metres lost; 5 %: the height
-    // lost by the tens of metres
+    // 10 %: at the cut-off after the manoeuvre, metres lost; 5 %: at the
+    // cut-off in the hold, the height lost by the tens of metres
     assert!(figures[2].saturated_fraction > 0.0 && figures[2].max_altitude_error > 2.0 * lag.max_altitude_error);
     assert!(figures[3].max_altitude_error > 10.0 * figures[2].max_altitude_error);
 }
