@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{2be9b703-4a05-5b6d-b247-fc8ed57e6af6}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{74d993fe-ee49-5b55-872c-1ab404e38821}" description="Quadrotor flight control system after Bibik et al., WUT (section 3, eqs. 5-14): velocity, flight-level and attitude PID control, control signal formation, inclination and azimuth enhancements" author="quadrotor-fmu developers" version="0.1.0" copyright="Copyright (c) 2026 the quadrotor-fmu developers" license="MIT License (documentation/LICENSE.txt)" generationTool="quadrotor-fmu 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -218,7 +218,7 @@
       <Real unit="rad.s2/m" min="0.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="ki_velocity_error_scale" valueReference="211" causality="parameter" variability="tunable" initial="exact" description="Adaptive integral law of the velocity loops: ki_eff = ki / (1 + (e / ki_velocity_error_scale)^2)">
+    <ScalarVariable name="ki_velocity_error_scale" valueReference="211" causality="parameter" variability="tunable" initial="exact" description="Adaptive integral law of the velocity loops: ki_eff = ki / (1 + (e / ki_velocity_error_scale)^2) for layout 1 (x); layout 2 (+) uses sqrt(2) times this scale (a rotor&apos;s drift falls on one loop there)">
       <Real unit="m/s" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 43 -->

@@ -301,7 +301,7 @@ impl Autopilot {
             &vin,
             &p.velocity_u,
             &p.velocity_v,
-            p.ki_velocity_error_scale,
+            p.velocity_error_scale(),
             tau_d,
             p.max_tilt,
             h,
@@ -629,7 +629,7 @@ mod tests {
 
     fn adaptive_increment(a: &Autopilot, e: f64) -> f64 {
         let g = &a.params.velocity_u;
-        super::super::velocity_control::adaptive_ki(g.ki, e, a.params.ki_velocity_error_scale) * e * 1e-3
+        super::super::velocity_control::adaptive_ki(g.ki, e, a.params.velocity_error_scale()) * e * 1e-3
     }
 
     /// A step whose result would not be finite is refused and changes

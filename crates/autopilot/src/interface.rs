@@ -430,7 +430,7 @@ fn variables() -> Vec<Variable<A>> {
         "ki_velocity_error_scale",
         211,
         "m/s",
-        "Adaptive integral law of the velocity loops: ki_eff = ki / (1 + (e / ki_velocity_error_scale)^2)",
+        "Adaptive integral law of the velocity loops: ki_eff = ki / (1 + (e / ki_velocity_error_scale)^2) for layout 1 (x); layout 2 (+) uses sqrt(2) times this scale (a rotor's drift falls on one loop there)",
         ki_velocity_error_scale
     );
     gain!(

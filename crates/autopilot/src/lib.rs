@@ -39,6 +39,6 @@ mod washout;
 pub use autopilot::{Autopilot, Measurements, Mode, OperatorInputs, Outputs};
 pub use interface::DOCUMENTATION_HTML;
 pub use mixer::Layout;
-pub use params::AutopilotParams;
+pub use params::{AutopilotParams, PLUS_ERROR_SCALE};
 pub use pid::PidGains;
 pub use rotor_inflow::ThrustModel;

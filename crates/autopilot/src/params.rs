@@ -79,10 +79,11 @@ pub struct AutopilotParams {
     /// defaults as [`AutopilotParams::velocity_u`] (the vehicle is symmetric).
     pub velocity_v: PidGains,
     /// e_a of the adaptive integral law k_i,eff = k_i / (1 + (e/e_a)²) of the
-    /// velocity loops [m/s]. Default 1 m/s: full integral action once the
-    /// velocity is within about 1 m/s of the demand (drag, wind), a quarter
-    /// of it at 2 m/s, 4 % at 5 m/s, so a large velocity step cannot wind
-    /// the integral up into an overshoot.
+    /// velocity loops [m/s], for the "x" layout ("+" uses
+    /// [`AutopilotParams::velocity_error_scale`]). Default 1 m/s: full
+    /// integral action once the velocity is within about 1 m/s of the
+    /// demand (drag, wind), a quarter of it at 2 m/s, 4 % at 5 m/s, so a
+    /// large velocity step cannot wind the integral up into an overshoot.
     pub ki_velocity_error_scale: f64,
     /// Time constant of the filtered derivatives of the velocity and
     /// vertical-speed loops \[s\]. Default 0.05 s: an order above the sample
@@ -218,7 +219,28 @@ impl Default for AutopilotParams {
     }
 }
 
+/// The factor on the velocity loops' integral error scale for the "+"
+/// layout: √2 ([`AutopilotParams::velocity_error_scale`]).
+pub const PLUS_ERROR_SCALE: f64 = std::f64::consts::SQRT_2;
+
 impl AutopilotParams {
+    /// The e_a the velocity loops' adaptive integral uses [m/s]:
+    /// `ki_velocity_error_scale` for "x", √2 times it for "+"
+    /// ([`PLUS_ERROR_SCALE`]). The law acts on each heading-frame axis. A
+    /// rotor that runs fast or slow (the rotor-disturbance specification)
+    /// drifts an "x" vehicle along its diagonal, 1/√2 of the error on each
+    /// loop, and a "+" vehicle along the rotor's arm, the whole error on one
+    /// loop, whose integral would then fade as for an error √2 times
+    /// larger; with e_a·√2 it fades as the "x" loops do (docs/ARCHITECTURE.md
+    /// §4.2). Large steps, flown at the tilt limit, keep their integral
+    /// nearly off either way (1/13.5 instead of 1/26 of k_i at 5 m/s).
+    pub fn velocity_error_scale(&self) -> f64 {
+        match self.layout {
+            Layout::X => self.ki_velocity_error_scale,
+            Layout::Plus => self.ki_velocity_error_scale * PLUS_ERROR_SCALE,
+        }
+    }
+
     /// Check the parameters as a whole; the message names the variable.
     pub fn validate(&self) -> Result<(), String> {
         let positive = [

@@ -35,8 +35,9 @@
 //! moment per unit u_Φ (u_Θ) of the "x" mixer's four rotors at l/√2, so
 //! the effectiveness above (with l the arm length) holds for both layouts;
 //! mirrored spins negate the yaw column and so keep the yaw loop's sign and
-//! gain. The velocity loops' integral error scale is √2 larger for "+"
-//! ([`PLUS_ERROR_SCALE`]): a rotor's drift falls on one loop there. Rotor planes above the centre of mass (`rotor_height`) change no
+//! gain. The autopilot's velocity loops take the layout into their integral
+//! error scale themselves (`AutopilotParams::velocity_error_scale`: √2 for
+//! "+", where a rotor's drift falls on one loop). Rotor planes above the centre of mass (`rotor_height`) change no
 //! hover slope: the H-forces whose moment arm they are vanish in hover, so
 //! they enter the flights (and the report's linear model) and not the
 //! gains.
@@ -163,19 +164,6 @@ pub fn bandwidth_scale(tau_paper: f64, tau_vehicle: f64) -> f64 {
     }
 }
 
-/// The factor on the velocity loops' integral error scale e_a
-/// (`ki_velocity_error_scale`) for a "+" vehicle: √2. The adaptive law
-/// k_i/(1 + (e/e_a)²) acts on each heading-frame axis. A rotor that runs
-/// fast or slow (the rotor-disturbance specification) drifts an "x"
-/// vehicle along its diagonal, 1/√2 of the error on each loop, and a "+"
-/// vehicle along the rotor's arm, the whole error on one loop, whose
-/// integral then fades as if the error were √2 times larger. e_a·√2 gives
-/// the "+" loop the fading the "x" loops have for the same drift (with the
-/// integral linear, e_a → ∞, the two layouts fly the same to 1 mm/s);
-/// large steps, flown at the tilt limit, keep their integral nearly off
-/// either way (1/(1 + 12.5) instead of 1/(1 + 25) at a 5 m/s error).
-pub const PLUS_ERROR_SCALE: f64 = std::f64::consts::SQRT_2;
-
 /// `x` to 4 significant digits: a gain needs no more, and the paper's own
 /// vehicle (whose mass and hover torque are written to 7 digits) gets the
 /// defaults exactly.
@@ -221,12 +209,6 @@ pub fn tune(vp: &VehiclePlant) -> Result<Tuning, String> {
         for &(n, power) in names {
             push(n, significant(get_real(&defaults, n)? * ratio * a.powi(power)));
         }
-    }
-    if v.airframe.layout == vehicle::Layout::Plus {
-        push(
-            "ki_velocity_error_scale",
-            significant(get_real(&defaults, "ki_velocity_error_scale")? * PLUS_ERROR_SCALE),
-        );
     }
     let omega_hover = (vp.omega_hover * 10.0).round() / 10.0;
     let speed_ratio = omega_hover / paper::OMEGA_HOVER;

@@ -4,8 +4,9 @@
 //! in-process at 1 ms with the default load map and the default gains,
 //! meet the specifications the paper's pair meets
 //! (`quadrotor_fmu::specifications`: hover, 5 m/s steps, 90° azimuth step),
-//! the "+" pair's rotor disturbance with the tuning's larger integral
-//! error scale (below, with the cause, and the paper's scale missing it). The "+" mixer's
+//! the "+" pair's rotor disturbance with the velocity loops' √2 larger
+//! integral error scale for "+" (below, with the cause, and the "x" law's
+//! scale missing it). The "+" mixer's
 //! weight 0.33·√2 gives the roll and pitch moment per unit u_Φ, u_Θ of the
 //! "x" mixer, so the gains tuned for "x" hold unchanged.
 //!
@@ -14,7 +15,7 @@
 //! reversed, and the azimuth step fails.
 
 use quadrotor_autopilot::Autopilot;
-use quadrotor_fmu::autopilot_tuning::PLUS_ERROR_SCALE;
+use quadrotor_autopilot::PLUS_ERROR_SCALE;
 use quadrotor_fmu::closed_loop::{set_by_name, set_real, Value};
 use quadrotor_fmu::specifications::{azimuth_step, hover, rotor_disturbance, velocity_step, Outcome, Pair};
 use quadrotor_plant::Quadrotor;
@@ -77,28 +78,29 @@ fn value(o: &Outcome, name: &str) -> f64 {
     o.values.iter().find(|v| v.0 == name).expect("the figure").1
 }
 
-/// The rotor disturbance on "+" needs the tuning's larger integral error
-/// scale (`autopilot_tuning::PLUS_ERROR_SCALE`, √2). With the paper's
-/// e_a = 1 m/s the "+" pair does not bring the speed below 5 cm/s within
-/// 10 s (7.8 cm/s; the altitude and azimuth are held, 0.35 mm and 0.03°):
-/// the velocity loops' adaptive integral k_i/(1 + (e/e_a)²) acts per
-/// axis, rotor 1 of "x" is on a diagonal and drifts the vehicle on both
-/// axes with 1/√2 of the error each, where rotor 1 of "+" is on the x axis
-/// and puts the whole error on one, whose integral then fades more. With
-/// the integral linear (e_a = 1000 m/s) the two layouts' flights have the
-/// same speed to 1 mm/s, so the mixer is not the cause; with e_a·√2 the
-/// "+" loop fades as the "x" loops do, and the specification is met
-/// (0.56 cm/s, as "x").
+/// The rotor disturbance on "+": the autopilot's velocity loops use √2
+/// times `ki_velocity_error_scale` for "+" (`PLUS_ERROR_SCALE`,
+/// `AutopilotParams::velocity_error_scale`). With the "x" law's e_a
+/// (here: the parameter at 1/√2 m/s, so that "+" uses 1 m/s) the "+" pair
+/// does not bring the speed below 5 cm/s within 10 s (7.8 cm/s; the
+/// altitude and azimuth are held, 0.35 mm and 0.03°): the adaptive integral
+/// k_i/(1 + (e/e_a)²) acts per axis, rotor 1 of "x" is on a diagonal and
+/// drifts the vehicle on both axes with 1/√2 of the error each, where rotor
+/// 1 of "+" is on the x axis and puts the whole error on one, whose
+/// integral then fades more. With the integral linear (e_a = 1000 m/s) the
+/// two layouts' flights have the same speed to 1 mm/s, so the mixer is not
+/// the cause; with e_a·√2 the "+" loop fades as the "x" loops do, and the
+/// specification is met (0.56 cm/s, as "x").
 #[test]
-fn a_plus_pair_meets_the_rotor_disturbance_with_the_tuned_error_scale() {
-    let tuned = disturbed(2, PLUS_ERROR_SCALE);
+fn a_plus_pair_meets_the_rotor_disturbance_with_its_error_scale() {
+    let tuned = disturbed(2, 1.0);
     println!("+, e_a·√2, rotor disturbance: {}", tuned.figures);
     assert!(tuned.met, "{}", tuned.figures);
-    let plus = disturbed(2, 1.0);
+    let plus = disturbed(2, 1.0 / PLUS_ERROR_SCALE);
     println!("+, e_a = 1 m/s, rotor disturbance: {}", plus.figures);
     assert!(
         !plus.met && value(&plus, "speed") > 0.05,
-        "the \"+\" pair with the paper's e_a now meets the rotor disturbance ({}): the tuning's √2 is no longer needed",
+        "the \"+\" pair with the \"x\" law's e_a now meets the rotor disturbance ({}): the √2 of velocity_error_scale is no longer needed",
         plus.figures
     );
     // altitude within 1 cm and azimuth within 0.1° all the same
@@ -118,7 +120,7 @@ fn a_plus_pair_meets_the_rotor_disturbance_with_the_tuned_error_scale() {
         tuned.figures,
         x.figures
     );
-    let (plus_linear, x_linear) = (disturbed(2, 1e3), disturbed(1, 1e3));
+    let (plus_linear, x_linear) = (disturbed(2, 1e3 / PLUS_ERROR_SCALE), disturbed(1, 1e3));
     println!("integral linear: +: {}; x: {}", plus_linear.figures, x_linear.figures);
     let (a, b) = (value(&plus_linear, "speed"), value(&x_linear, "speed"));
     assert!((a - b).abs() < 1e-3, "{a} vs {b}");

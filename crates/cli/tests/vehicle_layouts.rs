@@ -5,8 +5,8 @@
 //! [`quadrotor_fmu::vehicle_report::report`]): the geometry reaches the
 //! plant's start values and the tuned autopilot's parameter set, and the
 //! tuned pair meets every step specification the paper's pair meets (the
-//! rotor disturbance with the tuning's larger integral error scale for
-//! "+", tests/layouts_closed_loop.rs).
+//! rotor disturbance with the velocity loops' larger integral error scale
+//! for "+", tests/layouts_closed_loop.rs).
 //!
 //! The vehicle is the paper's (examples/vehicles/paper.toml) with its frame
 //! changed: its propeller is the paper's, whose generated map is the
@@ -84,14 +84,7 @@ fn a_plus_vehicle_with_rotor_height_and_mirrored_spins_builds_and_its_tuned_pair
     // mixer keeps the moment per unit command), the mixer for "+" and the
     // mirrored spins, in every form it is written in
     let t = tune(&vp).unwrap();
-    // the paper's gains; the velocity loops' integral error scale √2 larger
-    // for "+" (autopilot_tuning::PLUS_ERROR_SCALE)
-    assert_eq!(
-        t.values,
-        vec![("ki_velocity_error_scale".to_owned(), 1.414)],
-        "{:?}",
-        t.values
-    );
+    assert_eq!(t.values, Vec::<(String, f64)>::new(), "{:?}", t.values);
     assert_eq!((t.layout, t.spin_mirrored), (2, true));
     let a = t.autopilot().unwrap();
     assert_eq!(get_by_name(&a, "layout").unwrap(), Value::Integer(2));
@@ -133,7 +126,7 @@ fn a_plus_vehicle_with_rotor_height_and_mirrored_spins_builds_and_its_tuned_pair
         println!("{}: {} ({})", o.name, o.figures, if o.met { "met" } else { "MISSED" });
     }
     // every specification, the rotor disturbance on rotor 1 (on the x axis
-    // of "+") with the tuning's larger integral error scale
+    // of "+") with the velocity loops' larger integral error scale for "+"
     // (tests/layouts_closed_loop.rs)
     for o in &r.specifications {
         assert!(o.met, "{}: {}", o.name, o.figures);
