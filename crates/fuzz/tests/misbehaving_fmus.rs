@@ -27,7 +27,8 @@ const MODEL_DESCRIPTION: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 "#;
 
 /// Compile the yes-man with `define` (if any) and pack it as
-/// `<dir>/<name>.fmu`.
+/// `<dir>/<name>.fmu`, its path in `resources/origin.txt` (so that an
+/// extraction of this very archive can be recognised).
 fn fmu(dir: &Path, name: &str, define: Option<&str>) -> PathBuf {
     let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/misbehaving/yes_man.c");
     let so = dir.join(format!("{name}.so"));
@@ -45,8 +46,25 @@ fn fmu(dir: &Path, name: &str, define: Option<&str>) -> PathBuf {
     zip.write_all(MODEL_DESCRIPTION.as_bytes()).unwrap();
     zip.start_file("binaries/linux64/yes.so", options).unwrap();
     zip.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    zip.start_file("resources/origin.txt", options).unwrap();
+    zip.write_all(path.to_string_lossy().as_bytes()).unwrap();
     zip.finish().unwrap();
     path
+}
+
+/// Extractions of the archive `fmu` left in the temporary directory
+/// (`quadrotor-cosim-*` holding its `resources/origin.txt`).
+fn extractions_left(fmu: &Path) -> Vec<PathBuf> {
+    let origin = fmu.to_string_lossy().into_owned();
+    std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with("quadrotor-cosim-"))
+        })
+        .filter(|p| std::fs::read_to_string(p.join("resources/origin.txt")).is_ok_and(|s| s == origin))
+        .collect()
 }
 
 /// A short campaign whose children are this package's `fmi-fuzz` binary.
@@ -110,11 +128,21 @@ fn a_case_of_the_yes_man_reports_its_calls() {
 #[test]
 fn an_abort_is_counted_and_isolated_to_its_case() {
     let dir = tempfile::tempdir().unwrap();
-    let subject = Subject::from_path(&fmu(dir.path(), "Aborts", Some("ABORT_ON_BIG_STEP")));
+    let path = fmu(dir.path(), "Aborts", Some("ABORT_ON_BIG_STEP"));
+    let subject = Subject::from_path(&path);
     let outcome = campaign(3, 20).run(std::slice::from_ref(&subject), false).unwrap();
     let t = &outcome.totals[0];
     assert!(t.count(Category::Abort) > 0, "{t:?}");
     assert_eq!(t.count(Category::Hang), 0, "{t:?}");
+    // the aborted children's extractions went to their scratch
+    // directories, which the parent removed
+    let left = extractions_left(&path);
+    assert!(
+        left.is_empty(),
+        "{} extractions left behind, such as {:?}",
+        left.len(),
+        &left[..left.len().min(3)]
+    );
 }
 
 #[test]

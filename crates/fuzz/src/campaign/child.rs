@@ -148,8 +148,19 @@ pub(crate) struct Batch<'a> {
 }
 
 /// Run one child to its end.
+///
+/// The child's temporary files (its extraction of the FMU, the hostile
+/// files planted in it) go to a scratch directory of the parent's, its
+/// `TMPDIR`, which the parent removes once the child has ended, however it
+/// ended: a child that aborts, crashes or is killed as hung cannot clean
+/// up after itself.
 pub(crate) fn spawn(batch: &Batch) -> Result<Child, String> {
+    let scratch = tempfile::Builder::new()
+        .prefix("fmi-fuzz-child-")
+        .tempdir()
+        .map_err(|e| format!("fuzz: cannot create a child's scratch directory: {e}"))?;
     let mut cmd = Command::new(batch.program);
+    cmd.env("TMPDIR", scratch.path());
     cmd.args(["child", "--fmu"])
         .arg(batch.fmu)
         .args([
