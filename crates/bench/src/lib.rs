@@ -119,7 +119,7 @@ pub const INSTRUCTIONS: [InstructionFigure; 5] = [
     },
     InstructionFigure {
         label: LINEAR_STEP,
-        committed: 5_557.0,
+        committed: 4_226.0,
         target: Some(1_500.0),
     },
     InstructionFigure {

@@ -18,47 +18,104 @@
 
 use nalgebra::DMatrix;
 
-/// A matrix stored column by column with the span of each column that
-/// holds its nonzero entries, for y ← y + M x: whole columns are
-/// accumulated (independent sums the compiler vectorizes, not one long
-/// chain of dependent additions per row), and what is exactly zero is not
-/// visited — the linear model's matrices have many structural zeros
-/// (nothing depends on the position; a rotor's loads depend on its own
-/// speed only). Skipping an exact zero changes no bit of a finite result.
+/// The lanes of [`Columns`]: four rows at a time.
+type Lanes = wide::f64x4;
+
+/// A matrix stored column by column in lanes of four rows (zero-padded),
+/// with the list of its columns that hold a nonzero entry, for
+/// y ← y + M x: each nonzero column is multiplied by its x_j and added to
+/// y four rows at a time (a multiply and an add per lane, not fused), the
+/// columns in order; a column of exact zeros is not visited — the linear
+/// model's matrices have many (nothing depends on the position, nor on the
+/// state of charge while the controllers are unsaturated). Every y_i gets
+/// the same sums in the same order as the scalar loop over the nonzero
+/// entries, plus the products of the structural zeros of visited columns,
+/// 0·x_j, which change no finite nonzero value (at most a −0 into +0).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Columns {
     rows: usize,
-    data: Vec<f64>,
-    spans: Vec<(usize, usize)>,
+    /// Lanes per column, ⌈rows/4⌉.
+    lanes: usize,
+    data: Vec<Lanes>,
+    nonzero: Vec<usize>,
 }
 
 impl Columns {
     /// Rows `rows` of `m` (in that order), all its columns.
     pub(crate) fn of(m: &DMatrix<f64>, rows: &[usize]) -> Columns {
-        let data: Vec<f64> = (0..m.ncols())
-            .flat_map(|j| rows.iter().map(move |&i| m[(i, j)]))
-            .collect();
-        let spans = data
-            .chunks_exact(rows.len().max(1))
-            .map(|c| match c.iter().position(|v| *v != 0.0) {
-                Some(a) => (a, c.len() - c.iter().rev().position(|v| *v != 0.0).unwrap_or(0)),
-                None => (0, 0),
-            })
-            .collect();
+        let lanes = rows.len().div_ceil(4);
+        let mut data = Vec::with_capacity(lanes * m.ncols());
+        let mut nonzero = Vec::new();
+        for j in 0..m.ncols() {
+            let column: Vec<f64> = rows.iter().map(|&i| m[(i, j)]).collect();
+            if column.iter().any(|v| *v != 0.0) {
+                nonzero.push(j);
+            }
+            for l in 0..lanes {
+                let at = |k: usize| column.get(4 * l + k).copied().unwrap_or(0.0);
+                data.push(Lanes::from([at(0), at(1), at(2), at(3)]));
+            }
+        }
         Columns {
             rows: rows.len(),
+            lanes,
             data,
-            spans,
+            nonzero,
         }
     }
 
     /// y ← y + M x, column by column in a fixed order (the same bits on
     /// every run).
     pub(crate) fn accumulate(&self, y: &mut [f64], x: &[f64]) {
-        debug_assert!(y.len() == self.rows && x.len() >= self.spans.len());
-        for (j, (&(a, b), &xj)) in self.spans.iter().zip(x).enumerate() {
-            let column = &self.data[j * self.rows..(j + 1) * self.rows];
-            axpy(&mut y[a..b], &column[a..b], xj);
+        debug_assert!(y.len() == self.rows && x.len() * self.lanes >= self.data.len());
+        // the linear model's heights: 12, 16 or 22 states (3, 4, 6 lanes)
+        // and its dense outputs; a fixed count unrolls the lanes' loop
+        match self.lanes {
+            1 => self.accumulate_in::<1>(y, x),
+            2 => self.accumulate_in::<2>(y, x),
+            3 => self.accumulate_in::<3>(y, x),
+            4 => self.accumulate_in::<4>(y, x),
+            5 => self.accumulate_in::<5>(y, x),
+            6 => self.accumulate_in::<6>(y, x),
+            7 => self.accumulate_in::<7>(y, x),
+            8 => self.accumulate_in::<8>(y, x),
+            _ => self.accumulate_any(y, x),
+        }
+    }
+
+    /// [`Columns::accumulate`] for `L` lanes, y held in registers.
+    #[inline(always)]
+    fn accumulate_in<const L: usize>(&self, y: &mut [f64], x: &[f64]) {
+        let mut padded = [0.0; 32];
+        padded[..self.rows].copy_from_slice(y);
+        let mut acc: [Lanes; L] = std::array::from_fn(|l| {
+            Lanes::from([padded[4 * l], padded[4 * l + 1], padded[4 * l + 2], padded[4 * l + 3]])
+        });
+        for &j in &self.nonzero {
+            let xj = Lanes::splat(x[j]);
+            let column: &[Lanes; L] = self.data[j * L..(j + 1) * L].try_into().expect("L lanes a column");
+            for l in 0..L {
+                acc[l] += column[l] * xj;
+            }
+        }
+        for (l, a) in acc.iter().enumerate() {
+            padded[4 * l..4 * l + 4].copy_from_slice(&a.to_array());
+        }
+        y.copy_from_slice(&padded[..self.rows]);
+    }
+
+    /// [`Columns::accumulate`] for any height, lane by lane in place.
+    fn accumulate_any(&self, y: &mut [f64], x: &[f64]) {
+        let lanes = self.lanes;
+        for &j in &self.nonzero {
+            let xj = Lanes::splat(x[j]);
+            for l in 0..lanes {
+                let at = |k: usize| y.get(4 * l + k).copied().unwrap_or(0.0);
+                let v = Lanes::from([at(0), at(1), at(2), at(3)]) + self.data[j * lanes + l] * xj;
+                for (slot, value) in y.iter_mut().skip(4 * l).take(4).zip(v.to_array()) {
+                    *slot = value;
+                }
+            }
         }
     }
 }
@@ -119,14 +176,6 @@ impl Discrete {
     }
 }
 
-/// y ← y + a·x, element by element.
-#[inline]
-pub(crate) fn axpy(y: &mut [f64], x: &[f64], a: f64) {
-    for (y, x) in y.iter_mut().zip(x) {
-        *y += x * a;
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -165,12 +214,12 @@ mod tests {
         }
     }
 
-    /// The spans skip exact zeros only: the product equals nalgebra's.
+    /// Columns of exact zeros are skipped: the product equals nalgebra's.
     #[test]
     fn columns_skip_zeros_and_keep_the_product() {
         let m = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.0]);
         let c = Columns::of(&m, &[0, 1, 2]);
-        assert_eq!(c.spans, vec![(0, 0), (0, 2), (2, 3)]);
+        assert_eq!(c.nonzero, vec![1, 2]);
         let x = [5.0, -1.0, 0.5];
         let mut y = [1.0; 3];
         c.accumulate(&mut y, &x);
@@ -181,6 +230,37 @@ mod tests {
         let mut y = [0.0; 2];
         c.accumulate(&mut y, &x);
         assert_eq!(y, [1.5, -1.0]);
+    }
+
+    /// Against the scalar sum over the nonzero entries, bit for bit, for
+    /// heights with and without padding, in registers and in place (70 rows).
+    #[test]
+    fn the_lanes_give_the_scalar_sums() {
+        for rows in [1, 3, 4, 5, 22, 32, 70] {
+            let cols = 9;
+            let m = DMatrix::from_fn(rows, cols, |i, j| {
+                if (i + 2 * j) % 5 == 0 {
+                    0.0
+                } else {
+                    ((i * 7 + j * 13) as f64).sin() * 10f64.powi((i % 7) as i32 - 3)
+                }
+            });
+            let x: Vec<f64> = (0..cols).map(|j| (j as f64 * 0.37).cos() * 3.0).collect();
+            let y0: Vec<f64> = (0..rows).map(|i| i as f64 * 0.25 - 1.0).collect();
+            let all: Vec<usize> = (0..rows).collect();
+            let mut y = y0.clone();
+            Columns::of(&m, &all).accumulate(&mut y, &x);
+            let mut want = y0.clone();
+            for j in 0..cols {
+                for i in 0..rows {
+                    if m[(i, j)] != 0.0 {
+                        want[i] += m[(i, j)] * x[j];
+                    }
+                }
+            }
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&y), bits(&want), "{rows} rows");
+        }
     }
 
     /// A step so long that [A B]·h overflows is refused at once: the
