@@ -5,17 +5,24 @@ use std::time::Instant;
 
 use cosim::{Scenario, Simulation};
 
+/// A `--set TARGET=VALUE` argument split into its target and its value
+/// (TOML syntax); `usage` is the message for an argument without `=`.
+pub(crate) fn parse_set(s: &str, usage: &str) -> Result<(String, toml::Value), String> {
+    let (target, value) = s.split_once('=').ok_or(usage)?;
+    let value = toml::from_str::<toml::Table>(&format!("v = {value}"))
+        .map_err(|e| format!("--set {s}: {e}"))?
+        .remove("v")
+        .ok_or(usage)?;
+    Ok((target.to_owned(), value))
+}
+
 /// Apply `--set instance.variable=VALUE` overrides (the value in TOML
 /// syntax) to the scenario's start values.
 pub(crate) fn apply_sets(scenario: &mut Scenario, sets: &[String]) -> Result<(), String> {
     let usage = "--set takes instance.variable=VALUE";
     for s in sets {
-        let (target, value) = s.split_once('=').ok_or(usage)?;
+        let (target, value) = parse_set(s, usage)?;
         let (instance, variable) = target.split_once('.').ok_or(usage)?;
-        let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
-            .map_err(|e| format!("--set {s}: {e}"))?
-            .remove("v")
-            .ok_or(usage)?;
         scenario
             .set_start(instance, variable, value)
             .map_err(|e| e.to_string())?;

@@ -85,6 +85,23 @@ pub(crate) fn fmu_dir_with(dir: &Path, models: &[&str]) -> Result<PathBuf, Strin
     Ok(dir.to_path_buf())
 }
 
+/// The start value of `name` in the modelDescription of the extracted FMU
+/// `archive`, parsed as a `T` (an f64 for a Real or Integer, an i32 for an
+/// Integer); the message names the FMU and the variable.
+pub(crate) fn start_value<T: std::str::FromStr>(archive: &cosim::FmuArchive, name: &str) -> Result<T, String>
+where
+    T::Err: std::fmt::Display,
+{
+    let fmu = archive.path().display();
+    archive
+        .model
+        .variable(name)
+        .and_then(|v| v.start.as_deref())
+        .ok_or_else(|| format!("{fmu}: no start value of {name}"))?
+        .parse::<T>()
+        .map_err(|e| format!("{fmu}: {name}: {e}"))
+}
+
 /// Create `dir` (and its parents), naming it on failure.
 pub(crate) fn create_dir(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))

@@ -128,13 +128,9 @@ pub fn linearize_command(args: LinearizeArgs) -> Result<(), String> {
     };
     plant.parameters_mut().rotors.rotor_model = kind;
     for s in &args.set {
-        let usage = || format!("--set {s}: takes plant.variable=VALUE or variable=VALUE");
-        let (target, value) = s.split_once('=').ok_or_else(usage)?;
-        let name = target.strip_prefix("plant.").unwrap_or(target);
-        let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
-            .map_err(|e| format!("--set {s}: {e}"))?
-            .remove("v")
-            .ok_or_else(usage)?;
+        let usage = format!("--set {s}: takes plant.variable=VALUE or variable=VALUE");
+        let (target, value) = crate::cosim_cmd::parse_set(s, &usage)?;
+        let name = target.strip_prefix("plant.").unwrap_or(&target);
         crate::closed_loop::set_toml(&mut plant, name, &value).map_err(|e| format!("--set {s}: {e}"))?;
     }
     Quadrotor::interface()

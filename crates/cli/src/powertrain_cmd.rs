@@ -67,17 +67,6 @@ struct Flight {
 /// The recorded variables the command adds to the scenario's.
 const RECORDED: [&str; 3] = ["plant.battery_voltage", "plant.battery_soc", "plant.energy_used"];
 
-/// The start value of `name` in the plant FMU `fmu`'s modelDescription.
-fn start(archive: &FmuArchive, name: &str) -> Result<f64, String> {
-    archive
-        .model
-        .variable(name)
-        .and_then(|v| v.start.as_deref())
-        .ok_or_else(|| format!("{}: no start value of {name}", archive.path().display()))?
-        .parse::<f64>()
-        .map_err(|e| format!("{}: {name}: {e}", archive.path().display()))
-}
-
 /// Run the command.
 pub fn powertrain(args: PowertrainArgs) -> Result<(), String> {
     if let Some(bad) = args.charge.iter().find(|c| !(**c > 0.0 && **c <= 1.0)) {
@@ -119,7 +108,7 @@ pub fn powertrain(args: PowertrainArgs) -> Result<(), String> {
             Some(toml::Value::Float(x)) => Ok(*x),
             Some(toml::Value::Integer(x)) => Ok(*x as f64),
             Some(other) => Err(format!("plant.{name}: a {}, not a number", other.type_str())),
-            None => start(&archive, name),
+            None => crate::start_value(&archive, name),
         }
     };
     let cutoff = given("battery_cells_series")? * given("battery_cell_cutoff")?;

@@ -82,25 +82,11 @@ impl Frame {
     /// build` writes them).
     pub(crate) fn of_fmu(fmu: &Path) -> Result<Frame, String> {
         let archive = cosim::FmuArchive::open(fmu).map_err(|e| e.to_string())?;
-        let start = |name: &str| {
-            archive
-                .model
-                .variable(name)
-                .and_then(|v| v.start.as_deref())
-                .ok_or_else(|| format!("{}: no start value of {name}", fmu.display()))
-        };
-        let real = |name: &str| {
-            start(name)?
-                .parse::<f64>()
-                .map_err(|e| format!("{}: {name}: {e}", fmu.display()))
-        };
-        let layout = start("layout")?
-            .parse::<i32>()
-            .map_err(|e| format!("{}: layout: {e}", fmu.display()))?;
+        let layout: i32 = crate::start_value(&archive, "layout")?;
         conventions::Layout::from_code(layout).map_err(|e| format!("{}: layout: {e}", fmu.display()))?;
         Ok(Frame {
-            arm_length: real("arm_length")?,
-            rotor_radius: real("rotor_radius")?,
+            arm_length: crate::start_value(&archive, "arm_length")?,
+            rotor_radius: crate::start_value(&archive, "rotor_radius")?,
             layout,
         })
     }

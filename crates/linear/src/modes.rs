@@ -157,6 +157,21 @@ fn motor_name(re: f64, poles: Option<MotorPoles>) -> &'static str {
     }
 }
 
+/// The kind of a mode from its eigenvalue (`zero`: what counts as 0).
+fn kind_of(lambda: Complex<f64>, zero: f64) -> &'static str {
+    if lambda.im.abs() > zero {
+        if lambda.re > zero {
+            "unstable oscillation"
+        } else {
+            "oscillation"
+        }
+    } else if lambda.re > 0.0 {
+        "divergence"
+    } else {
+        "subsidence"
+    }
+}
+
 /// The mode's name from its eigenvalue, the shares of the state groups
 /// (largest first), its dominant state and the motors' pole −1/τ if any.
 fn name_of(
@@ -174,17 +189,7 @@ fn name_of(
     if let Some(poles) = powertrain {
         return powertrain_name(lambda, zero, groups, poles);
     }
-    let kind = if lambda.im.abs() > zero {
-        if lambda.re > zero {
-            "unstable oscillation"
-        } else {
-            "oscillation"
-        }
-    } else if lambda.re > 0.0 {
-        "divergence"
-    } else {
-        "subsidence"
-    };
+    let kind = kind_of(lambda, zero);
     let motor_share = groups.iter().find(|g| g.0 == "motor").map_or(0.0, |g| g.1);
     let is_motor_pole = motor_pole.is_some_and(|m| lambda.im == 0.0 && (lambda.re - m).abs() <= 1e-6 * m.abs());
     let motor = (is_motor_pole && motor_share >= 0.05) || (first == "motor" && kind == "subsidence");
@@ -206,17 +211,7 @@ fn name_of(
 fn powertrain_name(lambda: Complex<f64>, zero: f64, groups: &[(&str, f64)], poles: Option<MotorPoles>) -> String {
     let family: f64 = groups.iter().filter(|g| MOTOR_FAMILY.contains(&g.0)).map(|g| g.1).sum();
     let (first, share) = groups[0];
-    let kind = if lambda.im.abs() > zero {
-        if lambda.re > zero {
-            "unstable oscillation"
-        } else {
-            "oscillation"
-        }
-    } else if lambda.re > 0.0 {
-        "divergence"
-    } else {
-        "subsidence"
-    };
+    let kind = kind_of(lambda, zero);
     // as the lag model: near a motor pole (2 %: the map rotors' ∂Q/∂Ω is
     // not quite the 2Q/Ω of the gains, and the rotors feel the body) with
     // 5 % of the vector on the motors and controllers (a differential
